@@ -1,0 +1,129 @@
+// The CAD model as plain data: integer ids (0-based, deterministic across runs) for vertices,
+// curves, faces and volumes, their adjacency and names, and evaluation/projection through the
+// CadQuery interface. OpenCASCADE stays behind the pimpl; nothing here names an OCCT type.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mesher/core/cad_query.h"
+#include "mesher/core/status.h"
+
+namespace geode {
+
+enum class SurfaceType { kPlane, kCylinder, kCone, kSphere, kTorus, kBSpline, kBezier,
+                         kRevolution, kExtrusion, kOffset, kOther };
+enum class CurveType { kLine, kCircle, kEllipse, kHyperbola, kParabola, kBSpline, kBezier,
+                       kOffset, kOther };
+const char* to_string(SurfaceType t);
+const char* to_string(CurveType t);
+
+struct BoundingBox {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  double diagonal() const { return (hi - lo).norm(); }
+};
+
+struct CadVertex {
+  Vec3 point;
+  double tolerance = 0.0;
+};
+
+struct CadCurve {
+  CurveType type = CurveType::kOther;
+  std::array<Index, 2> vertices{kNone, kNone};  // start and end vertex ids
+  std::vector<Index> faces;   // faces bounded by this curve, ascending ids
+  double length = 0.0;
+  bool closed = false;
+  bool degenerate = false;    // zero-length edge (cone apex, sphere pole)
+};
+
+struct CadFace {
+  SurfaceType type = SurfaceType::kOther;
+  std::vector<Index> curves;   // boundary curves, ascending ids (seams appear once)
+  std::vector<Index> volumes;  // one or two (two = shared after imprint and merge)
+  double area = 0.0;
+  bool periodic_u = false, periodic_v = false;
+};
+
+struct CadVolume {
+  std::string name;            // STEP product name where present, else "volume<id>"
+  std::vector<Index> faces;    // ascending ids
+  double volume = 0.0;         // CAD mass property (BRepGProp)
+  BoundingBox bbox;
+};
+
+// Overlapping volumes found by imprint and merge: the pair and the volume they share.
+struct Overlap {
+  Index a = kNone, b = kNone;
+  std::string name_a, name_b;
+  double common_volume = 0.0;
+};
+
+enum class OverlapPolicy { kError, kSubtract, kKeep };
+
+struct LoadOptions {
+  double sew_tolerance = 0.0;  // IGES/free-face sewing tolerance; 0 = 1e-6 of the bbox diagonal
+  bool heal = true;            // ShapeFix on import
+};
+
+struct ImprintOptions {
+  OverlapPolicy overlap = OverlapPolicy::kError;
+  double overlap_tolerance = 1e-6;  // common volume, relative to the smaller solid, that counts
+};
+
+struct ImprintReport {
+  std::size_t volumes_before = 0;
+  std::size_t shared_faces = 0;     // faces bounding two volumes after merge
+  std::vector<Overlap> overlaps;
+};
+
+class CadModel final : public CadQuery {
+ public:
+  CadModel();
+  ~CadModel() override;
+  CadModel(CadModel&&) noexcept;
+  CadModel& operator=(CadModel&&) noexcept;
+
+  // Reads STEP (.step/.stp), IGES (.iges/.igs) or BREP (.brep/.brp) by extension. Bad or
+  // unsupported input gives kBadInput with one line naming the file and what is wrong.
+  static Status load(const std::string& path, CadModel& out, const LoadOptions& opt = {});
+
+  // General-fuse imprint and merge so that touching solids share faces; finds overlaps. With
+  // kError and overlaps present the model is left merged and kBadInput names the pairs; kSubtract
+  // removes each common part from the later volume; kKeep keeps them as they are.
+  Status imprint_merge(const ImprintOptions& opt, ImprintReport& report);
+
+  const std::string& path() const;
+  const std::vector<CadVertex>& vertices() const;
+  const std::vector<CadCurve>& curves() const;
+  const std::vector<CadFace>& faces() const;
+  const std::vector<CadVolume>& volumes() const;
+  BoundingBox bbox() const;
+
+  // CadQuery
+  Index num_vertices() const override;
+  Index num_curves() const override;
+  Index num_faces() const override;
+  Index num_volumes() const override;
+  Vec3 vertex_point(Index vertex) const override;
+  ParamRange curve_range(Index curve) const override;
+  CurveEval eval_curve(Index curve, double t) const override;
+  Projection project_to_curve(Index curve, const Vec3& p,
+                              std::optional<double> t_hint = std::nullopt) const override;
+  std::array<ParamRange, 2> face_range(Index face) const override;
+  FaceEval eval_face(Index face, double u, double v) const override;
+  Projection project_to_face(Index face, const Vec3& p,
+                             std::optional<std::array<double, 2>> uv_hint = std::nullopt) const override;
+  std::array<double, 2> face_curvatures(Index face, double u, double v) const override;
+  std::vector<Index> curves_of_face(Index face) const override;
+  std::vector<Index> faces_of_volume(Index volume) const override;
+  std::vector<Index> faces_of_curve(Index curve) const override;
+  std::array<Index, 2> vertices_of_curve(Index curve) const override;
+
+  struct Impl;  // OCCT side, defined in geometry/*.cpp only
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace geode

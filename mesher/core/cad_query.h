@@ -1,0 +1,72 @@
+// How the mesher reaches the CAD without seeing OCCT (DESIGN.md): evaluation and projection on
+// entities named by integer ids. geometry/ implements it on OpenCASCADE; tests implement it on
+// analytic shapes. All methods are const and thread-safe.
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "mesher/core/mesh.h"
+
+namespace geode {
+
+struct CurveEval {
+  Vec3 p, d1, d2;  // point, first and second derivative in t
+};
+
+struct FaceEval {
+  Vec3 p, du, dv, duu, duv, dvv;  // point and derivatives in (u, v)
+  Vec3 normal;                    // unit outward normal of the face (its orientation applied)
+};
+
+struct Projection {
+  bool ok = false;
+  Vec3 p = Vec3::Zero();  // the projected point, on the entity
+  double u = 0.0;         // t on a curve, u on a face
+  double v = 0.0;
+  double distance = 0.0;  // |p - query|
+  Index entity = kNone;   // which entity it landed on (for project_to_faces)
+};
+
+struct ParamRange {
+  double lo = 0.0, hi = 0.0;
+  bool periodic = false;
+  double period = 0.0;
+};
+
+class CadQuery {
+ public:
+  virtual ~CadQuery() = default;
+
+  virtual Index num_vertices() const = 0;
+  virtual Index num_curves() const = 0;
+  virtual Index num_faces() const = 0;
+  virtual Index num_volumes() const = 0;
+
+  virtual Vec3 vertex_point(Index vertex) const = 0;
+
+  virtual ParamRange curve_range(Index curve) const = 0;
+  virtual CurveEval eval_curve(Index curve, double t) const = 0;
+  // The nearest point of the bounded curve; warm-started from t_hint when given, falling back to a
+  // global search when the warm result is worse (Gmsh's rule).
+  virtual Projection project_to_curve(Index curve, const Vec3& p,
+                                      std::optional<double> t_hint = std::nullopt) const = 0;
+
+  // u and v ranges of the face's bounding box in parameter space.
+  virtual std::array<ParamRange, 2> face_range(Index face) const = 0;
+  virtual FaceEval eval_face(Index face, double u, double v) const = 0;
+  // The nearest point of the trimmed face (inside its boundary, not merely on its surface).
+  virtual Projection project_to_face(Index face, const Vec3& p,
+                                     std::optional<std::array<double, 2>> uv_hint = std::nullopt) const = 0;
+  // The nearest of several faces; Projection::entity says which.
+  virtual Projection project_to_faces(const std::vector<Index>& faces, const Vec3& p) const;
+  // Principal curvatures (k1 >= k2 in absolute value) at (u, v).
+  virtual std::array<double, 2> face_curvatures(Index face, double u, double v) const = 0;
+
+  // Topology the mesher needs.
+  virtual std::vector<Index> curves_of_face(Index face) const = 0;
+  virtual std::vector<Index> faces_of_volume(Index volume) const = 0;
+  virtual std::vector<Index> faces_of_curve(Index curve) const = 0;
+  virtual std::array<Index, 2> vertices_of_curve(Index curve) const = 0;  // kNone if closed
+};
+
+}  // namespace geode

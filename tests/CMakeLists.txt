@@ -1,0 +1,32 @@
+# One test executable per source folder; tests mirror the source tree.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(geode_test_dir dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  set(name geode_${dir}_tests)
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GEODE_MODELS_DIR="${GEODE_MODELS_DIR}"
+    GEODE_SAMPLE_DIR="${GEODE_SAMPLE_DIR}"
+    GEODE_EXE="$<TARGET_FILE:geode>"
+    GEODE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+geode_test_dir(core geode_mesher)
+geode_test_dir(volume geode_mesher)
+geode_test_dir(io geode_io geode_mesher)
+geode_test_dir(geometry geode_geometry geode_mesher)
+geode_test_dir(cli geode_io geode_geometry geode_mesher nlohmann_json::nlohmann_json)
+# The CLI tests run the executable and the sample models.
+if(TARGET geode_cli_tests)
+  add_dependencies(geode_cli_tests geode sample_models)
+endif()
+if(TARGET geode_geometry_tests)
+  add_dependencies(geode_geometry_tests sample_models)
+endif()
