@@ -1,0 +1,43 @@
+// The one JSON summary schema of every command that makes or reads a mesh (README "JSON summary").
+#pragma once
+#include <chrono>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mesher/core/mesh.h"
+#include "mesher/core/quality.h"
+
+namespace geode::cli {
+
+// Wall time per named stage, in the order the stages ran, plus peak RSS when each ended.
+class StageClock {
+ public:
+  StageClock();
+  void start(std::string name);  // ends the running stage, if any
+  void stop();
+  nlohmann::json time_json() const;    // {"read": s, ..., "total": s}
+  nlohmann::json memory_json() const;  // {"read": MB, ...} peak RSS after each stage
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point begin_, stage_begin_;
+  std::string running_;
+  std::vector<std::pair<std::string, double>> seconds_, rss_mb_;
+};
+
+double peak_rss_mb();
+
+nlohmann::json stats_json(const Stats& s);
+// `input`, `nodes`, `hexes`, `quads`, `blocks`, and `quality` (hexes) or `quad_quality` (quads).
+nlohmann::json mesh_summary(const std::string& input, const Mesh& mesh, const HexQuality* hq,
+                            const QuadQuality* qq);
+// Adds `time_s`, `memory_mb`, `peak_rss_mb`.
+void add_resources(nlohmann::json& j, const StageClock& clock);
+
+// A few human-readable lines of the summary, for stderr.
+std::string summary_text(const nlohmann::json& j);
+
+}  // namespace geode::cli

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Quick start, command 1: install what is missing, build geode, mesh the bundled sample assembly
+# and print its quality summary.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)"
+sample=build/models/assembly3.step
+echo "== geode info $sample" >&2
+build/cli/geode info "$sample"
+# Volume meshing lands with issues 5 and 6; until then the quick start shows the model as geode
+# sees it after imprint and merge.
