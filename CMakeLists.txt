@@ -14,6 +14,8 @@ option(GEODE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(GEODE_BUILD_TESTS "Build the test suite" ON)
 set(GEODE_MODELS_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH
     "Folder of third-party CAD models read in place by tests and benchmarks (skipped when absent)")
+set(GEODE_TOOLS_DIR "${CMAKE_SOURCE_DIR}/../shared/tools" CACHE PATH
+    "Folder of the independent checker hexq.py (tests that need it skip when absent)")
 
 add_compile_options(-Wall -Wextra)
 if(GEODE_SANITIZE)

@@ -14,7 +14,8 @@ function(geode_test_dir dir)
     GEODE_MODELS_DIR="${GEODE_MODELS_DIR}"
     GEODE_SAMPLE_DIR="${GEODE_SAMPLE_DIR}"
     GEODE_EXE="$<TARGET_FILE:geode>"
-    GEODE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    GEODE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/${dir}/data"
+    GEODE_HEXQ="${GEODE_TOOLS_DIR}/hexq.py")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

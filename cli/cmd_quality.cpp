@@ -1,0 +1,105 @@
+// `geode quality MESH [--cad INPUT]`: measures any mesh in the four formats. Exits 3 (after the
+// report) when a hex is inverted or invalid by the exact test, so scripts can rely on the code.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <iostream>
+
+#include "cli/command.h"
+#include "cli/summary.h"
+#include "geometry/cad_model.h"
+#include "io/mesh_io.h"
+#include "mesher/core/quality.h"
+#include "mesher/core/validate.h"
+
+namespace geode::cli {
+namespace {
+
+struct QualityArgs {
+  std::string mesh, cad, json, overlap = "keep";
+  int threads = 1;
+};
+
+// Distance to the CAD of the mesh's boundary nodes, relative to the CAD bounding-box diagonal;
+// adds `cad_distance` and `volume` to the summary.
+Status add_cad_figures(const QualityArgs& a, const Mesh& mesh, const HexQuality* hq,
+                       nlohmann::json& j, StageClock& clock, const Context& ctx) {
+  clock.start("read_cad");
+  CadModel cad;
+  Status s = CadModel::load(a.cad, cad);
+  if (!s.ok()) return s;
+  clock.start("imprint");
+  ImprintOptions io;
+  io.overlap = a.overlap == "subtract" ? OverlapPolicy::kSubtract
+             : a.overlap == "error"    ? OverlapPolicy::kError
+                                       : OverlapPolicy::kKeep;
+  ImprintReport report;
+  s = cad.imprint_merge(io, report);
+  if (!s.ok()) return s;
+  clock.start("cad_distance");
+  const double diag = cad.bbox().diagonal();
+  CadDistance d = boundary_cad_distance(mesh, cad, diag, ctx);
+  j["cad_distance"] = {{"max_rel", d.max_rel}, {"mean_rel", d.mean_rel},
+                       {"max_abs", d.max_abs}, {"nodes", d.nodes},
+                       {"worst_node", d.worst_node}};
+  if (hq) {
+    double cad_volume = 0.0;
+    for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
+    j["volume"] = {{"mesh", hq->volume}, {"cad", cad_volume},
+                   {"rel_error", cad_volume > 0 ? std::abs(hq->volume - cad_volume) / cad_volume
+                                                : 0.0}};
+  }
+  clock.stop();
+  return Status::Ok();
+}
+
+int run_quality(const QualityArgs& a) {
+  StageClock clock;
+  Context ctx;
+  ctx.threads = a.threads;
+  clock.start("read");
+  Mesh mesh;
+  Status s = read_mesh(a.mesh, mesh);
+  if (!s.ok()) { error_line(s.message); return exit_code(s); }
+  clock.start("quality");
+  HexQuality hq;
+  QuadQuality qq;
+  const bool hexes = mesh.num_hexes() > 0;
+  if (hexes) hq = hex_quality(mesh, ctx);
+  else qq = quad_quality(mesh, ctx);
+  clock.stop();
+  nlohmann::json j = mesh_summary(a.mesh, mesh, hexes ? &hq : nullptr, hexes ? nullptr : &qq);
+  if (!a.cad.empty()) {
+    s = add_cad_figures(a, mesh, hexes ? &hq : nullptr, j, clock, ctx);
+    if (!s.ok()) { error_line(s.message); return exit_code(s); }
+  }
+  add_resources(j, clock);
+  if (a.json != "-") std::cerr << summary_text(j);
+  if (!emit_json(j, a.json)) return 4;
+  const bool bad = hexes ? (hq.inverted > 0 || hq.invalid > 0) : qq.inverted > 0;
+  if (bad) {
+    error_line(a.mesh + ": the mesh has " +
+               (hexes ? std::to_string(hq.inverted) + " inverted and " +
+                            std::to_string(hq.invalid) + " invalid hexes"
+                      : std::to_string(qq.inverted) + " inverted quads"));
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_quality(CLI::App& app, Runner& run) {
+  auto a = std::make_shared<QualityArgs>();
+  CLI::App* c = app.add_subcommand("quality", "Measure a hex or quad mesh (.exo/.e, .vtu, .msh, "
+                                   ".inp): scaled Jacobian, inverted and invalid hexes");
+  c->add_option("mesh", a->mesh, "Mesh file")->required();
+  c->add_option("--cad", a->cad, "CAD file the mesh was made from: adds the distance of boundary "
+                "nodes to the CAD and the volume error");
+  c->add_option("--overlap", a->overlap, "Overlap policy used when the mesh was made (with --cad)")
+      ->check(CLI::IsMember({"error", "subtract", "keep"}));
+  c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
+  c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
+  c->callback([a, &run] { run = [a] { return run_quality(*a); }; });
+}
+
+}  // namespace geode::cli
