@@ -14,4 +14,11 @@ Projection CadQuery::project_to_faces(const std::vector<Index>& faces, const Vec
   return best;
 }
 
+std::vector<FaceLoop> CadQuery::face_loops(Index) const { return {}; }
+
+std::array<double, 2> CadQuery::curve_uv_on_face(Index curve, double t, Index face, int) const {
+  Projection pr = project_to_face(face, eval_curve(curve, t).p);
+  return {pr.u, pr.v};
+}
+
 }  // namespace geode

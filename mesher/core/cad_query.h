@@ -27,6 +27,19 @@ struct Projection {
   Index entity = kNone;   // which entity it landed on (for project_to_faces)
 };
 
+// One closed boundary loop of a face, as the face's wire gives it: the curves in order, each used
+// forward or reversed, so that the face lies on the left when walking the loop on the outward
+// normal's side. A seam curve of a periodic face appears twice, once each way (side 0 and 1).
+struct FaceLoop {
+  struct Use {
+    Index curve = kNone;
+    bool reversed = false;  // walked from the curve's end vertex to its start
+    int seam_side = 0;      // 0, or 1 for the second use of a seam curve (the other pcurve)
+  };
+  std::vector<Use> uses;
+  bool outer = true;        // the outer loop; others are holes
+};
+
 struct ParamRange {
   double lo = 0.0, hi = 0.0;
   bool periodic = false;
@@ -67,6 +80,12 @@ class CadQuery {
   virtual std::vector<Index> faces_of_volume(Index volume) const = 0;
   virtual std::vector<Index> faces_of_curve(Index curve) const = 0;
   virtual std::array<Index, 2> vertices_of_curve(Index curve) const = 0;  // kNone if closed
+  // The boundary loops of a face (outer first). Default: none known (geometry/ overrides it).
+  virtual std::vector<FaceLoop> face_loops(Index face) const;
+  // (u, v) on `face` of the point at t on `curve`, using the pcurve of `seam_side` for a seam.
+  // Default: projection of the 3D point onto the face (geometry/ overrides it with the pcurve).
+  virtual std::array<double, 2> curve_uv_on_face(Index curve, double t, Index face,
+                                                 int seam_side = 0) const;
 };
 
 }  // namespace geode
