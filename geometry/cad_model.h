@@ -2,6 +2,7 @@
 // curves, faces and volumes, their adjacency and names, and evaluation/projection through the
 // CadQuery interface. OpenCASCADE stays behind the pimpl; nothing here names an OCCT type.
 #pragma once
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,13 +63,17 @@ struct Overlap {
 enum class OverlapPolicy { kError, kSubtract, kKeep };
 
 struct LoadOptions {
-  double sew_tolerance = 0.0;  // IGES/free-face sewing tolerance; 0 = 1e-6 of the bbox diagonal
+  // Sewing tolerance (model units) for files without solids (IGES free faces); 0 = 1e-6 of the
+  // bbox diagonal. If shells stay open it retries once at 1e-4 of the diagonal.
+  double sew_tolerance = 0.0;
   bool heal = true;            // ShapeFix on import
 };
 
 struct ImprintOptions {
   OverlapPolicy overlap = OverlapPolicy::kError;
   double overlap_tolerance = 1e-6;  // common volume, relative to the smaller solid, that counts
+  double fuzzy = 0.0;      // general-fuse fuzzy value (model units); 0 = OCCT's exact mode
+  bool parallel = true;    // OCCT's parallel mode for the fuse (the result does not depend on it)
 };
 
 struct ImprintReport {
@@ -89,8 +94,11 @@ class CadModel final : public CadQuery {
   static Status load(const std::string& path, CadModel& out, const LoadOptions& opt = {});
 
   // General-fuse imprint and merge so that touching solids share faces; finds overlaps. With
-  // kError and overlaps present the model is left merged and kBadInput names the pairs; kSubtract
-  // removes each common part from the later volume; kKeep keeps them as they are.
+  // kError and overlaps present the model is left merged as under kKeep and kBadInput names the
+  // pairs; kSubtract removes each common part from the later volume (higher id) and fuses again;
+  // kKeep keeps the fragments: each common part becomes a volume of its own, named "a&b".
+  // Overlap ids (a, b) are volume ids before the merge; volume ids after it follow input order.
+  // A failing fuse gives kFailed and leaves the model as it was.
   Status imprint_merge(const ImprintOptions& opt, ImprintReport& report);
 
   const std::string& path() const;

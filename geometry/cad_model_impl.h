@@ -1,0 +1,76 @@
+// Private to geometry/: the OCCT side of CadModel. Holds the final shape, its 1-based OCCT maps
+// (our 0-based id = map index - 1) and per-entity evaluation data prepared once, so the const
+// CadQuery methods only read shared state (thread-safe: every adaptor is built per call).
+#pragma once
+#include <BRepTopAdaptor_FClass2d.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Geom_Curve.hxx>
+#include <Geom_Surface.hxx>
+#include <NCollection_DataMap.hxx>
+#include <TCollection_AsciiString.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ShapeMapHasher.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shape.hxx>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "geometry/cad_model.h"
+
+
+
+namespace geode {
+
+// Solid -> product name, as read from STEP (kept through healing and imprint by their histories).
+using SolidNames = NCollection_DataMap<TopoDS_Shape, std::string, TopTools_ShapeMapHasher>;
+
+// What evaluation of one curve (an edge, stored FORWARD so t runs from vertex 0 to vertex 1) needs.
+struct EdgeGeom {
+  TopoDS_Edge edge;
+  Handle(Geom_Curve) curve;  // null for degenerate edges; location already applied
+  double first = 0.0, last = 0.0;
+};
+
+// What evaluation and projection on one face need. The classifier is built lazily, once.
+struct FaceGeom {
+  TopoDS_Face face;            // orientation: as bounding its lowest-id volume (outward normal)
+  Handle(Geom_Surface) surface;  // location already applied
+  double umin = 0, umax = 0, vmin = 0, vmax = 0;  // BRepTools::UVBounds
+  bool reversed = false;
+  double diag = 0.0;           // 3D bbox diagonal of the face, for warm-start acceptance
+};
+
+struct CadModel::Impl {
+  std::string path;
+  TopoDS_Shape shape;  // compound of the solids, after healing (and imprint)
+  TopTools_IndexedMapOfShape vmap, emap, fmap, smap;
+  SolidNames names;
+
+  std::vector<CadVertex> vertices;
+  std::vector<CadCurve> curves;
+  std::vector<CadFace> faces;
+  std::vector<CadVolume> volumes;
+  BoundingBox box;
+
+  std::vector<EdgeGeom> egeom;
+  std::vector<FaceGeom> fgeom;
+  // Lazily built point-in-face classifiers, one per face (std::call_once keeps it thread-safe).
+  mutable std::unique_ptr<std::once_flag[]> class_once;
+  mutable std::vector<std::unique_ptr<BRepTopAdaptor_FClass2d>> classifiers;
+
+  ~Impl();
+  const BRepTopAdaptor_FClass2d& classifier(Index face) const;
+};
+
+// Rebuilds every id, adjacency, property and evaluation record of `m` from m.shape
+// (TopExp::MapShapes order, so ids are deterministic for a given shape).
+void index_model(CadModel::Impl& m);
+
+// The file name part of a path, for messages ("motor_assembly.brep").
+std::string file_label(const std::string& path);
+
+}  // namespace geode

@@ -1,0 +1,218 @@
+// Projection onto bounded curves and trimmed faces. Gmsh's rule (DESIGN.md): start from the
+// stored parameters with a local Newton; keep the result when it is a converged, no-worse point
+// close to the warm start; otherwise run a global search (OCCT Extrema on the bounded curve /
+// surface box, plus curve end points, plus the face's boundary edges) and take the nearest.
+// Faces: GeomAPI_ProjectPointOnSurf works on the untrimmed surface (TOOLCHAIN.md), so every
+// candidate (u, v) is tested against the trim with BRepTopAdaptor_FClass2d.
+#include <BRepTopAdaptor_FClass2d.hxx>
+#include <BRep_Tool.hxx>
+#include <GeomAPI_ProjectPointOnCurve.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Standard_Failure.hxx>
+#include <gp_Pnt2d.hxx>
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/cad_model_impl.h"
+
+namespace geode {
+
+namespace {
+
+Vec3 v3(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
+Vec3 v3(const gp_Vec& p) { return {p.X(), p.Y(), p.Z()}; }
+
+// Brings a periodic parameter to the representative nearest the centre of [lo, hi].
+double wrap(double x, double lo, double hi, double period) {
+  const double c = 0.5 * (lo + hi);
+  return c + std::remainder(x - c, period);
+}
+
+struct CurveParams {
+  double lo, hi;
+  bool periodic;
+  double period;
+  double fix(double t) const {
+    return periodic ? wrap(t, lo, hi, period) : std::clamp(t, lo, hi);
+  }
+};
+
+// Newton on f(t) = C'(t).(C(t) - p) from t; returns whether it converged.
+bool newton_curve(const Geom_Curve& c, const CurveParams& r, const Vec3& p, double& t) {
+  for (int it = 0; it < 30; ++it) {
+    gp_Pnt q;
+    gp_Vec d1, d2;
+    c.D2(t, q, d1, d2);
+    const Vec3 res = v3(q) - p, c1 = v3(d1), c2 = v3(d2);
+    const double f = c1.dot(res);
+    double fp = c1.squaredNorm() + c2.dot(res);
+    if (fp <= 0) fp = c1.squaredNorm();  // not convex here: Gauss-Newton step
+    if (fp <= 1e-300) return false;
+    const double tn = r.fix(t - f / fp);
+    const double moved = std::abs(tn - t) * c1.norm();
+    t = tn;
+    if (moved < 1e-12 * (1.0 + res.norm()) || moved < 1e-13) return true;
+  }
+  return false;
+}
+
+Projection make_proj(const Vec3& q, const Vec3& p, double u, double v) {
+  Projection r;
+  r.ok = true;
+  r.p = q;
+  r.u = u;
+  r.v = v;
+  r.distance = (q - p).norm();
+  return r;
+}
+
+void keep_nearest(Projection& best, const Projection& cand) {
+  if (cand.ok && (!best.ok || cand.distance < best.distance)) best = cand;
+}
+
+struct FaceParams {
+  const FaceGeom& g;
+  bool pu, pv;
+  double per_u, per_v;
+  void fix(double& u, double& v) const {
+    u = pu ? wrap(u, g.umin, g.umax, per_u) : std::clamp(u, g.umin, g.umax);
+    v = pv ? wrap(v, g.vmin, g.vmax, per_v) : std::clamp(v, g.vmin, g.vmax);
+  }
+};
+
+// Newton on the gradient of |S(u,v) - p|^2 / 2, Gauss-Newton where the Hessian is not positive
+// definite (near poles and apexes du or dv vanish: a small damping keeps the solve regular).
+bool newton_face(const FaceParams& fp, const Vec3& p, double& u, double& v) {
+  const Geom_Surface& s = *fp.g.surface;
+  for (int it = 0; it < 40; ++it) {
+    gp_Pnt q;
+    gp_Vec su, sv, suu, svv, suv;
+    s.D2(u, v, q, su, sv, suu, svv, suv);
+    const Vec3 r = v3(q) - p, a = v3(su), b = v3(sv);
+    const double gu = a.dot(r), gv = b.dot(r);
+    double huu = a.dot(a) + v3(suu).dot(r), huv = a.dot(b) + v3(suv).dot(r),
+           hvv = b.dot(b) + v3(svv).dot(r);
+    if (huu <= 0 || hvv <= 0 || huu * hvv - huv * huv <= 0) {
+      huu = a.dot(a); huv = a.dot(b); hvv = b.dot(b);
+    }
+    const double damp = 1e-12 * (huu + hvv) + 1e-300;
+    huu += damp; hvv += damp;
+    const double det = huu * hvv - huv * huv;
+    if (!(det > 0)) return false;
+    double du = -(hvv * gu - huv * gv) / det, dv = -(huu * gv - huv * gu) / det;
+    // Limit a step to half the face's parameter box so a bad start cannot jump across it.
+    const double lu = 0.5 * (fp.g.umax - fp.g.umin) + 1e-12, lv = 0.5 * (fp.g.vmax - fp.g.vmin) + 1e-12;
+    const double shrink = std::min({1.0, lu / std::max(std::abs(du), 1e-300), lv / std::max(std::abs(dv), 1e-300)});
+    du *= shrink; dv *= shrink;
+    double un = u + du, vn = v + dv;
+    fp.fix(un, vn);
+    const double moved = std::abs(un - u) * a.norm() + std::abs(vn - v) * b.norm();
+    u = un; v = vn;
+    if (moved < 1e-12 * (1.0 + r.norm()) || moved < 1e-13) return true;
+  }
+  return false;
+}
+
+FaceParams face_params(const CadModel& m, const FaceGeom& g, Index face) {
+  const auto rng = m.face_range(face);
+  return {g, rng[0].periodic || m.faces()[face].periodic_u, rng[1].periodic || m.faces()[face].periodic_v,
+          g.surface->IsUPeriodic() ? g.surface->UPeriod() : 0.0,
+          g.surface->IsVPeriodic() ? g.surface->VPeriod() : 0.0};
+}
+
+}  // namespace
+
+Projection CadModel::project_to_curve(Index curve, const Vec3& p, std::optional<double> t_hint) const {
+  const EdgeGeom& g = impl_->egeom.at(curve);
+  const ParamRange pr = curve_range(curve);
+  if (g.curve.IsNull()) {  // degenerate edge: its vertex
+    const Index v = impl_->curves[curve].vertices[0];
+    return make_proj(v == kNone ? Vec3::Zero() : impl_->vertices[v].point, p, 0.5 * (g.first + g.last), 0);
+  }
+  const CurveParams r{g.first, g.last, pr.periodic, pr.period};
+  auto at = [&](double t) { return make_proj(v3(g.curve->Value(t)), p, t, 0); };
+  Projection best;
+  if (t_hint) {
+    double t = r.fix(*t_hint);
+    const Projection start = at(t);
+    const bool conv = newton_curve(*g.curve, r, p, t);
+    const Projection warm = at(t);
+    const double len = impl_->curves[curve].length;
+    if (conv && warm.distance <= start.distance * (1 + 1e-12) + 1e-15 &&
+        (warm.p - start.p).norm() <= 0.25 * len)
+      return warm;
+    best = warm;
+  }
+  try {
+    GeomAPI_ProjectPointOnCurve ext(gp_Pnt(p.x(), p.y(), p.z()), g.curve, g.first, g.last);
+    for (int i = 1; i <= ext.NbPoints(); ++i) keep_nearest(best, at(ext.Parameter(i)));
+  } catch (const Standard_Failure&) {
+    // Extrema failed on this curve: the end points and the warm result still stand.
+  }
+  keep_nearest(best, at(g.first));
+  keep_nearest(best, at(g.last));
+  // Polish the global candidate with Newton (Extrema's default tolerance is loose on splines).
+  double t = best.u;
+  if (newton_curve(*g.curve, r, p, t)) keep_nearest(best, at(t));
+  return best;
+}
+
+Projection CadModel::project_to_face(Index face, const Vec3& p,
+                                     std::optional<std::array<double, 2>> uv_hint) const {
+  const FaceGeom& g = impl_->fgeom.at(face);
+  const FaceParams fp = face_params(*this, g, face);
+  const BRepTopAdaptor_FClass2d& cls = impl_->classifier(face);
+  auto inside = [&](double u, double v) { return cls.Perform(gp_Pnt2d(u, v)) != TopAbs_OUT; };
+  auto at = [&](double u, double v) { return make_proj(v3(g.surface->Value(u, v)), p, u, v); };
+  Projection best;
+  if (uv_hint) {
+    double u = (*uv_hint)[0], v = (*uv_hint)[1];
+    fp.fix(u, v);
+    const Projection start = at(u, v);
+    const bool conv = newton_face(fp, p, u, v);
+    if (inside(u, v)) {
+      const Projection warm = at(u, v);
+      if (conv && warm.distance <= start.distance * (1 + 1e-12) + 1e-15 &&
+          (warm.p - start.p).norm() <= 0.25 * g.diag)
+        return warm;
+      best = warm;
+    }
+  }
+  // Global: every orthogonal foot on the surface's uv box that lies inside the trim...
+  try {
+    GeomAPI_ProjectPointOnSurf ext(gp_Pnt(p.x(), p.y(), p.z()), g.surface, g.umin, g.umax, g.vmin,
+                                   g.vmax);
+    for (int i = 1; i <= ext.NbPoints(); ++i) {
+      double u, v;
+      ext.Parameters(i, u, v);
+      fp.fix(u, v);
+      if (!inside(u, v)) continue;
+      keep_nearest(best, at(u, v));
+      // Polish (Extrema's tolerance is loose on splines); keep only a converged, inside point.
+      if (newton_face(fp, p, u, v) && inside(u, v)) keep_nearest(best, at(u, v));
+    }
+  } catch (const Standard_Failure&) {
+    // Extrema failed: the boundary and the warm result still stand.
+  }
+  // ... and the nearest point of the face's boundary edges, mapped to (u, v) by their p-curves.
+  for (Index c : impl_->faces[face].curves) {
+    Projection pc = project_to_curve(c, p);
+    if (!pc.ok) continue;
+    const EdgeGeom& eg = impl_->egeom[c];
+    double f, l;
+    Handle(Geom2d_Curve) c2 = BRep_Tool::CurveOnSurface(eg.edge, g.face, f, l);
+    if (c2.IsNull()) continue;
+    const gp_Pnt2d uv = c2->Value(std::clamp(pc.u, std::min(f, l), std::max(f, l)));
+    double u = uv.X(), v = uv.Y();
+    fp.fix(u, v);
+    Projection cand = pc;
+    cand.u = u;
+    cand.v = v;
+    keep_nearest(best, cand);
+  }
+  return best;
+}
+
+}  // namespace geode
