@@ -1,0 +1,215 @@
+// VTK XML UnstructuredGrid writer (VTK file formats, "XML File Formats", version 1.0): raw appended
+// binary data, little-endian, UInt64 headers, no compression. Hexes are VTK_HEXAHEDRON (12) and
+// quads VTK_QUAD (9) in our own corner order, which is VTK's.
+//
+// Arrays: point data owner_dim, owner_id (Int32), owner_u, owner_v (Float64); cell data block
+// (the Block::id of a hex, 0 for quads), cad_face (quads; -1 for hexes), scaled_jacobian when
+// WriteOptions::cell_quality is given (NaN for quads when only hex values are given). geode's own
+// metadata travels in FieldData so a read-back is lossless: geode_block_{id,volume,names,schemes},
+// geode_side_set_{ids,cad_face,names} and geode_side_set_<id> (hex, side) pairs, geode_node_set_ids,
+// geode_node_set_names and geode_node_set_<id>. Names are UInt8 arrays of '\n'-joined strings.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "io/formats.h"
+#include "io/io_util.h"
+
+namespace geode::io {
+
+namespace {
+
+static_assert(sizeof(double) == 8, "Float64 must be a double");
+
+bool little_endian() {
+  const std::uint16_t one = 1;
+  unsigned char b;
+  std::memcpy(&b, &one, 1);
+  return b == 1;
+}
+
+// One DataArray of the appended block; `bytes` is its raw little-endian payload.
+struct Array {
+  std::string type;   // VTK type name
+  std::string name;
+  int components = 1;
+  std::string bytes;
+};
+
+template <class T>
+Array make_array(const char* type, std::string name, const std::vector<T>& v, int comps = 1) {
+  Array a{type, std::move(name), comps, std::string(v.size() * sizeof(T), '\0')};
+  if (!v.empty()) std::memcpy(a.bytes.data(), v.data(), a.bytes.size());
+  return a;
+}
+
+Array names_array(std::string name, const std::vector<std::string>& names) {
+  std::vector<std::uint8_t> b;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) b.push_back('\n');
+    for (char c : names[i]) b.push_back(c == '\n' ? ' ' : static_cast<std::uint8_t>(c));
+  }
+  return make_array("UInt8", std::move(name), b);
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+// Appends the DataArray tags of `arrays` to `xml`, advancing `offset` through the appended block.
+void declare(std::string& xml, const std::vector<Array>& arrays, std::uint64_t& offset,
+             const char* indent, bool field_data) {
+  for (const Array& a : arrays) {
+    xml += indent;
+    xml += "<DataArray type=\"" + a.type + "\" Name=\"" + xml_escape(a.name) + "\"";
+    if (a.components != 1) xml += " NumberOfComponents=\"" + std::to_string(a.components) + "\"";
+    if (field_data) {
+      std::size_t item = a.type == "UInt8" ? 1 : a.type == "Int32" ? 4 : 8;
+      xml += " NumberOfTuples=\"" + std::to_string(a.bytes.size() / item / a.components) + "\"";
+    }
+    xml += " format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
+    offset += 8 + a.bytes.size();
+  }
+}
+
+std::vector<Array> field_arrays(const Mesh& mesh) {
+  std::vector<Array> f;
+  std::vector<std::int32_t> bid, bvol;
+  std::vector<std::string> bnames, bschemes;
+  for (const Block& b : mesh.blocks) {
+    bid.push_back(b.id); bvol.push_back(b.volume);
+    bnames.push_back(b.name); bschemes.push_back(b.scheme);
+  }
+  f.push_back(make_array("Int32", "geode_block_id", bid));
+  f.push_back(make_array("Int32", "geode_block_volume", bvol));
+  f.push_back(names_array("geode_block_names", bnames));
+  f.push_back(names_array("geode_block_schemes", bschemes));
+  std::vector<std::int32_t> sid, sface;
+  std::vector<std::string> snames;
+  for (const SideSet& s : mesh.side_sets) {
+    sid.push_back(s.id); sface.push_back(s.cad_face); snames.push_back(s.name);
+  }
+  f.push_back(make_array("Int32", "geode_side_set_ids", sid));
+  f.push_back(make_array("Int32", "geode_side_set_cad_face", sface));
+  f.push_back(names_array("geode_side_set_names", snames));
+  for (std::size_t k = 0; k < mesh.side_sets.size(); ++k) {
+    const SideSet& s = mesh.side_sets[k];
+    std::vector<std::int32_t> pairs;
+    for (std::size_t i = 0; i < s.hex.size(); ++i) { pairs.push_back(s.hex[i]); pairs.push_back(s.side[i]); }
+    f.push_back(make_array("Int32", "geode_side_set_" + std::to_string(k), pairs, 2));
+  }
+  std::vector<std::int32_t> nid;
+  std::vector<std::string> nnames;
+  for (const NodeSet& n : mesh.node_sets) { nid.push_back(n.id); nnames.push_back(n.name); }
+  f.push_back(make_array("Int32", "geode_node_set_ids", nid));
+  f.push_back(names_array("geode_node_set_names", nnames));
+  for (std::size_t k = 0; k < mesh.node_sets.size(); ++k)
+    f.push_back(make_array("Int32", "geode_node_set_" + std::to_string(k), mesh.node_sets[k].nodes));
+  return f;
+}
+
+std::vector<Array> point_arrays(const Nodes& nd) {
+  std::vector<std::int32_t> dim(nd.owner_dim.size());
+  for (std::size_t i = 0; i < dim.size(); ++i) dim[i] = static_cast<std::int32_t>(nd.owner_dim[i]);
+  return {make_array("Int32", "owner_dim", dim), make_array("Int32", "owner_id", nd.owner_id),
+          make_array("Float64", "owner_u", nd.u), make_array("Float64", "owner_v", nd.v)};
+}
+
+std::vector<Array> cell_arrays(const Mesh& mesh, const WriteOptions& opt) {
+  const std::size_t nh = mesh.hexes.size(), nq = mesh.quads.size();
+  std::vector<std::int32_t> block(nh + nq, 0), face(nh + nq, -1);
+  for (std::size_t h = 0; h < nh; ++h) block[h] = mesh.blocks[mesh.hex_block[h]].id;
+  for (std::size_t q = 0; q < nq; ++q) face[nh + q] = mesh.quad_face.empty() ? -1 : mesh.quad_face[q];
+  std::vector<Array> c{make_array("Int32", "block", block)};
+  if (nq) c.push_back(make_array("Int32", "cad_face", face));
+  if (!opt.cell_quality.empty()) {
+    std::vector<double> sj(nh + nq, std::nan(""));
+    for (std::size_t i = 0; i < opt.cell_quality.size() && i < sj.size(); ++i) sj[i] = opt.cell_quality[i];
+    c.push_back(make_array("Float64", "scaled_jacobian", sj));
+  }
+  return c;
+}
+
+std::vector<Array> geometry_arrays(const Mesh& mesh, Array& points) {
+  const Nodes& nd = mesh.nodes;
+  std::vector<double> xyz(3 * static_cast<std::size_t>(nd.size()));
+  for (Index i = 0; i < nd.size(); ++i) {
+    xyz[3 * i] = nd.x[i]; xyz[3 * i + 1] = nd.y[i]; xyz[3 * i + 2] = nd.z[i];
+  }
+  points = make_array("Float64", "Points", xyz, 3);
+  std::vector<std::int64_t> conn, offsets;
+  std::vector<std::uint8_t> types;
+  conn.reserve(8 * mesh.hexes.size() + 4 * mesh.quads.size());
+  for (const Hex& h : mesh.hexes) {
+    for (Index v : h) conn.push_back(v);
+    offsets.push_back(static_cast<std::int64_t>(conn.size()));
+    types.push_back(12);
+  }
+  for (const Quad& q : mesh.quads) {
+    for (Index v : q) conn.push_back(v);
+    offsets.push_back(static_cast<std::int64_t>(conn.size()));
+    types.push_back(9);
+  }
+  return {make_array("Int64", "connectivity", conn), make_array("Int64", "offsets", offsets),
+          make_array("UInt8", "types", types)};
+}
+
+}  // namespace
+
+Status write_vtu(const std::string& tmp_path, const std::string& path, const Mesh& mesh,
+                 const WriteOptions& opt) {
+  if (!little_endian()) return Status::Internal(path + ": the VTU writer assumes a little-endian host");
+  std::vector<Array> field = field_arrays(mesh), pdata = point_arrays(mesh.nodes),
+                     cdata = cell_arrays(mesh, opt);
+  Array points;
+  std::vector<Array> cells = geometry_arrays(mesh, points);
+  std::uint64_t off = 0;
+  std::string x = "<?xml version=\"1.0\"?>\n"
+                  "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
+                  " header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <FieldData>\n";
+  declare(x, field, off, "      ", true);
+  x += "    </FieldData>\n    <Piece NumberOfPoints=\"" + std::to_string(mesh.nodes.size()) +
+       "\" NumberOfCells=\"" + std::to_string(mesh.hexes.size() + mesh.quads.size()) + "\">\n";
+  x += "      <PointData>\n";
+  declare(x, pdata, off, "        ", false);
+  x += "      </PointData>\n      <CellData>\n";
+  declare(x, cdata, off, "        ", false);
+  x += "      </CellData>\n      <Points>\n";
+  declare(x, {points}, off, "        ", false);
+  x += "      </Points>\n      <Cells>\n";
+  declare(x, cells, off, "        ", false);
+  x += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
+  x.reserve(x.size() + off + 64);
+  for (const std::vector<Array>* group : {&field, &pdata, &cdata})
+    for (const Array& a : *group) {
+      std::uint64_t n = a.bytes.size();
+      x.append(reinterpret_cast<const char*>(&n), 8);
+      x += a.bytes;
+    }
+  {
+    std::uint64_t n = points.bytes.size();
+    x.append(reinterpret_cast<const char*>(&n), 8);
+    x += points.bytes;
+  }
+  for (const Array& a : cells) {
+    std::uint64_t n = a.bytes.size();
+    x.append(reinterpret_cast<const char*>(&n), 8);
+    x += a.bytes;
+  }
+  x += "\n  </AppendedData>\n</VTKFile>\n";
+  return write_text_file(tmp_path, path, x);
+}
+
+}  // namespace geode::io
