@@ -1,0 +1,64 @@
+// Interval assignment: the number of mesh edges on every curve, chosen by ONE integer program
+// over the whole model (or assembly) after Mitchell, "High fidelity interval assignment", IMR
+// 1997: stay close to the size field's goals (weighted relative deviation) subject to
+//   - every face's boundary has an even total (needed for an all-quad mesh), a seam counted twice;
+//   - mapped faces have equal opposite sides;
+//   - per-curve fixed counts or min/max bounds.
+// Solved with GLPK (glp_intopt: presolve, branch and cut), one program per independent component
+// (curves coupled through faces), which is the same optimum as the whole program.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mesher/core/context.h"
+#include "mesher/core/index.h"
+#include "mesher/core/status.h"
+
+namespace geode {
+
+// Plain data: curve i and face j are CAD ids when built by build_interval_problem().
+struct IntervalProblem {
+  struct Curve {
+    double goal = 1.0;       // intervals the size field asks for (integral of ds / h)
+    Index min_count = 1;     // n >= min_count (closed curves: 2 by default, see interval_problem.h)
+    Index max_count = kNone; // n <= max_count; kNone = unbounded
+    Index fixed = kNone;     // n == fixed when >= 0 (overrides min/max)
+    bool degenerate = false; // zero-length curve: n = 0, excluded from the program
+    double weight = 0.0;     // deviation weight; 0 = 1 / max(goal, 1e-3) (Mitchell's relative)
+  };
+  struct Face {
+    // Curve uses over all loops of the face; a curve used twice (a seam) appears twice.
+    std::vector<Index> uses;
+    bool even = true;        // total intervals even (false: no parity constraint)
+    // Mapped faces: sides[0] opposite sides[2], sides[1] opposite sides[3]; curve ids (a curve
+    // listed twice counts twice). Empty sides = not mapped.
+    std::array<std::vector<Index>, 4> sides;
+    bool mapped() const { return !sides[0].empty() || !sides[1].empty(); }
+  };
+  std::vector<Curve> curves;
+  std::vector<Face> faces;
+};
+
+struct IntervalOptions {
+  double time_limit_s = 120.0;   // per component (GLPK tm_lim); best solution found is kept
+  double mip_gap = 1e-6;         // relative MIP gap at which branch and cut stops
+  bool decompose = true;         // one program per independent component
+};
+
+struct IntervalResult {
+  std::vector<Index> count;      // intervals per curve (0 for degenerate curves)
+  double objective = 0.0;        // sum of w_c |n_c - g_c|
+  double max_rel_deviation = 0.0;// max |n - g| / max(g, 1) over curves
+  Index components = 0;          // programs solved
+  Index largest_component = 0;   // curves in the largest program
+  bool optimal = true;           // false when a time limit stopped a component early
+  double seconds = 0.0;          // wall time in GLPK
+};
+
+// kOk with counts; kFailed naming the constraints (faces, sides, curves) in conflict when the
+// program is infeasible; kBadInput for malformed input (curve ids out of range).
+Status assign_intervals(const IntervalProblem& problem, const IntervalOptions& opt,
+                        IntervalResult& out, const Context& ctx);
+
+}  // namespace geode
