@@ -343,12 +343,17 @@ Status add_quads(const std::string& path, const MshData& d, const std::vector<co
 }
 
 Status build_msh_mesh(const std::string& path, const MshData& d, Mesh& m) {
+  // Nodes in tag order (entity blocks list them grouped by entity).
+  std::vector<std::size_t> order(d.node_tags.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d.node_tags[a] < d.node_tags[b]; });
   std::unordered_map<std::int64_t, Index> node;
   m.nodes.resize(d.node_tags.size());
-  for (std::size_t i = 0; i < d.node_tags.size(); ++i) {
-    if (!node.emplace(d.node_tags[i], static_cast<Index>(i)).second)
-      return Status::BadInput(path + ": node tag " + std::to_string(d.node_tags[i]) + " appears twice");
-    m.nodes.x[i] = d.xyz[3 * i]; m.nodes.y[i] = d.xyz[3 * i + 1]; m.nodes.z[i] = d.xyz[3 * i + 2];
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t k = order[i];
+    if (!node.emplace(d.node_tags[k], static_cast<Index>(i)).second)
+      return Status::BadInput(path + ": node tag " + std::to_string(d.node_tags[k]) + " appears twice");
+    m.nodes.x[i] = d.xyz[3 * k]; m.nodes.y[i] = d.xyz[3 * k + 1]; m.nodes.z[i] = d.xyz[3 * k + 2];
   }
   std::vector<const RawElem*> hexes, quads;
   for (const RawElem& e : d.elems) (e.type == 5 ? hexes : quads).push_back(&e);
