@@ -1,5 +1,6 @@
 #include "mesher/curve/curve_density.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 

@@ -1,5 +1,6 @@
 #include "mesher/curve/size_sources.h"
 
+#include <Eigen/Geometry>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
