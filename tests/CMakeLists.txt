@@ -20,6 +20,7 @@ function(geode_test_dir dir)
 endfunction()
 
 geode_test_dir(core geode_mesher)
+geode_test_dir(surface geode_mesher)
 geode_test_dir(curve geode_mesher)
 geode_test_dir(volume geode_mesher)
 geode_test_dir(io geode_io geode_mesher)

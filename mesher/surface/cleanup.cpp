@@ -1,0 +1,139 @@
+#include "mesher/surface/cleanup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "mesher/surface/pave_front.h"
+#include "mesher/surface/smooth.h"
+
+namespace geode::surface {
+namespace {
+
+// Valence = number of distinct edge neighbours (seam copies count once by mesh node).
+std::vector<int> valences(const LocalMesh& lm) {
+  std::vector<std::vector<Index>> nb(lm.size());
+  for (const LocalQuad& q : lm.quads) {
+    if (q[0] == kNone) continue;
+    for (int k = 0; k < 4; ++k) {
+      nb[q[k]].push_back(q[(k + 1) % 4]);
+      nb[q[(k + 1) % 4]].push_back(q[k]);
+    }
+  }
+  std::vector<int> val(lm.size(), 0);
+  for (Index i = 0; i < lm.size(); ++i) {
+    std::sort(nb[i].begin(), nb[i].end());
+    val[i] = static_cast<int>(std::unique(nb[i].begin(), nb[i].end()) - nb[i].begin());
+  }
+  return val;
+}
+
+int corner(const LocalQuad& q, Index i) {
+  for (int k = 0; k < 4; ++k) if (q[k] == i) return k;
+  return -1;
+}
+
+int remove_doublets(LocalMesh& lm) {
+  int removed = 0;
+  const NodeQuads nq = node_quads(lm);
+  std::vector<char> dirty(lm.quads.size(), 0);
+  for (Index i = 0; i < lm.size(); ++i) {
+    if (lm.fixed(i) || nq.off[i + 1] - nq.off[i] != 2) continue;
+    const Index q1 = nq.idx[nq.off[i]], q2 = nq.idx[nq.off[i] + 1];
+    if (dirty[q1] || dirty[q2]) continue;
+    LocalQuad& A = lm.quads[q1];
+    const LocalQuad& B = lm.quads[q2];
+    const int ka = corner(A, i), kb = corner(B, i);
+    // A = (i, x, ya, w), B = (i, w, yb, x): the doublet's two quads share edges i-x and i-w.
+    const Index x = A[(ka + 1) % 4], ya = A[(ka + 2) % 4], w = A[(ka + 3) % 4];
+    if (B[(kb + 1) % 4] != w || B[(kb + 3) % 4] != x) continue;
+    const Index yb = B[(kb + 2) % 4];
+    A = {x, ya, w, yb};
+    lm.quads[q2][0] = kNone;
+    dirty[q1] = dirty[q2] = 1;
+    ++removed;
+  }
+  return removed;
+}
+
+int deviation(int val, int ideal) { return (val - ideal) * (val - ideal); }
+
+// One round of diagonal swaps over all interior edges.
+int swap_round(LocalMesh& lm, const std::vector<int>& ideal_of, double min_sj) {
+  std::vector<int> val = valences(lm);
+  const auto ideal = [&](Index i) { return lm.fixed(i) ? ideal_of[i] : 4; };
+  // Edge -> (quad, corner of the edge start) for edges walked in quad order.
+  std::map<std::pair<Index, Index>, std::pair<Index, int>> half;
+  for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
+    if (lm.quads[q][0] != kNone)
+      for (int k = 0; k < 4; ++k) half[{lm.quads[q][k], lm.quads[q][(k + 1) % 4]}] = {q, k};
+  std::vector<char> dirty(lm.quads.size(), 0);
+  int swaps = 0;
+  for (const auto& [e, qk] : half) {
+    const auto it = half.find({e.second, e.first});
+    if (e.first > e.second || it == half.end()) continue;
+    const Index q1 = qk.first, q2 = it->second.first;
+    if (q1 == q2 || dirty[q1] || dirty[q2]) continue;
+    const LocalQuad A = lm.quads[q1], B = lm.quads[q2];
+    const int ka = qk.second, kb = it->second.second;
+    // A = (a, b, c, d) with edge a->b; B = (b, a, f, g). Hexagon (a, f, g, b, c, d).
+    const std::array<Index, 6> hx{A[ka], B[(kb + 2) % 4], B[(kb + 3) % 4], A[(ka + 1) % 4],
+                                  A[(ka + 2) % 4], A[(ka + 3) % 4]};
+    std::array<Index, 6> sorted = hx;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
+    const int before = deviation(val[hx[0]], ideal(hx[0])) + deviation(val[hx[3]], ideal(hx[3]));
+    int best_gain = 0, best_s = -1;
+    for (int s : {1, 2}) {  // new diagonal hx[s] - hx[s+3]
+      const int after_old = deviation(val[hx[0]] - 1, ideal(hx[0])) +
+                            deviation(val[hx[3]] - 1, ideal(hx[3]));
+      const Index p = hx[s], r = hx[s + 3];
+      const int gain = before + deviation(val[p], ideal(p)) + deviation(val[r], ideal(r)) -
+                       after_old - deviation(val[p] + 1, ideal(p)) - deviation(val[r] + 1, ideal(r));
+      if (gain <= best_gain || val[hx[0]] <= 2 || val[hx[3]] <= 2) continue;
+      const LocalQuad n1{hx[s], hx[s + 1], hx[s + 2], hx[s + 3]};
+      const LocalQuad n2{hx[s + 3], hx[(s + 4) % 6], hx[(s + 5) % 6], hx[s]};
+      if (local_quad_sj(lm, n1) < min_sj || local_quad_sj(lm, n2) < min_sj) continue;
+      best_gain = gain;
+      best_s = s;
+    }
+    if (best_s < 0) continue;
+    const int s = best_s;
+    lm.quads[q1] = {hx[s], hx[s + 1], hx[s + 2], hx[s + 3]};
+    lm.quads[q2] = {hx[s + 3], hx[(s + 4) % 6], hx[(s + 5) % 6], hx[s]};
+    --val[hx[0]]; --val[hx[3]]; ++val[hx[s]]; ++val[hx[s + 3]];
+    dirty[q1] = dirty[q2] = 1;
+    ++swaps;
+  }
+  return swaps;
+}
+
+}  // namespace
+
+std::vector<int> boundary_ideal_valence(const LocalMesh& lm,
+                                        const std::vector<std::vector<Index>>& loops) {
+  std::vector<int> ideal(lm.size(), 4);
+  for (const auto& L : loops) {
+    const std::size_t n = L.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = front_angle(lm, L[(k + n - 1) % n], L[k], L[(k + 1) % n]);
+      ideal[L[k]] = std::max(2, static_cast<int>(std::lround(t / (M_PI / 2))) + 1);
+    }
+  }
+  return ideal;
+}
+
+CleanupReport cleanup_local_mesh(LocalMesh& lm, const std::vector<int>& boundary_ideal,
+                                 const CleanupOptions& opt) {
+  CleanupReport r;
+  for (int pass = 0; pass < opt.passes; ++pass) {
+    const int d = remove_doublets(lm);
+    const int s = swap_round(lm, boundary_ideal, opt.min_sj);
+    r.doublets += d;
+    r.swaps += s;
+    if (d == 0 && s == 0) break;
+  }
+  return r;
+}
+
+}  // namespace geode::surface

@@ -1,0 +1,36 @@
+// Topological cleanup of a face's quads by node valence, after Canann, Muthukrishnan and Phillips,
+// "Topological improvement procedures for quadrilateral finite element meshes", Engineering with
+// Computers 14 (1998):
+// - doublet removal: a free node in exactly two quads that share two edges is deleted and the two
+//   quads become one;
+// - diagonal swap (edge flip): the edge shared by two quads is replaced by one of the two other
+//   diagonals of their hexagon when that lowers the sum of squared valence deviations (interior
+//   ideal 4; a boundary node's ideal follows its angle: round(angle / 90) + 1) and the two new
+//   quads stay valid (scaled Jacobian above min_sj).
+// Not done: the 3-5 pair collapse and the other composite operations of the paper.
+#pragma once
+#include "mesher/core/cad_query.h"
+#include "mesher/surface/local_mesh.h"
+
+namespace geode::surface {
+
+struct CleanupOptions {
+  int passes = 4;        // rounds of doublet removal then swaps
+  double min_sj = 0.05;  // a swap must leave both quads above this oriented scaled Jacobian
+};
+
+struct CleanupReport {
+  int doublets = 0;  // doublets removed
+  int swaps = 0;     // diagonals swapped
+};
+
+// `boundary_ideal[i]` is the ideal valence of local node i when fixed (ignored for free nodes).
+CleanupReport cleanup_local_mesh(LocalMesh& lm, const std::vector<int>& boundary_ideal,
+                                 const CleanupOptions& opt = {});
+
+// Ideal valences of the boundary nodes from their interior angles on the face: loops as in
+// add_boundary_loops (local ids).
+std::vector<int> boundary_ideal_valence(const LocalMesh& lm,
+                                        const std::vector<std::vector<Index>>& loops);
+
+}  // namespace geode::surface

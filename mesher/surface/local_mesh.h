@@ -1,0 +1,64 @@
+// The working mesh of one face while it is meshed: local nodes (boundary copies and new nodes)
+// with 3D point, (u, v) and a unit normal, and quads in local ids. Boundary nodes are fixed; a
+// seam node of a periodic face has one local copy per loop entry (each with its side's u), so the
+// face is the simply connected region its FaceBoundary outlines. commit_local_mesh() appends the
+// new nodes and the quads to the Mesh.
+#pragma once
+#include <Eigen/Geometry>
+#include <array>
+#include <vector>
+
+#include "mesher/core/cad_query.h"
+#include "mesher/core/mesh.h"
+#include "mesher/core/status.h"
+#include "mesher/surface/face_boundary.h"
+
+namespace geode::surface {
+
+using LocalQuad = std::array<Index, 4>;  // local node ids, counter-clockwise about the normal
+
+struct LocalMesh {
+  Index face = kNone;
+  std::vector<Vec3> p;                   // 3D points, on the face at uv
+  std::vector<Vec3> n;                   // unit outward normals (averaged at singular points)
+  std::vector<std::array<double, 2>> uv; // (u, v) on the face
+  std::vector<Index> global;             // Mesh node id of a boundary node; kNone for a new node
+  std::vector<LocalQuad> quads;          // a deleted quad has q[0] == kNone
+
+  Index size() const { return static_cast<Index>(p.size()); }
+  bool fixed(Index i) const { return global[i] != kNone; }
+  // True when a and b are one mesh node (the same local node, or two copies of a seam node).
+  bool same(Index a, Index b) const { return a == b || (global[a] != kNone && global[a] == global[b]); }
+  Index add(const Vec3& point, const Vec3& normal, double u, double v, Index global_id);
+};
+
+// Unit outward normal of the face at (u, v). Where the parameterization is singular (cone apex,
+// sphere pole: |du x dv| ~ 0) it is the mean of the normals sampled around the point.
+Vec3 face_normal(const CadQuery& cad, Index face, double u, double v);
+
+// Local boundary nodes of every loop of `b`, one per loop entry except that consecutive entries of
+// the same mesh node (a degenerate edge: pole, apex) collapse to one when `collapse_degenerate`.
+// Returns the loops as local ids (face on the left).
+std::vector<std::vector<Index>> add_boundary_loops(const CadQuery& cad, const FaceBoundary& b,
+                                                   const Mesh& mesh, bool collapse_degenerate,
+                                                   LocalMesh& lm);
+
+// Moves free node i to the face point nearest `target`, warm-started from its (u,v); the point is
+// re-evaluated at the projected (u,v) so the node lies on the face at its parameters. Returns false
+// (node unchanged) when the projection fails.
+bool place_node(const CadQuery& cad, LocalMesh& lm, Index i, const Vec3& target);
+// A new free node at the face point nearest `target`, warm-started from `uv_hint`.
+Index add_free_node(const CadQuery& cad, LocalMesh& lm, const Vec3& target,
+                    const std::array<double, 2>& uv_hint);
+
+// Verdict scaled Jacobian of the quad (mesher/core/quality.h), made negative when the quad's
+// orientation disagrees with the face normal at its nodes (Verdict's quad metric alone does not see
+// a quad that is flipped as a whole).
+double oriented_quad_sj(const std::array<Vec3, 4>& p, const Vec3& face_normal);
+double local_quad_sj(const LocalMesh& lm, const LocalQuad& q);
+
+// Appends the free nodes (owner: this face, its (u,v)) and the live quads (quad_face = face) to
+// `mesh`. Boundary nodes are referenced, never modified.
+void commit_local_mesh(const LocalMesh& lm, Mesh& mesh);
+
+}  // namespace geode::surface

@@ -1,0 +1,53 @@
+// Meshing of one CAD face into quads from its boundary (face_boundary.h): mapping when the face
+// has four logical sides with equal opposite interval counts (map.h), else paving (pave.h); then
+// topological cleanup (cleanup.h, paved faces only) and smoothing with untangling on the surface
+// (smooth.h). New nodes are owned by the face with their (u,v); boundary nodes are not modified.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "mesher/core/cad_query.h"
+#include "mesher/core/context.h"
+#include "mesher/core/status.h"
+#include "mesher/surface/cleanup.h"
+#include "mesher/surface/face_boundary.h"
+#include "mesher/surface/map_sides.h"
+#include "mesher/surface/pave.h"
+#include "mesher/surface/smooth.h"
+
+namespace geode {
+
+enum class FaceScheme { kAuto, kMap, kPave };
+
+struct FaceMeshOptions {
+  FaceScheme scheme = FaceScheme::kAuto;  // kAuto: map when map_sides() finds 4 matching sides
+  surface::MapSidesOptions sides;
+  surface::PaveOptions pave;
+  surface::CleanupOptions cleanup;
+  surface::SmoothOptions smooth;
+  bool smooth_mapped = true;  // smooth mapped faces too (moves are kept only where they help)
+};
+
+struct FaceMeshReport {
+  std::string scheme;          // "map" or "pave"
+  Index quads = 0;
+  Index new_nodes = 0;
+  double min_sj = 0.0;         // oriented scaled Jacobian (negative: inverted about the normal)
+  double mean_sj = 0.0;
+  std::size_t inverted = 0;
+  surface::CleanupReport cleanup;
+};
+
+// The four corners for interval assignment: see surface::map_sides().
+std::optional<surface::MapSides> map_sides(const CadQuery& cad, const FaceBoundary& b,
+                                           const Mesh& mesh,
+                                           const surface::MapSidesOptions& opt = {});
+
+// Appends the face's new nodes and quads (quad_face = b.face, counter-clockwise about the outward
+// normal) to `mesh`. Fails (mesh untouched) when the face cannot be meshed; warns when a quad is
+// left inverted.
+Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
+                 const FaceMeshOptions& opt, Mesh& mesh, const Context& ctx,
+                 FaceMeshReport* report = nullptr);
+
+}  // namespace geode

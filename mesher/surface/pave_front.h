@@ -1,0 +1,34 @@
+// Geometry of paving fronts on a surface (pave.h): interior angles in the tangent plane of a
+// front node, and the checks that keep a new quad clear of every front.
+#pragma once
+#include <utility>
+#include <vector>
+
+#include "mesher/surface/local_mesh.h"
+
+namespace geode::surface {
+
+using FrontLoop = std::vector<Index>;  // local node ids, face on the left, cyclic
+
+// Interior angle (radians in [0, 2 pi]) at node b between its front neighbours a (previous) and
+// c (next), measured about b's normal; 2 pi when a and c are one point (a slit's end).
+double front_angle(const LocalMesh& lm, Index a, Index b, Index c);
+
+// True when the new edges (pairs of local ids) cross no front edge and no front node lies inside
+// the quad q, all projected on the tangent plane at node `centre`. Only front items within
+// `radius` of the centre, on the same side of the surface (normals less than ~80 degrees apart),
+// are considered; edges sharing an end with a new edge are skipped.
+bool front_clear(const LocalMesh& lm, const std::vector<FrontLoop>& loops,
+                 const std::vector<std::pair<Index, Index>>& new_edges, const LocalQuad& q,
+                 Index centre, double radius);
+
+// The front node nearest to point x (excluding nodes `same` as any of `skip`), its loop and
+// position, within `radius`; loop = kNone if none.
+struct FrontHit {
+  Index loop = kNone, pos = kNone;
+  double distance = 0.0;
+};
+FrontHit nearest_front_node(const LocalMesh& lm, const std::vector<FrontLoop>& loops, const Vec3& x,
+                            const Vec3& normal, const std::vector<Index>& skip, double radius);
+
+}  // namespace geode::surface

@@ -1,0 +1,197 @@
+// mesh_face on analytic faces: mapping, paving, periodic and degenerate faces, invariants.
+#include "mesher/surface/mesh_face.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "tests/surface/face_cases.h"
+
+namespace geode::test {
+namespace {
+
+struct FaceRun {
+  Status status;
+  FaceMeshReport report;
+  FaceFigures fig;
+  double seconds = 0;
+};
+
+FaceRun run(AnalyticCad& cad, Mesh& mesh, const FaceBoundary& b, const char* name, double h,
+        FaceScheme scheme = FaceScheme::kAuto) {
+  FaceMeshOptions opt;
+  opt.scheme = scheme;
+  FaceRun r;
+  const Index first = mesh.nodes.size();
+  std::vector<Vec3> boundary;
+  for (Index g : b.loop_nodes) boundary.push_back(mesh.nodes.point(g));
+  const auto t0 = std::chrono::steady_clock::now();
+  r.status = mesh_face(cad, b, [h](const Vec3&) { return h; }, opt, mesh, {}, &r.report);
+  r.seconds = seconds_since(t0);
+  r.fig = face_figures(cad, mesh, b.face, first);
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+    EXPECT_EQ(boundary[k], mesh.nodes.point(b.loop_nodes[k])) << name << ": boundary moved";
+  std::printf("[figures] %-22s %-4s quads %5d  minSJ %.3f  meanSJ %.3f  val4 %.2f  %.3fs  %s\n",
+              name, r.report.scheme.c_str(), r.fig.quads, r.fig.min_sj, r.fig.mean_sj,
+              r.fig.valence4, r.seconds, r.status.message.c_str());
+  return r;
+}
+
+void expect_valid(const FaceRun& r, double min_sj) {
+  EXPECT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_GT(r.fig.quads, 0);
+  EXPECT_EQ(r.fig.inverted, 0);
+  EXPECT_GE(r.fig.min_sj, min_sj);
+  EXPECT_TRUE(r.fig.owners_ok);
+  EXPECT_LE(r.fig.max_off_surface, 1e-12);
+}
+
+TEST(MeshFace, PlanarSquareMapsToTheRegularGrid) {
+  for (double stretch : {1.0, 100.0}) {
+    AnalyticCad cad;
+    Mesh mesh;
+    const FaceBoundary b = square_face(cad, mesh, 8, stretch);
+    const Index first = mesh.nodes.size();
+    const FaceRun r = run(cad, mesh, b, stretch == 1 ? "square" : "square u*100", 0.125);
+    expect_valid(r, 1.0 - 1e-12);
+    EXPECT_EQ(r.report.scheme, "map");
+    EXPECT_EQ(r.fig.quads, 64);
+    ASSERT_EQ(mesh.nodes.size() - first, 49);
+    // Every grid node at (i/8, j/8) exactly: each appears once.
+    std::set<std::pair<int, int>> seen;
+    for (Index i = first; i < mesh.nodes.size(); ++i) {
+      const Vec3 p = mesh.nodes.point(i);
+      const double x = p.x() * 8, y = p.y() * 8;
+      EXPECT_NEAR(x, std::round(x), 1e-12);
+      EXPECT_NEAR(y, std::round(y), 1e-12);
+      EXPECT_NEAR(mesh.nodes.u[i], p.x() * stretch, 1e-12);
+      seen.insert({int(std::lround(x)), int(std::lround(y))});
+    }
+    EXPECT_EQ(seen.size(), 49u);
+    EXPECT_EQ(r.fig.valence4, 1.0);
+  }
+}
+
+TEST(MeshFace, MapSidesFindsTheCorners) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceBoundary sq = square_face(cad, mesh, 4);
+  const auto s = map_sides(cad, sq, mesh);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->corners, (std::array<Index, 4>{0, 4, 8, 12}));
+  EXPECT_TRUE(s->counts_match());
+  EXPECT_NEAR(s->angles[0], M_PI / 2, 1e-12);
+  const FaceBoundary disk = disk_face(cad, mesh, 16);
+  EXPECT_FALSE(map_sides(cad, disk, mesh).has_value());
+  const FaceBoundary l = l_face(cad, mesh, 4);
+  EXPECT_FALSE(map_sides(cad, l, mesh).has_value());  // six corners
+  const FaceBoundary cone = cone_face(cad, mesh, 16, 6, 1, 2);
+  EXPECT_FALSE(map_sides(cad, cone, mesh).has_value());  // degenerate side at the apex
+}
+
+TEST(MeshFace, DiskPavesAllQuad) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const int n = 48;
+  const FaceBoundary b = disk_face(cad, mesh, n);
+  const FaceRun r = run(cad, mesh, b, "disk", 2 * M_PI / n);
+  expect_valid(r, 0.3);
+  EXPECT_EQ(r.report.scheme, "pave");
+  EXPECT_GE(r.fig.mean_sj, 0.85);
+  EXPECT_GE(r.fig.valence4, 0.7);
+}
+
+TEST(MeshFace, StretchedParameterizationPavesLikeTheUnstretchedOne) {
+  AnalyticCad cad;
+  Mesh m1, m2;
+  const int n = 40;
+  const FaceRun r1 = run(cad, m1, disk_face(cad, m1, n, 1.0), "disk", 2 * M_PI / n);
+  const FaceRun r2 = run(cad, m2, disk_face(cad, m2, n, 100.0), "disk u*100", 2 * M_PI / n);
+  expect_valid(r2, 0.3);
+  EXPECT_EQ(r1.fig.quads, r2.fig.quads);
+  EXPECT_NEAR(r1.fig.min_sj, r2.fig.min_sj, 0.02);
+  EXPECT_NEAR(r1.fig.mean_sj, r2.fig.mean_sj, 0.01);
+}
+
+TEST(MeshFace, AnnulusWithAHole) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceRun r = run(cad, mesh, annulus_face(cad, mesh, 48, 24, 0.4), "annulus", 2 * M_PI / 48);
+  expect_valid(r, 0.3);
+  EXPECT_GE(r.fig.mean_sj, 0.8);
+}
+
+TEST(MeshFace, LShape) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceRun r = run(cad, mesh, l_face(cad, mesh, 6), "L-shape", 1.0 / 6);
+  expect_valid(r, 0.3);
+  EXPECT_GE(r.fig.mean_sj, 0.85);
+}
+
+TEST(MeshFace, CylinderMapsAndPaves) {
+  for (FaceScheme s : {FaceScheme::kAuto, FaceScheme::kPave}) {
+    AnalyticCad cad;
+    Mesh mesh;
+    const FaceBoundary b = cylinder_face(cad, mesh, 24, 8, 1.0, 2.0);
+    const FaceRun r = run(cad, mesh, b, s == FaceScheme::kAuto ? "cylinder" : "cylinder paved",
+                      2 * M_PI / 24, s);
+    expect_valid(r, 0.3);
+    EXPECT_EQ(r.report.scheme, s == FaceScheme::kAuto ? "map" : "pave");
+    if (s == FaceScheme::kAuto) { EXPECT_EQ(r.fig.quads, 24 * 8); }
+  }
+}
+
+TEST(MeshFace, ConeWithApex) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceBoundary b = cone_face(cad, mesh, 32, 12, 1.0, 2.0);
+  const FaceRun r = run(cad, mesh, b, "cone", std::hypot(1.0, 2.0) / 12);
+  expect_valid(r, 0.2);
+  EXPECT_EQ(r.report.scheme, "pave");
+}
+
+TEST(MeshFace, Sphere) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceBoundary b = sphere_face(cad, mesh, 12, 1.0);
+  const FaceRun r = run(cad, mesh, b, "sphere", M_PI / 12);
+  expect_valid(r, 0.2);
+  EXPECT_EQ(r.report.scheme, "pave");
+}
+
+TEST(MeshFace, TorusMaps) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceBoundary b = torus_face(cad, mesh, 32, 12, 2.0, 0.6);
+  const FaceRun r = run(cad, mesh, b, "torus", 2 * M_PI * 2 / 32);
+  expect_valid(r, 0.3);
+  EXPECT_EQ(r.report.scheme, "map");
+  EXPECT_EQ(r.fig.quads, 32 * 12);
+}
+
+TEST(MeshFace, Deterministic) {
+  AnalyticCad cad;
+  Mesh m1, m2;
+  run(cad, m1, annulus_face(cad, m1, 40, 20, 0.45), "annulus (1)", 2 * M_PI / 40);
+  run(cad, m2, annulus_face(cad, m2, 40, 20, 0.45), "annulus (2)", 2 * M_PI / 40);
+  ASSERT_EQ(m1.nodes.size(), m2.nodes.size());
+  EXPECT_EQ(m1.nodes.x, m2.nodes.x);
+  EXPECT_EQ(m1.nodes.y, m2.nodes.y);
+  EXPECT_EQ(m1.nodes.u, m2.nodes.u);
+  EXPECT_EQ(m1.quads, m2.quads);
+}
+
+TEST(MeshFace, OddBoundaryFailsCleanly) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceBoundary b = disk_face(cad, mesh, 17);
+  const Index nodes = mesh.nodes.size();
+  const Status s = mesh_face(cad, b, {}, {}, mesh, {});
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(mesh.nodes.size(), nodes);
+  EXPECT_TRUE(mesh.quads.empty());
+}
+
+}  // namespace
+}  // namespace geode::test
