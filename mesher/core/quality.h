@@ -6,6 +6,7 @@
 //   coefficients are not conclusive.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include "mesher/core/context.h"
@@ -13,8 +14,19 @@
 
 namespace geode {
 
+// Verdict's hex scaled Jacobian: the minimum over the 8 corners (edge triples of
+// kHexCornerNeighbours) and the centre (principal axes) of det[e1,e2,e3] / (|e1||e2||e3|), in
+// [-1, 1]. A corner with an edge of length <= eps scores 0, and so does the centre when the product
+// of its three axis lengths is <= (4 eps)^3 (the convention of /work/shared/tools/hexq.py; Verdict
+// itself returns DBL_MAX for a zero-length edge). Without eps, eps = 1e-14 * the hex's bounding-box
+// diagonal; hex_quality() uses 1e-14 * the mesh's bounding-box diagonal, as hexq.py does.
 double hex_scaled_jacobian(const std::array<Vec3, 8>& p);
+double hex_scaled_jacobian(const std::array<Vec3, 8>& p, double eps);
+// Verdict's quad scaled Jacobian: the minimum over the 4 corners of the corner area signed by the
+// unit normal of the principal axes, divided by the two edge lengths. A corner with an edge of
+// length <= eps scores 0; the whole quad scores 0 when |normal| <= eps^2 (hexq.py's convention).
 double quad_scaled_jacobian(const std::array<Vec3, 4>& p);
+double quad_scaled_jacobian(const std::array<Vec3, 4>& p, double eps);
 // Minimum of the 8 corner Jacobian determinants (not scaled).
 double hex_min_corner_jacobian(const std::array<Vec3, 8>& p);
 bool hex_inverted(const std::array<Vec3, 8>& p);
@@ -23,7 +35,34 @@ bool hex_valid_exact(const std::array<Vec3, 8>& p);
 // Lower and upper bounds of det J over the hex from its 27 Bernstein coefficients (degree 2 in
 // each of the three variables), without subdivision.
 std::array<double, 2> hex_jacobian_bounds(const std::array<Vec3, 8>& p);
+// Exact signed volume of the trilinear hex (the integral of det J, 2x2x2 Gauss, exact here).
 double hex_volume(const std::array<Vec3, 8>& p);
+
+// det J of the trilinear map at reference coordinates (xi, eta, zeta) in [0, 1]^3 (corner k of
+// kHexCornerRef sits at kHexCornerRef[k]); at a corner it equals that corner's Jacobian.
+double hex_jacobian_det(const std::array<Vec3, 8>& p, double xi, double eta, double zeta);
+// The 27 Bernstein coefficients of det J in the tensor-product basis of degree (2, 2, 2) on
+// [0, 1]^3, index i + 3 j + 9 k for B_i(xi) B_j(eta) B_k(zeta), B_0 = (1-t)^2, B_1 = 2t(1-t),
+// B_2 = t^2. Corner coefficients (i, j, k in {0, 2}) are the corner Jacobians.
+std::array<double, 27> hex_jacobian_bernstein(const std::array<Vec3, 8>& p);
+
+struct ValidityOptions {
+  int max_depth = 24;    // subdivisions along one path (all axes together) before giving up
+  int max_boxes = 4096;  // boxes examined in total before giving up
+};
+struct HexValidity {
+  bool valid = false;    // det J > 0 on the whole hex
+  bool decided = true;   // false: a bound of ValidityOptions was hit and valid is false by policy
+                         // (conservative: an element we cannot prove valid counts as invalid)
+  std::array<double, 3> witness{{-1.0, -1.0, -1.0}};  // when decided and invalid: a reference
+                                                      // point where det J <= 0 (a box corner)
+  double witness_det = 0.0;                           // det J there
+  int boxes = 0;                                      // boxes examined
+};
+// hex_valid_exact() with the details: all 27 coefficients > 0 proves validity; a box corner
+// coefficient <= 0 is a point value and proves invalidity; otherwise the box is split in two by de
+// Casteljau along the axis of greatest coefficient variation (Johnen, Weill, Remacle, IMR 2017).
+HexValidity hex_validity(const std::array<Vec3, 8>& p, const ValidityOptions& options = {});
 
 struct Stats {
   std::size_t count = 0;
@@ -31,7 +70,10 @@ struct Stats {
   std::array<std::size_t, 20> histogram{};  // bins of 0.1 over [-1, 1]; bin b is [-1+0.1b, -0.9+0.1b)
   std::size_t below_0 = 0, below_02 = 0, below_03 = 0;
 };
-// Percentiles by nearest rank on the sorted values.
+// Percentiles by linear interpolation between closest ranks on the sorted values: the q-th
+// percentile is at position q/100 * (n-1) (numpy.percentile's default, as hexq.py uses).
+// The histogram clips values to [-1, 1] (1 falls in the last bin); below_* count values < 0, 0.2, 0.3.
+// NaN values are not expected (a NaN coordinate makes every comparison false).
 Stats compute_stats(std::vector<double> values);
 
 struct HexQuality {
