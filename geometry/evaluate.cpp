@@ -59,16 +59,18 @@ FaceEval CadModel::eval_face(Index face, double u, double v) const {
   Vec3 n = r.du.cross(r.dv);
   const double scale = r.du.squaredNorm() + r.dv.squaredNorm();
   if (n.norm() <= 1e-12 * std::max(scale, 1e-300)) {
-    // Singular point: OCCT's local properties use higher derivatives (CSLib::Normal).
+    // Singular point (apex, pole): OCCT's local properties use higher derivatives
+    // (CSLib::Normal), but their sign is not that of du x dv; take the sign from a point nudged
+    // into the face, where du x dv is defined.
+    double un = u, vn = v;
+    nudge(g, un, vn);
+    g.surface->D1(un, vn, p, du, dv);
+    n = v3(du).cross(v3(dv));
     GeomLProp_SLProps props(g.surface, u, v, 2, 1e-9);
     if (props.IsNormalDefined()) {
       const gp_Dir d = props.Normal();
-      n = Vec3(d.X(), d.Y(), d.Z());
-    } else {
-      double un = u, vn = v;
-      nudge(g, un, vn);
-      g.surface->D1(un, vn, p, du, dv);
-      n = v3(du).cross(v3(dv));
+      const Vec3 nd(d.X(), d.Y(), d.Z());
+      n = nd.dot(n) < 0 ? Vec3(-nd) : nd;
     }
   }
   if (n.norm() > 0) n.normalize();

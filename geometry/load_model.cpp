@@ -43,24 +43,31 @@ std::string label_name(const TDF_Label& l) {
   return TCollection_AsciiString(n->Get()).ToCString();
 }
 
+// Names OCCT's own writer gives to anonymous sub-products: a part's name is then its parent's.
+bool generic_name(const std::string& n) {
+  return n.empty() || n == "SOLID" || n == "COMPOUND" || n == "SHELL" || n == "COMPSOLID" ||
+         n == "NONE";
+}
+
 // Walks the XCAF assembly tree, composing placements, and adds each placed part to `out`; its
-// solids are named after the part's product.
-void walk_xcaf(const TDF_Label& l, const TopLoc_Location& loc, BRep_Builder& b,
-               TopoDS_Compound& out, SolidNames& names) {
+// solids are named after the part's product (or the nearest ancestor's, if it has a generic one).
+void walk_xcaf(const TDF_Label& l, const TopLoc_Location& loc, const std::string& parent,
+               BRep_Builder& b, TopoDS_Compound& out, SolidNames& names) {
+  std::string name = label_name(l);
+  if (generic_name(name)) name = parent;
   if (XCAFDoc_ShapeTool::IsAssembly(l)) {
     TDF_LabelSequence comps;
     XCAFDoc_ShapeTool::GetComponents(l, comps);
     for (const TDF_Label& c : comps) {
       TDF_Label ref;
       if (!XCAFDoc_ShapeTool::GetReferredShape(c, ref)) continue;
-      walk_xcaf(ref, loc * XCAFDoc_ShapeTool::GetLocation(c), b, out, names);
+      walk_xcaf(ref, loc * XCAFDoc_ShapeTool::GetLocation(c), name, b, out, names);
     }
     return;
   }
   TopoDS_Shape s = XCAFDoc_ShapeTool::GetShape(l);
   if (s.IsNull()) return;
   s = s.Moved(loc);
-  const std::string name = label_name(l);
   if (!name.empty())
     for (TopExp_Explorer ex(s, TopAbs_SOLID); ex.More(); ex.Next()) names.Bind(ex.Current(), name);
   b.Add(out, s);
@@ -93,7 +100,7 @@ Status read_step(const std::string& path, TopoDS_Shape& shape, SolidNames& names
   BRep_Builder b;
   TopoDS_Compound c;
   b.MakeCompound(c);
-  for (const TDF_Label& l : free) walk_xcaf(l, TopLoc_Location(), b, c, names);
+  for (const TDF_Label& l : free) walk_xcaf(l, TopLoc_Location(), std::string(), b, c, names);
   app->Close(doc);
   shape = c;
   return Status::Ok();
@@ -212,7 +219,10 @@ Status load_impl(const std::string& path, CadModel::Impl& m, const LoadOptions& 
   m.shape = opt.heal ? heal(solids, m.names) : TopoDS_Shape(solids);
   TopTools_IndexedMapOfShape smap;
   TopExp::MapShapes(m.shape, TopAbs_SOLID, smap);
-  if (smap.Extent() == 0) return Status::BadInput(path + ": healing left no solid");
+  if (smap.Extent() < nsolids)  // ShapeFix turns a solid whose shell stays open into a shell
+    return Status::BadInput(path + ": " + std::to_string(nsolids - smap.Extent()) + " of " +
+                            std::to_string(nsolids) +
+                            " solid(s) have open shells that healing cannot close");
   for (int i = 1; i <= smap.Extent(); ++i)
     if (int n = free_edges(smap(i)); n > 0)
       return Status::BadInput(path + ": solid " + std::to_string(i - 1) + " has an open shell (" +

@@ -48,12 +48,13 @@ bool newton_curve(const Geom_Curve& c, const CurveParams& r, const Vec3& p, doub
     const Vec3 res = v3(q) - p, c1 = v3(d1), c2 = v3(d2);
     const double f = c1.dot(res);
     double fp = c1.squaredNorm() + c2.dot(res);
-    if (fp <= 0) fp = c1.squaredNorm();  // not convex here: Gauss-Newton step
+    const bool minimum = fp > 0;  // a stationary point with fp <= 0 is a maximum: not accepted
+    if (!minimum) fp = c1.squaredNorm();  // not convex here: Gauss-Newton step
     if (fp <= 1e-300) return false;
     const double tn = r.fix(t - f / fp);
     const double moved = std::abs(tn - t) * c1.norm();
     t = tn;
-    if (moved < 1e-12 * (1.0 + res.norm()) || moved < 1e-13) return true;
+    if (moved < 1e-12 * (1.0 + res.norm()) || moved < 1e-13) return minimum;
   }
   return false;
 }
@@ -94,7 +95,10 @@ bool newton_face(const FaceParams& fp, const Vec3& p, double& u, double& v) {
     const double gu = a.dot(r), gv = b.dot(r);
     double huu = a.dot(a) + v3(suu).dot(r), huv = a.dot(b) + v3(suv).dot(r),
            hvv = b.dot(b) + v3(svv).dot(r);
-    if (huu <= 0 || hvv <= 0 || huu * hvv - huv * huv <= 0) {
+    // Where the Hessian is not positive definite we are not near a minimum (a maximum or saddle
+    // of the distance, e.g. the far side of a cylinder): step, but never report convergence.
+    const bool minimum = huu > 0 && hvv > 0 && huu * hvv - huv * huv > 0;
+    if (!minimum) {
       huu = a.dot(a); huv = a.dot(b); hvv = b.dot(b);
     }
     const double damp = 1e-12 * (huu + hvv) + 1e-300;
@@ -110,7 +114,7 @@ bool newton_face(const FaceParams& fp, const Vec3& p, double& u, double& v) {
     fp.fix(un, vn);
     const double moved = std::abs(un - u) * a.norm() + std::abs(vn - v) * b.norm();
     u = un; v = vn;
-    if (moved < 1e-12 * (1.0 + r.norm()) || moved < 1e-13) return true;
+    if (moved < 1e-12 * (1.0 + r.norm()) || moved < 1e-13) return minimum;
   }
   return false;
 }

@@ -17,6 +17,9 @@
 #include <Interface_Static.hxx>
 #include <STEPCAFControl_Writer.hxx>
 #include <STEPControl_Writer.hxx>
+#include <StepData_StepModel.hxx>
+#include <StepRepr_NextAssemblyUsageOccurrence.hxx>
+#include <TopExp_Explorer.hxx>
 #include <Standard_Failure.hxx>
 #include <TDataStd_Name.hxx>
 #include <TDocStd_Document.hxx>
@@ -82,7 +85,15 @@ Status write_step(const std::string& path, const std::string& name, const std::v
   writer.SetNameMode(true);
   const bool ok = writer.Transfer(doc, STEPControl_AsIs);
   if (ok) {
-    APIHeaderSection_MakeHeader header(writer.ChangeWriter().Model());
+    // The writer numbers assembly links from a process-wide counter: renumber them per file.
+    Handle(StepData_StepModel) model = writer.ChangeWriter().Model();
+    int k = 0;
+    for (int i = 1; i <= model->NbEntities(); ++i) {
+      Handle(StepRepr_NextAssemblyUsageOccurrence) nauo =
+          Handle(StepRepr_NextAssemblyUsageOccurrence)::DownCast(model->Value(i));
+      if (!nauo.IsNull()) nauo->SetId(new TCollection_HAsciiString(++k));
+    }
+    APIHeaderSection_MakeHeader header(model);
     header.SetName(new TCollection_HAsciiString(name.c_str()));
     header.SetTimeStamp(new TCollection_HAsciiString(header_time().c_str()));
     header.SetAuthorValue(1, new TCollection_HAsciiString("geode"));
@@ -164,6 +175,15 @@ TopoDS_Shape square_duct() {
   return pipe.IsDone() ? pipe.Shape() : TopoDS_Shape();
 }
 
+// A Boolean's result is a compound holding one solid: write the solid itself, so the product
+// is the part and not an anonymous "COMPOUND" inside it.
+TopoDS_Shape single_solid(const TopoDS_Shape& s) {
+  TopoDS_Shape solid;
+  int n = 0;
+  for (TopExp_Explorer ex(s, TopAbs_SOLID); ex.More(); ex.Next(), ++n) solid = ex.Current();
+  return n == 1 ? solid : s;
+}
+
 std::vector<std::pair<std::string, std::vector<Part>>> all_models() {
   std::vector<std::pair<std::string, std::vector<Part>>> m;
   m.push_back({"box_hole", {{"box_hole", box_hole(), {}}}});
@@ -189,9 +209,11 @@ Status write_sample_models(const std::string& dir, std::vector<std::string>* wri
   std::filesystem::create_directories(dir, ec);
   if (ec) return Status::BadInput(dir + ": cannot create folder: " + ec.message());
   try {
-    for (const auto& [name, parts] : all_models()) {
-      for (const Part& p : parts)
+    for (auto& [name, parts] : all_models()) {
+      for (Part& p : parts) {
         if (p.shape.IsNull()) return Status::Internal(name + ": building the shape failed");
+        p.shape = single_solid(p.shape);
+      }
       const std::string path = dir + "/" + name + ".step";
       if (Status s = write_step(path, name, parts); !s.ok()) return s;
       if (written) written->push_back(path);
