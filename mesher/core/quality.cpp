@@ -243,8 +243,13 @@ bool negative_corner(const Box& box, HexValidity& out) {
 
 HexValidity hex_validity(const Hex8& p, const ValidityOptions& options) {
   HexValidity out;
-  std::vector<Box> stack;
-  stack.push_back({hex_jacobian_bernstein(p), {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, 0});
+  Box root{hex_jacobian_bernstein(p), {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, 0};
+  if (*std::min_element(root.c.begin(), root.c.end()) > 0.0) {  // the common case: no allocation
+    out.valid = true;
+    out.boxes = 1;
+    return out;
+  }
+  std::vector<Box> stack{root};
   while (!stack.empty()) {
     Box box = stack.back();
     stack.pop_back();

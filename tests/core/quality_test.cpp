@@ -191,6 +191,7 @@ TEST(HexQuality, ExactValidityAgreesWithDenseSampling) {
   EXPECT_LT(exact_invalid, 1000);
   EXPECT_GE(exact_invalid, sampled_invalid);
   EXPECT_LE(undecided, 2);
+  EXPECT_GE(positive_corner_invalid, 1);  // the case the corner test misses (4 with this seed)
   RecordProperty("invalid_with_positive_corners", positive_corner_invalid);
 }
 
