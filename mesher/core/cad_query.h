@@ -86,6 +86,16 @@ class CadQuery {
   // Default: projection of the 3D point onto the face (geometry/ overrides it with the pcurve).
   virtual std::array<double, 2> curve_uv_on_face(Index curve, double t, Index face,
                                                  int seam_side = 0) const;
+  // The curves bounded by a vertex. Default: scan vertices_of_curve over all curves.
+  virtual std::vector<Index> curves_of_vertex(Index vertex) const;
+  // The parameter of a vertex on a curve it bounds: the range end for an end vertex, else (a
+  // vertex on a closed curve) the projection of the vertex point. Default as said; geometry/ may
+  // override it with BRep_Tool::Parameter.
+  virtual double vertex_parameter_on_curve(Index vertex, Index curve) const;
+  // (u, v) of a vertex on a face: through a curve of the face that the vertex bounds
+  // (curve_uv_on_face), else by projecting the vertex point. On a seam or pole the value is one of
+  // several equivalent ones; owner_rule.h unwraps periodic parameters and ignores pole u.
+  virtual std::array<double, 2> vertex_uv_on_face(Index vertex, Index face) const;
 };
 
 }  // namespace geode
