@@ -1,0 +1,45 @@
+// DESIGN.md's owner rule, applied everywhere a stage makes a node between others (edge midpoints,
+// face and hex centres, any weighted combination), and the snap of the new node onto its owner.
+//
+//  - all parents on one curve (a vertex counts as on the curves it bounds) -> that curve, t the
+//    weighted mean of the parents' t (periodic curves: unwrapped the short way round);
+//  - else all on one face (its curves and vertices count as on it) -> that face, (u, v) the
+//    weighted mean of the parents' (u, v) (periodic: unwrapped across the seam; at a degenerate
+//    pole, where a parameter does not move the point, that parameter is taken from the others);
+//  - else the volume.
+// When the parents share several curves (or faces), the one whose derived point lies nearest the
+// weighted mean of the parent points wins (ties: the lowest id).
+#pragma once
+#include <vector>
+
+#include "mesher/core/cad_query.h"
+#include "mesher/core/mesh.h"
+
+namespace geode {
+
+struct OwnerParent {
+  Owner owner;                 // the parent node's owner
+  Vec3 point = Vec3::Zero();   // its position
+  double weight = 1.0;         // > 0; the new node is sum(w p) / sum(w) before projection
+};
+// The parent record of node i of `nodes`.
+OwnerParent owner_parent(const Nodes& nodes, Index i, double weight = 1.0);
+
+// The owner (with parameters) of a node made from `parents`; `volume` is the id to give a node
+// owned by the volume (kNone if unknown). At least one parent.
+Owner derive_owner(const std::vector<OwnerParent>& parents, const CadQuery& cad,
+                   Index volume = kNone);
+
+struct ProjectedNode {
+  bool ok = false;             // false only when the CAD projection failed (point kept)
+  Owner owner;                 // the owner with the parameters of the projected point
+  Vec3 point = Vec3::Zero();   // on the owner (unchanged for a volume owner)
+  double distance = 0.0;       // |point - the query point|
+};
+// Snaps `point` onto `owner` (vertex: its point; curve, face: projection warm-started from the
+// owner's parameters). The warm result is kept only if it is no farther from `point` than the
+// owner's parameters evaluated (the warm start) is; otherwise a global search runs and the best of
+// the three is kept (Gmsh's rule, DESIGN.md).
+ProjectedNode project_new_node(const Owner& owner, const Vec3& point, const CadQuery& cad);
+
+}  // namespace geode

@@ -1,0 +1,146 @@
+#include "mesher/core/owner_rule.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/core/analytic_cylinder.h"
+
+namespace geode {
+namespace {
+
+using test::UnitCylinder;
+constexpr double kTwoPi = UnitCylinder::kTwoPi;
+
+OwnerParent on_circle(Index c, double t) {
+  const Vec3 p(std::cos(t), std::sin(t), c == 0 ? 0.0 : 1.0);
+  return {{OwnerDim::kCurve, c, t, 0.0}, p};
+}
+OwnerParent on_face(double u, double v) {
+  return {{OwnerDim::kSurface, 0, u, v}, Vec3(std::cos(u), std::sin(u), v)};
+}
+OwnerParent on_vertex(Index v) { return {{OwnerDim::kVertex, v, 0.0, 0.0}, Vec3(1, 0, v)}; }
+OwnerParent on_seam(double t) { return {{OwnerDim::kCurve, 2, t, 0.0}, Vec3(1, 0, t)}; }
+
+// The parameter difference the short way round.
+double angle_gap(double a, double b) { return std::abs(std::remainder(a - b, kTwoPi)); }
+
+TEST(OwnerRule, EdgeMidpointOnCircleAcrossTheSeam) {
+  const UnitCylinder cad;
+  const Owner o = derive_owner({on_circle(0, kTwoPi - 0.1), on_circle(0, 0.1)}, cad);
+  EXPECT_EQ(o.dim, OwnerDim::kCurve);
+  EXPECT_EQ(o.id, 0);
+  EXPECT_LT(angle_gap(o.u, 0.0), 1e-12);  // not pi, the long way round
+  EXPECT_GE(o.u, 0.0);
+  EXPECT_LT(o.u, kTwoPi);
+  const Owner w = derive_owner({on_circle(1, 1.0), on_circle(1, 1.4)}, cad);
+  EXPECT_EQ(w.id, 1);
+  EXPECT_NEAR(w.u, 1.2, 1e-12);
+  OwnerParent heavy = on_circle(1, 1.0), light = on_circle(1, 2.0);
+  heavy.weight = 3.0;
+  const Owner weighted = derive_owner({heavy, light}, cad);
+  EXPECT_NEAR(weighted.u, 1.25, 1e-12);
+}
+
+TEST(OwnerRule, VertexCountsOnTheCurvesItBounds) {
+  const UnitCylinder cad;
+  Owner o = derive_owner({on_vertex(0), on_circle(0, 0.2)}, cad);
+  EXPECT_EQ(o.dim, OwnerDim::kCurve);
+  EXPECT_EQ(o.id, 0);
+  EXPECT_NEAR(o.u, 0.1, 1e-12);
+  o = derive_owner({on_vertex(0), on_circle(0, kTwoPi - 0.2)}, cad);
+  EXPECT_EQ(o.id, 0);
+  EXPECT_NEAR(o.u, kTwoPi - 0.1, 1e-12);
+  o = derive_owner({on_vertex(0), on_vertex(1)}, cad);  // the only common curve: the seam line
+  EXPECT_EQ(o.dim, OwnerDim::kCurve);
+  EXPECT_EQ(o.id, 2);
+  EXPECT_NEAR(o.u, 0.5, 1e-12);
+  o = derive_owner({on_vertex(1), on_vertex(1)}, cad);
+  EXPECT_EQ(o.dim, OwnerDim::kVertex);
+  EXPECT_EQ(o.id, 1);
+}
+
+TEST(OwnerRule, FaceCentreUnwrapsAcrossTheSeam) {
+  const UnitCylinder cad;
+  Owner o = derive_owner({on_face(kTwoPi - 0.1, 0.4), on_face(0.1, 0.4), on_face(0.1, 0.6),
+                          on_face(kTwoPi - 0.1, 0.6)},
+                         cad);
+  EXPECT_EQ(o.dim, OwnerDim::kSurface);
+  EXPECT_EQ(o.id, 0);
+  EXPECT_LT(angle_gap(o.u, 0.0), 1e-12);
+  EXPECT_NEAR(o.v, 0.5, 1e-12);
+  // bottom-circle nodes, a face node and a seam-line node (whose u is given as 0, on the seam):
+  // u = mean of 2pi-0.1, 2pi+0.1, 2pi-0.1, 2pi  -> 2pi - 0.025
+  o = derive_owner({on_circle(0, kTwoPi - 0.1), on_circle(0, 0.1), on_face(kTwoPi - 0.1, 0.3),
+                    on_seam(0.3)},
+                   cad);
+  EXPECT_EQ(o.dim, OwnerDim::kSurface);
+  EXPECT_NEAR(o.u, kTwoPi - 0.025, 1e-12);
+  EXPECT_NEAR(o.v, 0.15, 1e-12);
+  // a vertical edge from the bottom circle to the top circle: no common curve, the face
+  o = derive_owner({on_circle(0, 0.05), on_circle(1, kTwoPi - 0.05)}, cad);
+  EXPECT_EQ(o.dim, OwnerDim::kSurface);
+  EXPECT_LT(angle_gap(o.u, 0.0), 1e-12);
+  EXPECT_NEAR(o.v, 0.5, 1e-12);
+  // vertex and a face node: the vertex is on the face through its curves
+  o = derive_owner({on_vertex(1), on_face(kTwoPi - 0.2, 0.8)}, cad);
+  EXPECT_EQ(o.dim, OwnerDim::kSurface);
+  EXPECT_NEAR(o.u, kTwoPi - 0.1, 1e-12);
+  EXPECT_NEAR(o.v, 0.9, 1e-12);
+}
+
+TEST(OwnerRule, AnythingElseIsTheVolume) {
+  const UnitCylinder cad;
+  OwnerParent inner{{OwnerDim::kVolume, 0, 0, 0}, Vec3(0, 0, 0.5)};
+  const Owner o = derive_owner({on_face(0.1, 0.5), inner}, cad, 0);
+  EXPECT_EQ(o.dim, OwnerDim::kVolume);
+  EXPECT_EQ(o.id, 0);
+  const Owner none = derive_owner({on_face(0.1, 0.5), {Owner{}, Vec3::Zero()}}, cad, 7);
+  EXPECT_EQ(none.dim, OwnerDim::kVolume);
+  EXPECT_EQ(none.id, 7);
+}
+
+TEST(OwnerRule, ProjectionSnapsTheChordMidpoint) {
+  const UnitCylinder cad;
+  const OwnerParent a = on_circle(0, kTwoPi - 0.1), b = on_circle(0, 0.1);
+  const Owner o = derive_owner({a, b}, cad);
+  const Vec3 mid = 0.5 * (a.point + b.point);
+  const ProjectedNode p = project_new_node(o, mid, cad);
+  EXPECT_TRUE(p.ok);
+  EXPECT_NEAR((p.point - Vec3(1, 0, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(p.distance, 1.0 - std::cos(0.1), 1e-12);
+  EXPECT_NEAR((cad.eval_curve(p.owner.id, p.owner.u).p - p.point).norm(), 0.0, 1e-12);
+  const Owner f = derive_owner({on_face(0.5, 0.2), on_face(0.7, 0.2), on_face(0.7, 0.4), on_face(0.5, 0.4)}, cad);
+  const Vec3 inside(0.9 * std::cos(0.6), 0.9 * std::sin(0.6), 0.3);
+  const ProjectedNode q = project_new_node(f, inside, cad);
+  EXPECT_NEAR(q.point.head<2>().norm(), 1.0, 1e-12);
+  EXPECT_NEAR(q.owner.u, 0.6, 1e-12);
+  EXPECT_NEAR(q.owner.v, 0.3, 1e-12);
+  EXPECT_NEAR(q.distance, 0.1, 1e-12);
+}
+
+// A CAD whose warm-started curve projection lands in a wrong local minimum (t = hint + pi).
+class BadWarmStart : public UnitCylinder {
+ public:
+  Projection project_to_curve(Index c, const Vec3& p, std::optional<double> hint) const override {
+    if (!hint || c == 2) return UnitCylinder::project_to_curve(c, p, hint);
+    Projection r;
+    r.ok = true;
+    r.u = std::fmod(*hint + M_PI, kTwoPi);
+    r.p = eval_curve(c, r.u).p;
+    r.distance = (r.p - p).norm();
+    return r;
+  }
+};
+
+TEST(OwnerRule, WorseWarmProjectionFallsBackToGlobalSearch) {
+  const BadWarmStart cad;
+  Owner o{OwnerDim::kCurve, 0, 0.3, 0.0};  // a slightly wrong warm start
+  const Vec3 p(std::cos(0.5), std::sin(0.5), 0.01);
+  const ProjectedNode r = project_new_node(o, p, cad);
+  EXPECT_NEAR(r.owner.u, 0.5, 1e-12);
+  EXPECT_NEAR(r.distance, 0.01, 1e-12);
+}
+
+}  // namespace
+}  // namespace geode
