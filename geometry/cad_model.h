@@ -41,7 +41,8 @@ struct CadCurve {
 struct CadFace {
   SurfaceType type = SurfaceType::kOther;
   std::vector<Index> curves;   // boundary curves, ascending ids (seams appear once)
-  std::vector<Index> volumes;  // one or two (two = shared after imprint and merge)
+  std::vector<Index> volumes;  // one or two (two = shared after imprint and merge); the face's
+                               // normal (eval_face) is outward of volumes[0], its lowest id
   double area = 0.0;
   bool periodic_u = false, periodic_v = false;
 };
@@ -108,7 +109,11 @@ class CadModel final : public CadQuery {
   const std::vector<CadVolume>& volumes() const;
   BoundingBox bbox() const;
 
-  // CadQuery
+  // CadQuery. Curve parameters are the edge's own (t from vertices[0] to vertices[1]); face
+  // parameters are the surface's, and face_range marks u or v periodic only when the face closes
+  // around the period (a full cylinder). Projections warm-start from the hint with Newton and keep
+  // the result only if it is a converged minimum, inside the trim, no farther than the hint's
+  // point and within a quarter of the entity's size from it; otherwise a global search runs.
   Index num_vertices() const override;
   Index num_curves() const override;
   Index num_faces() const override;
