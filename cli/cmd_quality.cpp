@@ -36,11 +36,15 @@ Status add_cad_figures(const QualityArgs& a, const Mesh& mesh, const HexQuality*
   s = cad.imprint_merge(io, report);
   if (!s.ok()) return s;
   clock.start("cad_distance");
-  const double diag = cad.bbox().diagonal();
-  CadDistance d = boundary_cad_distance(mesh, cad, diag, ctx);
-  j["cad_distance"] = {{"max_rel", d.max_rel}, {"mean_rel", d.mean_rel},
-                       {"max_abs", d.max_abs}, {"nodes", d.nodes},
-                       {"worst_node", d.worst_node}};
+  CadCheckOptions co;
+  co.bbox_diagonal = cad.bbox().diagonal();
+  CadCheckReport d = check_cad(mesh, cad, co, ctx);
+  j["cad_distance"] = {{"max_rel", d.max_distance}, {"mean_rel", d.mean_distance},
+                       {"max_abs", d.max_distance * d.bbox_diagonal},
+                       {"nodes", d.boundary_nodes}, {"worst_node", d.worst_node},
+                       {"projection_failures", d.projection_failures},
+                       {"owned_nodes", d.owned_nodes}, {"off_owner", d.off_owner},
+                       {"max_owner_error_rel", d.max_owner_error}};
   if (hq) {
     double cad_volume = 0.0;
     for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
@@ -68,6 +72,25 @@ int run_quality(const QualityArgs& a) {
   else qq = quad_quality(mesh, ctx);
   clock.stop();
   nlohmann::json j = mesh_summary(a.mesh, mesh, hexes ? &hq : nullptr, hexes ? nullptr : &qq);
+  clock.start("conformity");
+  const WatertightReport w = hexes ? check_watertight(mesh, ctx) : check_watertight(mesh.quads);
+  j["boundary"] = {{"faces", w.faces}, {"edges", w.edges}, {"open_edges", w.open_edges},
+                   {"nonmanifold_edges", w.nonmanifold_edges},
+                   {"same_direction_edges", w.same_direction_edges},
+                   {"euler_characteristic", w.euler_characteristic}, {"closed", w.closed()},
+                   {"oriented", w.oriented()}};
+  if (hexes) {
+    const ConformityReport c = check_conformity(mesh, {}, ctx);
+    j["conformity"] = {{"ok", c.ok()}, {"faces", c.faces}, {"interior_faces", c.interior_faces},
+                       {"boundary_faces", c.boundary_faces},
+                       {"nonmanifold_faces", c.nonmanifold_faces},
+                       {"orientation_mismatch", c.orientation_mismatch},
+                       {"face_topology_mismatch", c.face_topology_mismatch},
+                       {"duplicate_hexes", c.duplicate_hexes},
+                       {"hexes_with_repeated_nodes", c.hexes_with_repeated_nodes},
+                       {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes}};
+  }
+  clock.stop();
   if (!a.cad.empty()) {
     s = add_cad_figures(a, mesh, hexes ? &hq : nullptr, j, clock, ctx);
     if (!s.ok()) { error_line(s.message); return exit_code(s); }
