@@ -16,6 +16,7 @@
 #include "io/exodus_common.h"
 #include "io/formats.h"
 #include "io/io_util.h"
+#include "io/netcdf_header.h"
 
 namespace geode::io {
 
@@ -25,7 +26,7 @@ struct Reader {
   const std::string& path;
   Mesh& m;
   int exoid;
-  int name_len = 32;
+  int name_len = 32;  // the database's name length; buffers are always 257 bytes (NC_MAX_NAME + 1)
   // File element (0-based) -> hex index or ~quad index.
   std::vector<std::int64_t> elem_ref;
 
@@ -34,7 +35,7 @@ struct Reader {
   Status exo(const char* what) { return bad(std::string("cannot read ") + what + " (" + exodus_error() + ")"); }
 
   std::vector<std::string> names(ex_entity_type type, std::size_t n) {
-    std::vector<std::vector<char>> buf(n, std::vector<char>(name_len + 1, '\0'));
+    std::vector<std::vector<char>> buf(n, std::vector<char>(257, '\0'));
     std::vector<char*> ptr;
     for (auto& b : buf) ptr.push_back(b.data());
     std::vector<std::string> out(n);
@@ -46,7 +47,7 @@ struct Reader {
   bool has_prop(ex_entity_type type, const char* name) {
     int n = ex_get_num_props(exoid, type);
     if (n <= 0 || n > 1000) return false;
-    std::vector<std::vector<char>> buf(n, std::vector<char>(name_len + 1, '\0'));
+    std::vector<std::vector<char>> buf(n, std::vector<char>(257, '\0'));
     std::vector<char*> ptr;
     for (auto& b : buf) ptr.push_back(b.data());
     if (ex_get_prop_names(exoid, type, ptr.data()) < 0) return false;
@@ -185,7 +186,7 @@ struct Reader {
   void owners() {
     int nvar = 0;
     if (ex_inquire_int(exoid, EX_INQ_TIME) < 1 || ex_get_variable_param(exoid, EX_NODAL, &nvar) < 0 || nvar <= 0 || nvar > 10000) return;
-    std::vector<std::vector<char>> buf(nvar, std::vector<char>(name_len + 1, '\0'));
+    std::vector<std::vector<char>> buf(nvar, std::vector<char>(257, '\0'));
     std::vector<char*> ptr;
     for (auto& b : buf) ptr.push_back(b.data());
     if (ex_get_variable_names(exoid, EX_NODAL, nvar, ptr.data()) < 0) return;
@@ -217,8 +218,9 @@ struct Reader {
         static_cast<std::uint64_t>(p.num_elem) * 16 > limit || static_cast<std::uint64_t>(p.num_elem_blk) > limit ||
         static_cast<std::uint64_t>(p.num_side_sets + p.num_node_sets) > limit)
       return bad("header counts larger than the file can hold (truncated or corrupt)");
-    const int used = static_cast<int>(ex_inquire_int(exoid, EX_INQ_DB_MAX_USED_NAME_LENGTH));
-    if (used > 32 && used <= 256) { name_len = used; ex_set_max_name_length(exoid, used); }
+    const int allowed = static_cast<int>(ex_inquire_int(exoid, EX_INQ_DB_MAX_ALLOWED_NAME_LENGTH));
+    name_len = std::min(256, std::max(32, allowed));
+    ex_set_max_name_length(exoid, name_len);
     m.nodes.resize(static_cast<std::size_t>(p.num_nodes));
     if (p.num_nodes && ex_get_coord(exoid, m.nodes.x.data(), p.num_dim > 1 ? m.nodes.y.data() : nullptr,
                                     p.num_dim > 2 ? m.nodes.z.data() : nullptr) < 0)
@@ -242,9 +244,12 @@ Status read_exodus(const std::string& path, Mesh& out) {
     in.read(magic, 4);
     if (in.gcount() < 4) return Status::BadInput(path + ": too short to be an Exodus II file");
   }
-  const bool classic = magic[0] == 'C' && magic[1] == 'D' && magic[2] == 'F' && (magic[3] == 1 || magic[3] == 2 || magic[3] == 5);
-  const bool hdf5 = static_cast<unsigned char>(magic[0]) == 0x89 && magic[1] == 'H' && magic[2] == 'D' && magic[3] == 'F';
-  if (!classic && !hdf5) return Status::BadInput(path + ": not an Exodus II file (no netCDF signature)");
+  const bool classic = magic[0] == 'C' && magic[1] == 'D' && magic[2] == 'F';
+  std::string err;
+  if (!check_netcdf_classic(path, err)) {
+    if (err == "no netCDF signature") return Status::BadInput(path + ": not an Exodus II file (no netCDF signature)");
+    return Status::BadInput(path + ": not a valid Exodus II file: " + err);
+  }
   std::error_code ec;
   const std::uint64_t size = std::filesystem::file_size(path, ec);
   quiet_exodus();

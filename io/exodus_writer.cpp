@@ -4,7 +4,8 @@
 //   one per CAD face (quad_block_id(), named "face<N>", or "unassigned").
 // - The element id map holds our element number (hex index + 1, then #hexes + quad index + 1), so
 //   read_exodus() restores the original order.
-// - Side sets (Exodus side = side + 1, hex_table.h) and node sets with their names.
+// - Side sets (Exodus side = side + 1, hex_table.h) and node sets with their names. Names are
+//   cut at 80 characters (the database's name length is raised from the default 32).
 // - Block CAD volumes and side-set CAD faces as the integer properties CAD_VOLUME and CAD_FACE.
 // - Node owners as nodal variables owner_dim, owner_id, owner_u, owner_v at time step 1 (t = 0).
 // - One QA record (title, version, date, time). The date is SOURCE_DATE_EPOCH when set, else the
@@ -64,11 +65,14 @@ std::vector<ExoBlock> exo_blocks(const Mesh& mesh) {
 
 std::string truncated(const std::string& s, std::size_t n) { return s.size() > n ? s.substr(0, n) : s; }
 
-// Writes names of `n` entities of `type`; names are cut at the database's name length.
+// Longest entity name stored (set on the database right after ex_create; the default is 32).
+constexpr int kMaxName = 80;
+
+// Writes names of `n` entities of `type`, cut at kMaxName characters.
 int put_names(int exoid, ex_entity_type type, const std::vector<std::string>& names) {
   if (names.empty()) return 0;
   std::vector<std::string> cut;
-  for (const std::string& s : names) cut.push_back(truncated(s, 32));
+  for (const std::string& s : names) cut.push_back(truncated(s, kMaxName));
   std::vector<char*> ptr;
   for (std::string& s : cut) ptr.push_back(s.data());
   return ex_put_names(exoid, type, ptr.data());
@@ -199,6 +203,7 @@ Status write_exodus(const std::string& tmp_path, const std::string& path, const 
   // The file is created at tmp_path itself (netCDF writes in place): write_atomically renames it.
   int exoid = ex_create(tmp_path.c_str(), EX_CLOBBER | EX_LARGE_MODEL, &cpu_ws, &io_ws);
   if (exoid < 0) return Status::Failed(path + ": cannot create the Exodus file: " + exodus_error());
+  ex_set_max_name_length(exoid, kMaxName);  // before ex_put_init: sizes the len_name dimension
   Status s = Writer{path, mesh, exoid}.all(opt);
   if (ex_close(exoid) < 0 && s.ok()) s = Status::Failed(path + ": cannot close the Exodus file: " + exodus_error());
   return s;

@@ -261,9 +261,9 @@ Status InpReader::run(const std::string& text) {
       if (line.substr(0, 8) == "**geode ") parse_note(line);
       continue;
     }
+    if (line[0] == '*' && !pending.empty()) return bad("incomplete element " + std::to_string(pending[0]));
     Status s = line[0] == '*' ? keyword(line) : data_line(line);
     if (!s.ok()) return s;
-    if (line[0] == '*' && !pending.empty()) return bad("incomplete element");
   }
   if (!pending.empty()) { line_no = static_cast<std::size_t>(pending_line); return bad("incomplete element at end of file"); }
   return finish();

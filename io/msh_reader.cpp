@@ -218,9 +218,9 @@ struct Parser {
     std::string_view tok;
     bool format_seen = false;
     while (tr.next(tok)) {
+      if (!format_seen && tok != "$MeshFormat") return bad("not a Gmsh MSH file (no $MeshFormat first)");
       if (tok.size() < 2 || tok[0] != '$') return bad("expected a $Section, found '" + std::string(tok.substr(0, 40)) + "'");
       std::string name(tok.substr(1));
-      if (!format_seen && name != "MeshFormat") return bad("not a Gmsh MSH file (no $MeshFormat first)");
       Status s;
       if (name == "MeshFormat") { s = mesh_format(); format_seen = true; }
       else if (name == "PhysicalNames") s = physical_names();

@@ -63,6 +63,25 @@ bool scan_tags(std::string_view xml, std::vector<Tag>& tags, std::string& error)
   return true;
 }
 
+void base64_encode(std::string_view bytes, std::string& out) {
+  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::size_t i = 0;
+  out.reserve(out.size() + (bytes.size() + 2) / 3 * 4);
+  for (; i + 3 <= bytes.size(); i += 3) {
+    const unsigned t = (unsigned(static_cast<unsigned char>(bytes[i])) << 16) |
+                       (unsigned(static_cast<unsigned char>(bytes[i + 1])) << 8) |
+                       unsigned(static_cast<unsigned char>(bytes[i + 2]));
+    out += abc[t >> 18]; out += abc[(t >> 12) & 63]; out += abc[(t >> 6) & 63]; out += abc[t & 63];
+  }
+  const std::size_t rest = bytes.size() - i;
+  if (rest == 0) return;
+  unsigned t = unsigned(static_cast<unsigned char>(bytes[i])) << 16;
+  if (rest == 2) t |= unsigned(static_cast<unsigned char>(bytes[i + 1])) << 8;
+  out += abc[t >> 18]; out += abc[(t >> 12) & 63];
+  out += rest == 2 ? abc[(t >> 6) & 63] : '=';
+  out += '=';
+}
+
 std::size_t base64_decode(std::string_view text, std::size_t want, std::string& out) {
   auto value = [](char c) -> int {
     if (c >= 'A' && c <= 'Z') return c - 'A';

@@ -32,6 +32,9 @@ struct Encoding {
 // Decodes the DataArray `tag` into doubles (every VTK scalar type; integers up to 2^53 exactly).
 bool decode(const Tag& tag, const Encoding& enc, std::vector<double>& out, std::string& error);
 
+// Appends the base64 encoding (RFC 4648, with padding) of `bytes` to `out`.
+void base64_encode(std::string_view bytes, std::string& out);
+
 // Decodes base64 from `text` (whitespace ignored, padding may end a group and decoding continues)
 // until `want` bytes are in `out` or the text ends; returns the characters consumed.
 std::size_t base64_decode(std::string_view text, std::size_t want, std::string& out);

@@ -1,6 +1,8 @@
-// VTK XML UnstructuredGrid writer (VTK file formats, "XML File Formats", version 1.0): raw appended
-// binary data, little-endian, UInt64 headers, no compression. Hexes are VTK_HEXAHEDRON (12) and
-// quads VTK_QUAD (9) in our own corner order, which is VTK's.
+// VTK XML UnstructuredGrid writer (VTK file formats, "XML File Formats", version 1.0): appended
+// data in base64 (each array: base64 of its UInt64 byte count followed by its little-endian bytes),
+// no compression. Not raw binary: meshio 5.0 (hence hexq.py) mislocates small arrays of raw
+// appended files when it re-bases their offsets, so raw files with empty sets failed to read.
+// Hexes are VTK_HEXAHEDRON (12) and quads VTK_QUAD (9) in our own corner order, which is VTK's.
 //
 // Arrays: point data owner_dim, owner_id (Int32), owner_u, owner_v (Float64); cell data block
 // (the Block::id of a hex, 0 for quads), cad_face (quads; -1 for hexes), scaled_jacobian when
@@ -16,6 +18,7 @@
 
 #include "io/formats.h"
 #include "io/io_util.h"
+#include "io/vtu_data.h"
 
 namespace geode::io {
 
@@ -80,7 +83,7 @@ void declare(std::string& xml, const std::vector<Array>& arrays, std::uint64_t& 
       xml += " NumberOfTuples=\"" + std::to_string(a.bytes.size() / item / a.components) + "\"";
     }
     xml += " format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
-    offset += 8 + a.bytes.size();
+    offset += (8 + a.bytes.size() + 2) / 3 * 4;  // base64 length of header + data
   }
 }
 
@@ -190,24 +193,18 @@ Status write_vtu(const std::string& tmp_path, const std::string& path, const Mes
   declare(x, {points}, off, "        ", false);
   x += "      </Points>\n      <Cells>\n";
   declare(x, cells, off, "        ", false);
-  x += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
+  x += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"base64\">\n   _";
   x.reserve(x.size() + off + 64);
-  for (const std::vector<Array>* group : {&field, &pdata, &cdata})
-    for (const Array& a : *group) {
-      std::uint64_t n = a.bytes.size();
-      x.append(reinterpret_cast<const char*>(&n), 8);
-      x += a.bytes;
-    }
-  {
-    std::uint64_t n = points.bytes.size();
-    x.append(reinterpret_cast<const char*>(&n), 8);
-    x += points.bytes;
-  }
-  for (const Array& a : cells) {
+  auto append = [&x](const Array& a) {
     std::uint64_t n = a.bytes.size();
-    x.append(reinterpret_cast<const char*>(&n), 8);
-    x += a.bytes;
-  }
+    std::string block(reinterpret_cast<const char*>(&n), 8);
+    block += a.bytes;
+    vtu::base64_encode(block, x);
+  };
+  for (const std::vector<Array>* group : {&field, &pdata, &cdata})
+    for (const Array& a : *group) append(a);
+  append(points);
+  for (const Array& a : cells) append(a);
   x += "\n  </AppendedData>\n</VTKFile>\n";
   return write_text_file(tmp_path, path, x);
 }
