@@ -79,11 +79,16 @@ Stats compute_stats(std::vector<double> values);
 struct HexQuality {
   std::vector<double> scaled_jacobian;  // per hex
   Stats sj;
-  std::size_t inverted = 0;
-  std::size_t invalid = 0;
-  Index worst = kNone;                  // hex of the minimum scaled Jacobian
-  double volume = 0.0;                  // sum of hex volumes
+  std::size_t inverted = 0;             // hexes with a corner Jacobian <= 0 (hex_inverted)
+  std::size_t invalid = 0;              // hexes not proven to have det J > 0 everywhere: the
+                                        // inverted ones, those negative inside, and any the
+                                        // subdivision bound left undecided (hex_validity)
+  Index worst = kNone;                  // hex of the minimum scaled Jacobian (first on ties)
+  double volume = 0.0;                  // sum of the signed hex volumes
 };
+// Per-hex values computed on ctx.threads workers (oneTBB), reductions in index order: the result is
+// the same at any thread count. The degenerate-edge tolerance is 1e-14 * the bounding-box diagonal
+// of the nodes used by hexes (hexq.py's).
 HexQuality hex_quality(const Mesh& mesh, const Context& ctx = {});
 
 struct QuadQuality {

@@ -144,3 +144,66 @@ TEST(OwnerRule, WorseWarmProjectionFallsBackToGlobalSearch) {
 
 }  // namespace
 }  // namespace geode
+
+namespace geode {
+namespace {
+
+// The unit sphere as one face: (cos v cos u, cos v sin u, sin v), u periodic in [0, 2 pi),
+// v in [-pi/2, pi/2]; at the poles v = +-pi/2 the u derivative vanishes. No curves.
+class UnitSphere : public CadQuery {
+ public:
+  Index num_vertices() const override { return 0; }
+  Index num_curves() const override { return 0; }
+  Index num_faces() const override { return 1; }
+  Index num_volumes() const override { return 1; }
+  Vec3 vertex_point(Index) const override { return Vec3::Zero(); }
+  ParamRange curve_range(Index) const override { return {}; }
+  CurveEval eval_curve(Index, double) const override { return {}; }
+  Projection project_to_curve(Index, const Vec3&, std::optional<double>) const override { return {}; }
+  std::array<ParamRange, 2> face_range(Index) const override {
+    return {ParamRange{0.0, kTwoPi, true, kTwoPi}, ParamRange{-M_PI / 2, M_PI / 2, false, 0.0}};
+  }
+  FaceEval eval_face(Index, double u, double v) const override {
+    FaceEval e;
+    e.p = Vec3(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
+    e.du = Vec3(-std::cos(v) * std::sin(u), std::cos(v) * std::cos(u), 0);
+    e.dv = Vec3(-std::sin(v) * std::cos(u), -std::sin(v) * std::sin(u), std::cos(v));
+    e.normal = e.p;
+    return e;
+  }
+  Projection project_to_face(Index, const Vec3& p, std::optional<std::array<double, 2>>) const override {
+    Projection r;
+    r.ok = true;
+    r.u = test::UnitCylinder::angle(p);
+    r.v = std::asin(std::clamp(p.z() / p.norm(), -1.0, 1.0));
+    r.p = p.normalized();
+    r.distance = (r.p - p).norm();
+    return r;
+  }
+  std::array<double, 2> face_curvatures(Index, double, double) const override { return {1, 1}; }
+  std::vector<Index> curves_of_face(Index) const override { return {}; }
+  std::vector<Index> faces_of_volume(Index) const override { return {0}; }
+  std::vector<Index> faces_of_curve(Index) const override { return {}; }
+  std::array<Index, 2> vertices_of_curve(Index) const override { return {kNone, kNone}; }
+};
+
+TEST(OwnerRule, PoleTakesUFromTheOtherParents) {
+  const UnitSphere cad;
+  const double top = M_PI / 2;
+  auto node = [&](double u, double v) {
+    return OwnerParent{{OwnerDim::kSurface, 0, u, v}, cad.eval_face(0, u, v).p};
+  };
+  // a quad with one corner at the north pole, whose stored u (0) is arbitrary
+  const Owner o = derive_owner({node(0.0, top), node(kTwoPi - 0.2, 1.3), node(0.1, 1.2),
+                                node(0.4, 1.3)}, cad);
+  EXPECT_EQ(o.dim, OwnerDim::kSurface);
+  EXPECT_NEAR(std::remainder(o.u - 0.1, kTwoPi), 0.0, 1e-12);  // mean of -0.2, 0.1, 0.4
+  EXPECT_NEAR(o.v, (top + 1.3 + 1.2 + 1.3) / 4, 1e-12);
+  // an edge from the pole: u is the other end's
+  const Owner e = derive_owner({node(2.5, top), node(1.0, 1.4)}, cad);
+  EXPECT_NEAR(e.u, 1.0, 1e-12);
+  EXPECT_NEAR(e.v, (top + 1.4) / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace geode
