@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <cstdio>
+#include <cstdlib>
 
 #include "mesher/surface/pave_front.h"
 #include "mesher/surface/smooth.h"
@@ -49,6 +51,7 @@ int remove_doublets(LocalMesh& lm) {
     if (B[(kb + 1) % 4] != w || B[(kb + 3) % 4] != x) continue;
     const Index yb = B[(kb + 2) % 4];
     A = {x, ya, w, yb};
+    if (std::getenv("PAVE_DEBUG")) std::fprintf(stderr, "doublet -> fixed %d%d%d%d sj %.3f\n", lm.fixed(x), lm.fixed(ya), lm.fixed(w), lm.fixed(yb), local_quad_sj(lm, A));
     lm.quads[q2][0] = kNone;
     dirty[q1] = dirty[q2] = 1;
     ++removed;
@@ -93,7 +96,9 @@ int swap_round(LocalMesh& lm, const std::vector<int>& ideal_of, double min_sj) {
       if (gain <= best_gain || val[hx[0]] <= 2 || val[hx[3]] <= 2) continue;
       const LocalQuad n1{hx[s], hx[s + 1], hx[s + 2], hx[s + 3]};
       const LocalQuad n2{hx[s + 3], hx[(s + 4) % 6], hx[(s + 5) % 6], hx[s]};
-      if (local_quad_sj(lm, n1) < min_sj || local_quad_sj(lm, n2) < min_sj) continue;
+      const double now = std::min(local_quad_sj(lm, n1), local_quad_sj(lm, n2));
+      const double was = std::min(local_quad_sj(lm, A), local_quad_sj(lm, B));
+      if (now < min_sj && now < was) continue;
       best_gain = gain;
       best_s = s;
     }

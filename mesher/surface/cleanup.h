@@ -6,7 +6,7 @@
 // - diagonal swap (edge flip): the edge shared by two quads is replaced by one of the two other
 //   diagonals of their hexagon when that lowers the sum of squared valence deviations (interior
 //   ideal 4; a boundary node's ideal follows its angle: round(angle / 90) + 1) and the two new
-//   quads stay valid (scaled Jacobian above min_sj).
+//   quads stay good (scaled Jacobian above min_sj, or no worse than before).
 // Not done: the 3-5 pair collapse and the other composite operations of the paper.
 #pragma once
 #include "mesher/core/cad_query.h"
@@ -16,7 +16,8 @@ namespace geode::surface {
 
 struct CleanupOptions {
   int passes = 4;        // rounds of doublet removal then swaps
-  double min_sj = 0.05;  // a swap must leave both quads above this oriented scaled Jacobian
+  double min_sj = 0.4;   // a swap must leave both quads above this oriented scaled Jacobian, or
+                         // at least no worse than the two it replaces
 };
 
 struct CleanupReport {

@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 #include <tuple>
+#include <cstdio>
+#include <cstdlib>
 
 #include "mesher/surface/pave_front.h"
 
@@ -12,6 +14,18 @@ namespace geode::surface {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+
+constexpr Index kCentre = -2;  // placeholder for a closure's centre node
+
+// The best closure found for a small loop: its quads (kCentre for the centre node) and the
+// minimum scaled Jacobian over them.
+struct Closure {
+  double score = -std::numeric_limits<double>::infinity();
+  std::vector<LocalQuad> quads;
+  bool centre = false;
+  Vec3 p, n;
+  std::array<double, 2> uv{};
+};
 
 struct Paver {
   const CadQuery& cad;
@@ -30,16 +44,19 @@ struct Paver {
   }
   double height(Index a, Index b, Index c) const {
     const double avg = 0.5 * ((lm.p[a] - lm.p[b]).norm() + (lm.p[c] - lm.p[b]).norm());
-    if (!size) return avg;
-    return opt.size_blend * size(lm.p[b]) + (1 - opt.size_blend) * avg;
+    return opt.size_blend * target_size(b) + (1 - opt.size_blend) * avg;
   }
   double sj(const LocalQuad& q) const { return local_quad_sj(lm, q); }
+  double mean_edge = 1.0;  // mean boundary edge length: the size when no SizeFn is given
+  double target_size(Index b) const { return size ? size(lm.p[b]) : mean_edge; }
   // A tentative node (projected onto the face); drop_node() removes the last one.
   Index node(const Vec3& x, Index from) { return add_free_node(cad, lm, x, lm.uv[from]); }
   void drop_node() {
     lm.p.pop_back(); lm.n.pop_back(); lm.uv.pop_back(); lm.global.pop_back();
   }
-  void emit(const LocalQuad& q) { lm.quads.push_back(q); }
+  const char* op = "";
+  double min_sj = opt.min_new_sj;  // lowered when the front is stuck
+  void emit(const LocalQuad& q) { if (getenv("PAVE_DEBUG")) fprintf(stderr, "low quad %s sj %.3f fixed %d%d%d%d loops %zu size %zu\n", op, sj(q), lm.fixed(q[0]), lm.fixed(q[1]), lm.fixed(q[2]), lm.fixed(q[3]), loops.size(), loops.empty()?0:loops[0].size()); lm.quads.push_back(q); }
   // Loop l rotated so that position k comes first.
   FrontLoop rotated(Index l, Index k) const {
     const FrontLoop& L = loops[l];
@@ -59,7 +76,10 @@ struct Paver {
     for (FrontLoop& w : with) if (w.size() > 2) loops.push_back(std::move(w));
   }
 
-  bool close_small(Index l, double accept);
+  Closure split_closure(const FrontLoop& r) const;
+  Closure best_closure(const FrontLoop& L);
+  void emit_closure(Index l, const Closure& c);
+  bool closable(const FrontLoop& part);
   bool fan(Index l);
   bool seam(Index l, Index k);
   bool close_ends(Index l, Index k);
@@ -73,70 +93,85 @@ struct Paver {
 
 // ------------------------------------------------------------------------------------ closure
 
-// Best split of a 6-loop into two quads: (r0..r3) and (r3, r4, r5, r0) for the 3 rotations.
-double best_six(const Paver& P, const FrontLoop& r, std::array<LocalQuad, 2>& out) {
-  double best = -std::numeric_limits<double>::infinity();
-  for (int s = 0; s < 3; ++s) {
-    const LocalQuad q1{r[s], r[s + 1], r[s + 2], r[s + 3]};
-    const LocalQuad q2{r[s + 3], r[(s + 4) % 6], r[(s + 5) % 6], r[s]};
-    const double m = std::min(P.sj(q1), P.sj(q2));
-    if (m > best) { best = m; out = {q1, q2}; }
+// Quadrangulations of an even loop by splitting off one quad (r[i] .. r[i+3]) at a time, for
+// loops of up to 10 nodes (a 6-loop thereby gets its three two-quad splits).
+Closure Paver::split_closure(const FrontLoop& r) const {
+  Closure best;
+  const Index n = static_cast<Index>(r.size());
+  if (n == 4) {
+    best.quads = {{r[0], r[1], r[2], r[3]}};
+    best.score = sj(best.quads[0]);
+    return best;
+  }
+  if (n > 10 || n % 2 != 0) return best;
+  for (Index i = 0; i < (n == 6 ? 3 : n); ++i) {
+    const LocalQuad q{at(r, i), at(r, i + 1), at(r, i + 2), at(r, i + 3)};
+    const double s = sj(q);
+    if (s <= best.score) continue;
+    FrontLoop rest;
+    for (Index k = 3; k <= n; ++k) rest.push_back(at(r, i + k));  // r[i+3] .. r[i+n]
+    Closure c = split_closure(rest);
+    const double m = std::min(s, c.score);
+    if (m > best.score) {
+      best.score = m;
+      best.quads = std::move(c.quads);
+      best.quads.push_back(q);
+    }
   }
   return best;
 }
 
-bool Paver::close_small(Index l, double accept) {
-  const FrontLoop L = loops[l];
-  const std::size_t n = L.size();
-  if (n == 4) {
-    emit({L[0], L[1], L[2], L[3]});
-    replace_loop(l, {});
-    return true;
-  }
-  if (n == 6) {
-    std::array<LocalQuad, 2> q;
-    if (best_six(*this, L, q) < accept) return false;
-    emit(q[0]); emit(q[1]);
-    replace_loop(l, {});
-    return true;
-  }
-  if (n != 8) return false;
-  // Centre template (2 parities) and the 4 + 6 splits (8 rotations).
-  std::vector<LocalQuad> best_quads;
-  double best = -std::numeric_limits<double>::infinity();
+// Split closures, and the centre fan (n/2 quads around one new node, both parities) for loops of
+// 6 to 12 nodes.
+Closure Paver::best_closure(const FrontLoop& L) {
+  const Index n = static_cast<Index>(L.size());
+  Closure best = split_closure(L);
+  if (n < 6 || n > 12) return best;
   Vec3 c = Vec3::Zero();
   for (Index i : L) c += lm.p[i];
-  const Index centre = node(c / 8.0, L[0]);
+  const Index centre = node(c / double(n), L[0]);
   for (int s = 0; s < 2; ++s) {
-    std::vector<LocalQuad> qs;
-    double m = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < 4; ++i) {
-      qs.push_back({L[(2 * i + s) % 8], L[(2 * i + s + 1) % 8], L[(2 * i + s + 2) % 8], centre});
-      m = std::min(m, sj(qs.back()));
+    Closure f;
+    f.score = std::numeric_limits<double>::infinity();
+    for (Index i = 0; i < n / 2; ++i) {
+      const LocalQuad q{at(L, 2 * i + s), at(L, 2 * i + s + 1), at(L, 2 * i + s + 2), centre};
+      f.score = std::min(f.score, sj(q));
+      f.quads.push_back({q[0], q[1], q[2], kCentre});
     }
-    if (m > best) { best = m; best_quads = qs; }
+    if (f.score > best.score) {
+      best = std::move(f);
+      best.centre = true;
+      best.p = lm.p[centre]; best.n = lm.n[centre]; best.uv = lm.uv[centre];
+    }
   }
-  bool uses_centre = !best_quads.empty();
-  for (int s = 0; s < 8; ++s) {
-    const LocalQuad q1{L[s], L[(s + 1) % 8], L[(s + 2) % 8], L[(s + 3) % 8]};
-    FrontLoop r{L[(s + 3) % 8], L[(s + 4) % 8], L[(s + 5) % 8], L[(s + 6) % 8], L[(s + 7) % 8], L[s]};
-    std::array<LocalQuad, 2> q;
-    const double m = std::min(sj(q1), best_six(*this, r, q));
-    if (m > best) { best = m; best_quads = {q1, q[0], q[1]}; uses_centre = false; }
-  }
-  if (best < accept) { drop_node(); return false; }
-  if (!uses_centre) drop_node();
-  for (const LocalQuad& q : best_quads) emit(q);
-  replace_loop(l, {});
-  return true;
+  drop_node();
+  return best;
 }
 
-// Last resort for a loop no operation advances: a centre node and a fan of quads.
+void Paver::emit_closure(Index l, const Closure& c) {
+  const Index centre = c.centre ? lm.add(c.p, c.n, c.uv[0], c.uv[1], kNone) : kNone;
+  for (LocalQuad q : c.quads) {
+    for (Index& i : q) if (i == kCentre) i = centre;
+    emit(q);
+  }
+  replace_loop(l, {});
+}
+
+// Closure quality a loop split may leave behind: parts of more than 10 nodes are left to paving.
+bool Paver::closable(const FrontLoop& part) {
+  return part.size() > 10 || best_closure(part).score >= opt.min_closure_sj;
+}
+
+// Last resort for a loop no operation advances: its best small-loop closure, else a centre node
+// and a fan of quads when that is valid.
 bool Paver::fan(Index l) {
   const FrontLoop L = loops[l];
   const Index n = static_cast<Index>(L.size());
   if (n % 2 != 0 || n < 4) return false;
-  if (n <= 8 && close_small(l, -1.0)) return true;
+  if (n <= 12) {
+    const Closure c = best_closure(L);
+    if (c.score > 0 || n == 4) { emit_closure(l, c); return true; }
+  }
   Vec3 c = Vec3::Zero();
   for (Index i : L) c += lm.p[i];
   const Index centre = node(c / n, L[0]);
@@ -159,9 +194,21 @@ bool Paver::fan(Index l) {
 
 // -------------------------------------------------------------------------------- operations
 
+// A direction in the tangent plane at node i: the unit vector toward x rotated by `turn` radians
+// about the normal (counter-clockwise seen from outside).
+Vec3 turned(const LocalMesh& lm, Index i, const Vec3& x, double turn) {
+  const Vec3& n = lm.n[i];
+  Vec3 e = x - lm.p[i];
+  e -= e.dot(n) * n;
+  e.normalize();
+  return std::cos(turn) * e + std::sin(turn) * n.cross(e);
+}
+
+
 // Seam (Blacker and Stephenson 1991, section 3.3): a small angle at b closes by merging its
 // neighbours a and c (the fixed one stays; two free ones meet half-way). Front -2, no quad.
 bool Paver::seam(Index l, Index k) {
+  op = "seam";
   const FrontLoop& L = loops[l];
   const Index a = at(L, k - 1), c = at(L, k + 1);
   if (lm.fixed(a) && lm.fixed(c)) return false;
@@ -183,7 +230,7 @@ bool Paver::seam(Index l, Index k) {
     for (Index& i : q) if (i == gone) { i = keep; touched = true; }
     if (touched || std::find(q.begin(), q.end(), keep) != q.end()) m = std::min(m, sj(q));
   }
-  if (!(m > 0)) {
+  if (!(m >= min_sj)) {
     lm.quads = saved_quads;
     lm.p[keep] = p0; lm.n[keep] = n0; lm.uv[keep] = uv0;
     return false;
@@ -198,10 +245,11 @@ bool Paver::seam(Index l, Index k) {
 
 // Two adjacent row ends b and c: the quad (a, b, c, d) closes them. Front -2.
 bool Paver::close_ends(Index l, Index k) {
+  op = "close_ends";
   const FrontLoop& L = loops[l];
   if (L.size() <= 4) return false;
   const LocalQuad q{at(L, k - 1), at(L, k), at(L, k + 1), at(L, k + 2)};
-  if (sj(q) < opt.min_new_sj) return false;
+  if (sj(q) < min_sj) return false;
   const double r = 3 * (lm.p[q[3]] - lm.p[q[0]]).norm() + (lm.p[q[1]] - lm.p[q[0]]).norm();
   if (!front_clear(lm, loops, {{q[3], q[0]}}, q, q[1], r)) return false;
   emit(q);
@@ -215,10 +263,11 @@ bool Paver::close_ends(Index l, Index k) {
 // of loop m. In the same loop this splits it into [c .. f] and [f .. a] (both must be even); with
 // another loop (a hole) it merges the two.
 bool Paver::join(Index l, Index k, Index m, Index j) {
+  op = "join";
   const FrontLoop& L = loops[l];
   const Index a = at(L, k - 1), b = at(L, k), c = at(L, k + 1), f = loops[m][j];
   const LocalQuad q{a, b, c, f};
-  if (sj(q) < opt.min_new_sj) return false;
+  if (sj(q) < min_sj) return false;
   const double r = 3 * ((lm.p[f] - lm.p[b]).norm() + (lm.p[c] - lm.p[b]).norm());
   if (!front_clear(lm, loops, {{c, f}, {f, a}}, q, b, r)) return false;
   FrontLoop rb = rotated(l, k);  // [b, c, X..., f, Y..., a]
@@ -226,8 +275,9 @@ bool Paver::join(Index l, Index k, Index m, Index j) {
     const Index jf = (j - k + static_cast<Index>(L.size())) % static_cast<Index>(L.size());
     const Index n = static_cast<Index>(rb.size());
     if (jf < 3 || jf > n - 3 || jf % 2 != 0) return false;  // parts [c..f] and [f..a] even, > 2
-    emit(q);
     FrontLoop one(rb.begin() + 1, rb.begin() + jf + 1), two(rb.begin() + jf, rb.end());
+    if (!closable(one) || !closable(two)) return false;
+    emit(q);
     replace_loop(l, {std::move(one), std::move(two)});
     return true;
   }
@@ -246,17 +296,29 @@ bool Paver::join(Index l, Index k, Index m, Index j) {
 // Row end at b: the quad (a, b, c, P), P completing the parallelogram, or an existing front node
 // near P (join). The front keeps its size.
 bool Paver::row_end(Index l, Index k) {
+  op = "row_end";
   const FrontLoop& L = loops[l];
   const Index a = at(L, k - 1), b = at(L, k), c = at(L, k + 1);
-  const double h = height(a, b, c);
-  const Vec3 target = lm.p[a] + lm.p[c] - lm.p[b];
+  const double h = height(a, b, c), hs = target_size(b);
+  // Between the parallelogram point and the point at the row height along the bisector.
+  const double theta = front_angle(lm, a, b, c);
+  const Vec3 bis = turned(lm, b, lm.p[c], 0.5 * theta);
+  const Vec3 target = 0.5 * (lm.p[a] + lm.p[c] - lm.p[b]) +
+                      0.5 * (lm.p[b] + 2 * h * std::max(0.5, std::cos(0.5 * theta)) * bis);
+  // Tuck: where the front is crowded (the new edges would be short), the quad on the next or
+  // previous node removes two front nodes instead.
+  if (loops[l].size() > 6 && std::min((target - lm.p[a]).norm(), (target - lm.p[c]).norm()) < 0.6 * hs) {
+    const double sn = sj({a, b, c, at(L, k + 2)}), sp = sj({at(L, k - 2), a, b, c});
+    if (sn >= sp ? (close_ends(l, k) || close_ends(l, k - 1)) : (close_ends(l, k - 1) || close_ends(l, k)))
+      return true;
+  }
   const FrontHit hit = nearest_front_node(lm, loops, target, lm.n[b], {a, b, c}, opt.join_radius * h);
   if (hit.loop != kNone && join(l, k, hit.loop, hit.pos)) return true;
   const Index p = node(target, b);
   const LocalQuad q{a, b, c, p};
   const double r = 4 * h + (lm.p[p] - lm.p[b]).norm();
   const FrontHit close = nearest_front_node(lm, loops, lm.p[p], lm.n[b], {a, b, c}, 0.4 * h);
-  if (close.loop != kNone || sj(q) < opt.min_new_sj ||
+  if (close.loop != kNone || sj(q) < min_sj ||
       !front_clear(lm, loops, {{c, p}, {p, a}}, q, b, r)) {
     drop_node();
     return false;
@@ -266,20 +328,11 @@ bool Paver::row_end(Index l, Index k) {
   return true;
 }
 
-// A direction in the tangent plane at node i: the unit vector toward x rotated by `turn` radians
-// about the normal (counter-clockwise seen from outside).
-Vec3 turned(const LocalMesh& lm, Index i, const Vec3& x, double turn) {
-  const Vec3& n = lm.n[i];
-  Vec3 e = x - lm.p[i];
-  e -= e.dot(n) * n;
-  e.normalize();
-  return std::cos(turn) * e + std::sin(turn) * n.cross(e);
-}
-
 // Side, corner or reversal at b: a quad on the edge (b, c) with new nodes above b and c at the row
 // height. Front +2. Above a corner or reversal the new edge is square to (b, c), so that b later
 // gets the two or three more quads its angle calls for.
 bool Paver::insert(Index l, Index k) {
+  op = "insert";
   const FrontLoop& L = loops[l];
   const Index a = at(L, k - 1), b = at(L, k), c = at(L, k + 1), d = at(L, k + 2);
   const double tb = front_angle(lm, a, b, c), tc = front_angle(lm, b, c, d);
@@ -293,7 +346,7 @@ bool Paver::insert(Index l, Index k) {
     return false;
   const Index nb = node(xb, b), nc = node(xc, c);
   const LocalQuad q{b, c, nc, nb};
-  if (sj(q) < opt.min_new_sj ||
+  if (sj(q) < min_sj ||
       !front_clear(lm, loops, {{c, nc}, {nc, nb}, {nb, b}}, q, b, 5 * h)) {
     drop_node(); drop_node();
     return false;
@@ -309,11 +362,12 @@ bool Paver::insert(Index l, Index k) {
 // Fronts that meet: the quad (b, c, x, y) on the front edge (b, c) and an opposite front edge
 // (x, y) less than bridge_gap row heights away. Splits the loop (even parts) or merges two loops.
 bool Paver::bridge(Index l, Index k) {
+  op = "bridge";
   const FrontLoop& L = loops[l];
   const Index n = static_cast<Index>(L.size());
   const Index a = at(L, k - 1), b = at(L, k), c = at(L, k + 1), d = at(L, k + 2);
   const double h = height(a, b, c), gap = opt.bridge_gap * h;
-  double best = opt.min_new_sj;
+  double best = min_sj;
   Index bm = kNone, bj = kNone;
   for (Index m = 0; m < static_cast<Index>(loops.size()); ++m) {
     const Index nm = static_cast<Index>(loops[m].size());
@@ -325,6 +379,12 @@ bool Paver::bridge(Index l, Index k) {
       if (m == l) {  // parts [c .. x] and [b, y .. a]: sizes jx and n - jx, even and > 2
         const Index jx = (j - k + n) % n;
         if (jx < 3 || n - jx < 4 || jx % 2 != 0) continue;
+        if (jx <= 10 || n - jx <= 10) {
+          FrontLoop rb = rotated(l, k);
+          FrontLoop one(rb.begin() + 1, rb.begin() + jx + 1), two{b};
+          two.insert(two.end(), rb.begin() + jx + 1, rb.end());
+          if (!closable(one) || !closable(two)) continue;
+        }
       }
       const LocalQuad q{b, c, x, y};
       const double s = sj(q);
@@ -378,16 +438,28 @@ bool Paver::try_node(Index l, Index k, double theta) {
 
 bool Paver::step() {
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l) {
-    if (loops[l].size() <= 2) { replace_loop(l, {}); return true; }
-    if (loops[l].size() <= 8 && close_small(l, loops[l].size() == 8 ? 0.3 : 0.0)) return true;
+    const std::size_t n = loops[l].size();
+    if (n <= 2) { replace_loop(l, {}); return true; }
+    if (n > 12) continue;
+    const Closure c = best_closure(loops[l]);
+    const double need = n == 4 ? -2.0 : n == 6 ? 0.2 : n == 8 ? 0.3 : 0.45;
+    if (c.score >= need) { emit_closure(l, c); return true; }
   }
   std::vector<std::tuple<double, Index, Index>> cand;
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l)
     for (Index k = 0; k < static_cast<Index>(loops[l].size()); ++k) cand.emplace_back(angle(l, k), l, k);
   std::sort(cand.begin(), cand.end());
-  const std::size_t tries = std::min<std::size_t>(cand.size(), 64);
-  for (std::size_t i = 0; i < tries; ++i)
-    if (try_node(std::get<1>(cand[i]), std::get<2>(cand[i]), std::get<0>(cand[i]))) return true;
+  // Stuck: all candidates, then a lower bar for new quads, then closures and fans.
+  for (const double bar : {opt.min_new_sj, 0.5 * opt.min_new_sj, 0.02}) {
+    min_sj = bar;
+    const std::size_t tries = bar == opt.min_new_sj ? std::min<std::size_t>(cand.size(), 64) : cand.size();
+    for (std::size_t i = 0; i < tries; ++i)
+      if (try_node(std::get<1>(cand[i]), std::get<2>(cand[i]), std::get<0>(cand[i]))) {
+        min_sj = opt.min_new_sj;
+        return true;
+      }
+  }
+  min_sj = opt.min_new_sj;
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l)
     if (fan(l)) return true;
   return false;
@@ -399,13 +471,18 @@ Status pave_face(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, c
                  const PaveOptions& opt, LocalMesh& lm, const Context& ctx) {
   Paver P{cad, size, opt, lm, add_boundary_loops(cad, b, mesh, true, lm)};
   Index total = 0;
-  for (const FrontLoop& L : P.loops) total += static_cast<Index>(L.size());
+  double length = 0;
+  for (const FrontLoop& L : P.loops) {
+    total += static_cast<Index>(L.size());
+    for (std::size_t k = 0; k < L.size(); ++k) length += (lm.p[L[(k + 1) % L.size()]] - lm.p[L[k]]).norm();
+  }
+  P.mean_edge = total > 0 ? length / total : 1.0;
   if (total % 2 != 0)
     return Status::Failed("pave: face " + std::to_string(b.face) + " has an odd boundary (" +
                           std::to_string(total) + " intervals)");
   while (!P.loops.empty()) {
     if (ctx.stop()) return Status::Failed("pave: cancelled");
-    if (static_cast<Index>(lm.quads.size()) > opt.max_quads)
+    if (static_cast<Index>(lm.quads.size()) > std::min<double>(opt.max_quads, 4.0 * total * total + 100))
       return Status::Failed("pave: face " + std::to_string(b.face) + " exceeded max_quads");
     if (!P.step())
       return Status::Failed("pave: face " + std::to_string(b.face) + ": no operation advances a " +

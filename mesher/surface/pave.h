@@ -44,7 +44,8 @@ struct PaveOptions {
   double join_radius = 0.55;  // x row height: an existing front node this near a new node's place
                               // is used instead (front joining)
   double bridge_gap = 1.6;    // x row height: fronts nearer than this are bridged, not advanced
-  double min_new_sj = 0.2;    // scaled Jacobian a new quad must reach (a fallback accepts > 0)
+  double min_new_sj = 0.2;    // scaled Jacobian a new quad must reach (a stuck front lowers it)
+  double min_closure_sj = 0.3;  // a loop split must leave parts of <= 10 nodes closable this well
   double size_blend = 0.5;    // row height = blend * size(p) + (1 - blend) * local front edge
   Index max_quads = 2000000;  // hard stop
 };

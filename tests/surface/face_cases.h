@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <set>
+#include <cstdio>
+#include <cstdlib>
 
 #include "mesher/core/quality.h"
 #include "mesher/surface/local_mesh.h"
@@ -150,6 +152,10 @@ inline FaceFigures face_figures(const AnalyticCad& cad, const Mesh& mesh, Index 
     const Projection pr = cad.project_to_face(face, c);
     const Vec3 n = surface::face_normal(cad, face, pr.u, pr.v);
     const double sj = surface::oriented_quad_sj(p, n);
+    if (sj < f.min_sj && std::getenv("PAVE_DEBUG"))
+      std::fprintf(stderr, "worst so far %.3f boundary corners %d%d%d%d\n", sj,
+                   mesh.quads[q][0] < first_new, mesh.quads[q][1] < first_new,
+                   mesh.quads[q][2] < first_new, mesh.quads[q][3] < first_new);
     f.min_sj = std::min(f.min_sj, sj);
     sum += sj;
     if (sj <= 0) ++f.inverted;
@@ -177,4 +183,26 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+}  // namespace geode::test
+
+namespace geode::test {
+// Debug aid: an SVG of the face's quads projected on (x, y) (or (x, z) when `xz`), quads with
+// scaled Jacobian below 0.3 filled red. Written only when the test asks for it.
+inline void write_svg(const AnalyticCad& cad, const Mesh& mesh, Index face, const char* path,
+                      bool xz = false) {
+  std::FILE* f = std::fopen(path, "w");
+  if (!f) return;
+  std::fprintf(f, "<svg xmlns='http://www.w3.org/2000/svg' width='800' height='800' viewBox='-1.2 -1.2 2.4 2.4'>\n<rect x='-2' y='-2' width='5' height='5' fill='white'/>\n");
+  for (Index q = 0; q < mesh.num_quads(); ++q) {
+    if (mesh.quad_face[q] != face) continue;
+    const auto p = mesh.quad_points(q);
+    const Projection pr = cad.project_to_face(face, 0.25 * (p[0] + p[1] + p[2] + p[3]));
+    const double sj = surface::oriented_quad_sj(p, surface::face_normal(cad, face, pr.u, pr.v));
+    std::fprintf(f, "<polygon fill='%s' stroke='black' stroke-width='0.004' points='", sj < 0.3 ? "red" : "none");
+    for (const Vec3& x : p) std::fprintf(f, "%g,%g ", x.x(), -(xz ? x.z() : x.y()));
+    std::fprintf(f, "'/>\n");
+  }
+  std::fprintf(f, "</svg>\n");
+  std::fclose(f);
+}
 }  // namespace geode::test

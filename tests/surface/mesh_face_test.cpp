@@ -29,6 +29,8 @@ FaceRun run(AnalyticCad& cad, Mesh& mesh, const FaceBoundary& b, const char* nam
   r.status = mesh_face(cad, b, [h](const Vec3&) { return h; }, opt, mesh, {}, &r.report);
   r.seconds = seconds_since(t0);
   r.fig = face_figures(cad, mesh, b.face, first);
+  if (const char* dir = std::getenv("SURFACE_SVG_DIR"))
+    write_svg(cad, mesh, b.face, (std::string(dir) + "/" + name + ".svg").c_str());
   for (std::size_t k = 0; k < boundary.size(); ++k)
     EXPECT_EQ(boundary[k], mesh.nodes.point(b.loop_nodes[k])) << name << ": boundary moved";
   std::printf("[figures] %-22s %-4s quads %5d  minSJ %.3f  meanSJ %.3f  val4 %.2f  %.3fs  %s\n",
