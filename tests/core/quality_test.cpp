@@ -148,6 +148,16 @@ TEST(HexQuality, NegativeInsideWithPositiveCorners) {
   EXPECT_FALSE(hex_valid_exact(inside_negative_hex(1.0, 1.0)));
 }
 
+TEST(HexQuality, UndecidedAtTheBoundCountsInvalid) {
+  ValidityOptions no_split;
+  no_split.max_depth = 0;  // the root box is inconclusive (negative interior coefficient)
+  const HexValidity v = hex_validity(inside_negative_hex(1.0, 3.0), no_split);
+  EXPECT_FALSE(v.valid);
+  EXPECT_FALSE(v.decided);
+  EXPECT_EQ(v.boxes, 1);
+  EXPECT_TRUE(hex_validity(unit_cube(), no_split).valid);  // all coefficients positive: no split
+}
+
 TEST(HexQuality, RandomSmallPerturbationsAreValid) {
   // Perturbations below 1/6 keep J = I + E diagonally dominant everywhere: provably valid.
   std::mt19937 rng(11);
