@@ -101,8 +101,14 @@ std::size_t count_duplicate_nodes(const Nodes& nodes, const std::vector<Index>& 
                                   Index* first) {
   if (first) *first = kNone;
   if (which.size() < 2 || !(tol > 0.0)) return 0;
-  Vec3 lo = nodes.point(which[0]);
-  for (Index i : which) lo = lo.cwiseMin(nodes.point(i));
+  Vec3 lo = nodes.point(which[0]), hi = lo;
+  for (Index i : which) {
+    lo = lo.cwiseMin(nodes.point(i));
+    hi = hi.cwiseMax(nodes.point(i));
+  }
+  // Cells of size >= tol hold every pair within tol in 27 neighbouring cells; coarsen them so the
+  // integer cell coordinates stay far from overflow (distances are still compared exactly).
+  const double cell = std::max(tol, 1e-15 * (hi - lo).maxCoeff());
   struct Cell {
     std::int64_t x, y, z;
     Index node;
@@ -115,7 +121,7 @@ std::size_t count_duplicate_nodes(const Nodes& nodes, const std::vector<Index>& 
   };
   std::vector<Cell> cells(which.size());
   for (std::size_t k = 0; k < which.size(); ++k) {
-    const Vec3 q = (nodes.point(which[k]) - lo) / tol;
+    const Vec3 q = (nodes.point(which[k]) - lo) / cell;
     cells[k] = {static_cast<std::int64_t>(std::floor(q.x())), static_cast<std::int64_t>(std::floor(q.y())),
                 static_cast<std::int64_t>(std::floor(q.z())), which[k]};
   }
