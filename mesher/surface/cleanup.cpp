@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <cstdio>
-#include <cstdlib>
 
 #include "mesher/surface/pave_front.h"
 #include "mesher/surface/smooth.h"
@@ -51,7 +49,6 @@ int remove_doublets(LocalMesh& lm) {
     if (B[(kb + 1) % 4] != w || B[(kb + 3) % 4] != x) continue;
     const Index yb = B[(kb + 2) % 4];
     A = {x, ya, w, yb};
-    if (std::getenv("PAVE_DEBUG")) std::fprintf(stderr, "doublet -> fixed %d%d%d%d sj %.3f\n", lm.fixed(x), lm.fixed(ya), lm.fixed(w), lm.fixed(yb), local_quad_sj(lm, A));
     lm.quads[q2][0] = kNone;
     dirty[q1] = dirty[q2] = 1;
     ++removed;
@@ -86,20 +83,24 @@ int swap_round(LocalMesh& lm, const std::vector<int>& ideal_of, double min_sj) {
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
     const int before = deviation(val[hx[0]], ideal(hx[0])) + deviation(val[hx[3]], ideal(hx[3]));
+    const double was = std::min(local_quad_sj(lm, A), local_quad_sj(lm, B));
     int best_gain = 0, best_s = -1;
+    double best_now = was + 0.1;  // a swap that is not a valence gain must raise the quality
     for (int s : {1, 2}) {  // new diagonal hx[s] - hx[s+3]
       const int after_old = deviation(val[hx[0]] - 1, ideal(hx[0])) +
                             deviation(val[hx[3]] - 1, ideal(hx[3]));
       const Index p = hx[s], r = hx[s + 3];
       const int gain = before + deviation(val[p], ideal(p)) + deviation(val[r], ideal(r)) -
                        after_old - deviation(val[p] + 1, ideal(p)) - deviation(val[r] + 1, ideal(r));
-      if (gain <= best_gain || val[hx[0]] <= 2 || val[hx[3]] <= 2) continue;
+      if (val[hx[0]] <= 2 || val[hx[3]] <= 2) continue;
       const LocalQuad n1{hx[s], hx[s + 1], hx[s + 2], hx[s + 3]};
       const LocalQuad n2{hx[s + 3], hx[(s + 4) % 6], hx[(s + 5) % 6], hx[s]};
       const double now = std::min(local_quad_sj(lm, n1), local_quad_sj(lm, n2));
-      const double was = std::min(local_quad_sj(lm, A), local_quad_sj(lm, B));
-      if (now < min_sj && now < was) continue;
-      best_gain = gain;
+      const bool valence_gain = gain > best_gain && (now >= min_sj || now >= was);
+      const bool quality_gain = best_gain == 0 && gain >= -2 && now > best_now;
+      if (!valence_gain && !quality_gain) continue;
+      if (valence_gain) best_gain = gain;
+      best_now = std::max(best_now, now);
       best_s = s;
     }
     if (best_s < 0) continue;
@@ -111,6 +112,57 @@ int swap_round(LocalMesh& lm, const std::vector<int>& ideal_of, double min_sj) {
     ++swaps;
   }
   return swaps;
+}
+
+// A boundary node in a single quad although its angle asks for two or more (a quad with two
+// boundary edges meeting at a flat angle): the quad and a neighbour across one of its two far
+// edges are re-split by the hexagon diagonal through the boundary node (Canann et al.'s boundary
+// repair by swapping). Smoothing then fixes the free nodes.
+int repair_flat_boundary(LocalMesh& lm, const std::vector<int>& ideal_of) {
+  const NodeQuads nq = node_quads(lm);
+  std::map<std::pair<Index, Index>, Index> half;
+  for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
+    if (lm.quads[q][0] != kNone)
+      for (int k = 0; k < 4; ++k) half[{lm.quads[q][k], lm.quads[q][(k + 1) % 4]}] = q;
+  std::vector<char> dirty(lm.quads.size(), 0);
+  int repaired = 0;
+  for (Index b1 = 0; b1 < lm.size(); ++b1) {
+    if (!lm.fixed(b1) || ideal_of[b1] < 3 || nq.off[b1 + 1] - nq.off[b1] != 1) continue;
+    const Index qi = nq.idx[nq.off[b1]];
+    if (dirty[qi]) continue;
+    const LocalQuad Q = lm.quads[qi];
+    const int k = corner(Q, b1);
+    double best = 0;
+    std::array<LocalQuad, 2> out;
+    Index other = kNone;
+    for (int side : {1, 2}) {  // far edges Q[k+1]->Q[k+2] and Q[k+2]->Q[k+3]
+      const Index s0 = Q[(k + side) % 4], s1 = Q[(k + side + 1) % 4];
+      const auto it = half.find({s1, s0});
+      if (it == half.end() || dirty[it->second]) continue;
+      const LocalQuad& R = lm.quads[it->second];
+      const int r = corner(R, s1);  // R = (s1, s0, y, z)
+      const Index y = R[(r + 2) % 4], z = R[(r + 3) % 4];
+      // Hexagon from b1: Q's nodes up to s0, then y, z (R), then Q's nodes from s1 on.
+      std::array<Index, 6> hx;
+      int m = 0;
+      for (int t = 0; t < 4; ++t) {
+        hx[m++] = Q[(k + t) % 4];
+        if (Q[(k + t) % 4] == s0) { hx[m++] = y; hx[m++] = z; }
+      }
+      const LocalQuad n1{hx[0], hx[1], hx[2], hx[3]}, n2{hx[3], hx[4], hx[5], hx[0]};
+      std::array<Index, 6> sorted = hx;
+      std::sort(sorted.begin(), sorted.end());
+      if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
+      const double now = std::min(local_quad_sj(lm, n1), local_quad_sj(lm, n2));
+      if (now > best) { best = now; out = {n1, n2}; other = it->second; }
+    }
+    if (other == kNone) continue;
+    lm.quads[qi] = out[0];
+    lm.quads[other] = out[1];
+    dirty[qi] = dirty[other] = 1;
+    ++repaired;
+  }
+  return repaired;
 }
 
 }  // namespace
@@ -133,7 +185,7 @@ CleanupReport cleanup_local_mesh(LocalMesh& lm, const std::vector<int>& boundary
   CleanupReport r;
   for (int pass = 0; pass < opt.passes; ++pass) {
     const int d = remove_doublets(lm);
-    const int s = swap_round(lm, boundary_ideal, opt.min_sj);
+    const int s = swap_round(lm, boundary_ideal, opt.min_sj) + repair_flat_boundary(lm, boundary_ideal);
     r.doublets += d;
     r.swaps += s;
     if (d == 0 && s == 0) break;

@@ -6,7 +6,10 @@
 // - diagonal swap (edge flip): the edge shared by two quads is replaced by one of the two other
 //   diagonals of their hexagon when that lowers the sum of squared valence deviations (interior
 //   ideal 4; a boundary node's ideal follows its angle: round(angle / 90) + 1) and the two new
-//   quads stay good (scaled Jacobian above min_sj, or no worse than before).
+//   quads stay good (scaled Jacobian above min_sj, or no worse than before); a swap that costs
+//   at most 2 in valence deviation is also made when it raises the two quads' minimum scaled
+//   Jacobian by more than 0.1 (this repairs a quad with two boundary edges at a
+//   flat boundary node, which smoothing cannot).
 // Not done: the 3-5 pair collapse and the other composite operations of the paper.
 #pragma once
 #include "mesher/core/cad_query.h"

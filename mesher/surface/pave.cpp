@@ -149,6 +149,7 @@ Closure Paver::best_closure(const FrontLoop& L) {
 }
 
 void Paver::emit_closure(Index l, const Closure& c) {
+  op = "closure";
   const Index centre = c.centre ? lm.add(c.p, c.n, c.uv[0], c.uv[1], kNone) : kNone;
   for (LocalQuad q : c.quads) {
     for (Index& i : q) if (i == kCentre) i = centre;
@@ -159,7 +160,8 @@ void Paver::emit_closure(Index l, const Closure& c) {
 
 // Closure quality a loop split may leave behind: parts of more than 10 nodes are left to paving.
 bool Paver::closable(const FrontLoop& part) {
-  return part.size() > 10 || best_closure(part).score >= opt.min_closure_sj;
+  return part.size() > 10 ||
+         best_closure(part).score >= std::min(opt.min_closure_sj, min_sj + opt.min_closure_sj - opt.min_new_sj);
 }
 
 // Last resort for a loop no operation advances: its best small-loop closure, else a centre node
@@ -313,7 +315,9 @@ bool Paver::row_end(Index l, Index k) {
       return true;
   }
   const FrontHit hit = nearest_front_node(lm, loops, target, lm.n[b], {a, b, c}, opt.join_radius * h);
-  if (hit.loop != kNone && join(l, k, hit.loop, hit.pos)) return true;
+  // Joins within a loop only: across loops the shared node would pinch the merged front, so
+  // loops merge by bridge() instead.
+  if (hit.loop == l && join(l, k, hit.loop, hit.pos)) return true;
   const Index p = node(target, b);
   const LocalQuad q{a, b, c, p};
   const double r = 4 * h + (lm.p[p] - lm.p[b]).norm();
@@ -449,8 +453,15 @@ bool Paver::step() {
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l)
     for (Index k = 0; k < static_cast<Index>(loops[l].size()); ++k) cand.emplace_back(angle(l, k), l, k);
   std::sort(cand.begin(), cand.end());
-  // Stuck: all candidates, then a lower bar for new quads, then closures and fans.
+  // Stuck: all candidates, then small loops closed less well, then a lower bar for new quads, then
+  // closures and fans.
   for (const double bar : {opt.min_new_sj, 0.5 * opt.min_new_sj, 0.02}) {
+    if (bar < opt.min_new_sj)
+      for (Index l = 0; l < static_cast<Index>(loops.size()); ++l) {
+        if (loops[l].size() > 12) continue;
+        const Closure c = best_closure(loops[l]);
+        if (c.score >= bar) { emit_closure(l, c); return true; }
+      }
     min_sj = bar;
     const std::size_t tries = bar == opt.min_new_sj ? std::min<std::size_t>(cand.size(), 64) : cand.size();
     for (std::size_t i = 0; i < tries; ++i)
