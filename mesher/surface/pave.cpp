@@ -88,6 +88,7 @@ struct Paver {
   bool insert(Index l, Index k);
   bool bridge(Index l, Index k);
   bool try_node(Index l, Index k, double theta);
+  bool row(Index l);
   bool step();
 };
 
@@ -421,6 +422,67 @@ bool Paver::bridge(Index l, Index k) {
   return true;
 }
 
+// Row generation (Blacker and Stephenson 1991, section 3.2) for a whole loop without row ends or
+// reversals: one new node above each side node, three above each corner (two square to the
+// edges, one on the bisector), a quad on every front edge and one more at each corner. Kept only
+// when every quad is valid and clear of all fronts (the new row included) and the new row's edges
+// stay between 0.8 and 1.3 target sizes (a shrinking or growing loop then continues one quad at a
+// time, where tucks and wedges adjust its node count).
+bool Paver::row(Index l) {
+  const FrontLoop L = loops[l];
+  const Index n = static_cast<Index>(L.size());
+  if (n <= 12) return false;
+  std::vector<double> th(n);
+  for (Index k = 0; k < n; ++k) {
+    th[k] = angle(l, k);
+    if (th[k] < opt.end_angle * kDeg || th[k] >= 315 * kDeg) return false;
+  }
+  const Index first_new = lm.size();
+  const auto undo = [&] { while (lm.size() > first_new) drop_node(); return false; };
+  std::vector<std::vector<Index>> nw(n);
+  for (Index k = 0; k < n; ++k) {
+    const Index a = at(L, k - 1), b = L[k], c = at(L, k + 1);
+    const double h = height(a, b, c);
+    const auto put = [&](double turn, double dist) {
+      return node(lm.p[b] + dist * turned(lm, b, lm.p[c], turn), b);
+    };
+    if (th[k] < 225 * kDeg) {
+      nw[k] = {put(0.5 * th[k], h / std::sin(0.5 * th[k]))};
+    } else {
+      const Index n1 = put(th[k] - M_PI / 2, h), d = put(0.5 * th[k], h * std::sqrt(2.0));
+      nw[k] = {n1, d, put(M_PI / 2, h)};
+    }
+  }
+  FrontLoop next;
+  double len = 0, target = 0;
+  for (Index k = 0; k < n; ++k) for (Index i : nw[k]) next.push_back(i);
+  for (std::size_t k = 0; k < next.size(); ++k) {
+    len += (lm.p[next[(k + 1) % next.size()]] - lm.p[next[k]]).norm();
+    target += target_size(next[k]);
+  }
+  if (len < 0.8 * target || len > 1.3 * target) return undo();
+  std::vector<LocalQuad> quads;
+  std::vector<FrontLoop> all = loops;
+  all.push_back(next);
+  for (Index k = 0; k < n; ++k) {
+    const Index b = L[k], c = at(L, k + 1);
+    const Index kn = (k + 1) % n;
+    quads.push_back({b, c, nw[kn].front(), nw[k].back()});
+    if (nw[k].size() == 3) quads.push_back({b, nw[k][2], nw[k][1], nw[k][0]});
+  }
+  for (const LocalQuad& q : quads) {
+    if (sj(q) < min_sj) return undo();
+    std::vector<std::pair<Index, Index>> edges;
+    for (int e = 0; e < 4; ++e)
+      if (!lm.fixed(q[e]) || !lm.fixed(q[(e + 1) % 4])) edges.push_back({q[e], q[(e + 1) % 4]});
+    const double r = 3 * (lm.p[q[2]] - lm.p[q[0]]).norm();
+    if (!front_clear(lm, all, edges, q, q[0], r)) return undo();
+  }
+  for (const LocalQuad& q : quads) emit(q);
+  loops[l] = std::move(next);
+  return true;
+}
+
 bool Paver::try_node(Index l, Index k, double theta) {
   const Index n = static_cast<Index>(loops[l].size());
   if (theta < opt.seam_angle * kDeg && n > 6 && seam(l, k)) return true;
@@ -491,6 +553,8 @@ Status pave_face(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, c
   if (total % 2 != 0)
     return Status::Failed("pave: face " + std::to_string(b.face) + " has an odd boundary (" +
                           std::to_string(total) + " intervals)");
+  for (Index l = 0; l < static_cast<Index>(P.loops.size()); ++l)
+    while (P.row(l)) {}
   while (!P.loops.empty()) {
     if (ctx.stop()) return Status::Failed("pave: cancelled");
     if (static_cast<Index>(lm.quads.size()) > std::min<double>(opt.max_quads, 4.0 * total * total + 100))
