@@ -132,24 +132,28 @@ double load(const char* p) {
   return static_cast<double>(v);
 }
 
-void convert(const std::string& type, std::string& raw, bool swap, std::vector<double>& out) {
-  const int sz = type_size(type);
-  const std::size_t n = raw.size() / static_cast<std::size_t>(sz);
+template <class T>
+void convert_as(std::string& raw, bool swap, std::vector<double>& out) {
+  const std::size_t n = raw.size() / sizeof(T);
   out.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    char* p = raw.data() + k * sz;
-    if (swap) std::reverse(p, p + sz);
-    if (type == "Int8") out[k] = load<std::int8_t>(p);
-    else if (type == "UInt8") out[k] = load<std::uint8_t>(p);
-    else if (type == "Int16") out[k] = load<std::int16_t>(p);
-    else if (type == "UInt16") out[k] = load<std::uint16_t>(p);
-    else if (type == "Int32") out[k] = load<std::int32_t>(p);
-    else if (type == "UInt32") out[k] = load<std::uint32_t>(p);
-    else if (type == "Float32") out[k] = load<float>(p);
-    else if (type == "Int64") out[k] = load<std::int64_t>(p);
-    else if (type == "UInt64") out[k] = load<std::uint64_t>(p);
-    else out[k] = load<double>(p);
+    char* p = raw.data() + k * sizeof(T);
+    if (swap) std::reverse(p, p + sizeof(T));
+    out[k] = load<T>(p);
   }
+}
+
+void convert(const std::string& type, std::string& raw, bool swap, std::vector<double>& out) {
+  if (type == "Int8") convert_as<std::int8_t>(raw, swap, out);
+  else if (type == "UInt8") convert_as<std::uint8_t>(raw, swap, out);
+  else if (type == "Int16") convert_as<std::int16_t>(raw, swap, out);
+  else if (type == "UInt16") convert_as<std::uint16_t>(raw, swap, out);
+  else if (type == "Int32") convert_as<std::int32_t>(raw, swap, out);
+  else if (type == "UInt32") convert_as<std::uint32_t>(raw, swap, out);
+  else if (type == "Float32") convert_as<float>(raw, swap, out);
+  else if (type == "Int64") convert_as<std::int64_t>(raw, swap, out);
+  else if (type == "UInt64") convert_as<std::uint64_t>(raw, swap, out);
+  else convert_as<double>(raw, swap, out);
 }
 
 std::uint64_t read_header(const std::string& b, const Encoding& enc) {
