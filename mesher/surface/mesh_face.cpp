@@ -1,8 +1,6 @@
 #include "mesher/surface/mesh_face.h"
 
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 #include "mesher/surface/local_mesh.h"
 #include "mesher/surface/map.h"
@@ -50,10 +48,7 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
     if (Status s = surface::pave_face(cad, b, mesh, size, opt.pave, lm, ctx); !s.ok()) return s;
     surface::LocalMesh probe;
     const auto loops = surface::add_boundary_loops(cad, b, mesh, true, probe);
-    auto dbg = [&](const char* w) { if (!std::getenv("PAVE_DEBUG")) return; double m = 2; for (auto& q : lm.quads) if (q[0] != kNone) m = std::min(m, surface::local_quad_sj(lm, q)); std::fprintf(stderr, "%s min %.3f\n", w, m); };
-    dbg("paved");
     surface::smooth_local_mesh(cad, lm, opt.smooth);
-    dbg("smoothed");
     rep.cleanup = surface::cleanup_local_mesh(lm, surface::boundary_ideal_valence(lm, loops),
                                               opt.cleanup);
     surface::smooth_local_mesh(cad, lm, opt.smooth);

@@ -5,8 +5,6 @@
 #include <limits>
 #include <string>
 #include <tuple>
-#include <cstdio>
-#include <cstdlib>
 
 #include "mesher/surface/pave_front.h"
 
@@ -54,9 +52,8 @@ struct Paver {
   void drop_node() {
     lm.p.pop_back(); lm.n.pop_back(); lm.uv.pop_back(); lm.global.pop_back();
   }
-  const char* op = "";
   double min_sj = opt.min_new_sj;  // lowered when the front is stuck
-  void emit(const LocalQuad& q) { if (getenv("PAVE_DEBUG")) fprintf(stderr, "low quad %s sj %.3f fixed %d%d%d%d loops %zu size %zu\n", op, sj(q), lm.fixed(q[0]), lm.fixed(q[1]), lm.fixed(q[2]), lm.fixed(q[3]), loops.size(), loops.empty()?0:loops[0].size()); lm.quads.push_back(q); }
+  void emit(const LocalQuad& q) { lm.quads.push_back(q); }
   // Loop l rotated so that position k comes first.
   FrontLoop rotated(Index l, Index k) const {
     const FrontLoop& L = loops[l];
@@ -150,7 +147,6 @@ Closure Paver::best_closure(const FrontLoop& L) {
 }
 
 void Paver::emit_closure(Index l, const Closure& c) {
-  op = "closure";
   const Index centre = c.centre ? lm.add(c.p, c.n, c.uv[0], c.uv[1], kNone) : kNone;
   for (LocalQuad q : c.quads) {
     for (Index& i : q) if (i == kCentre) i = centre;
@@ -211,7 +207,6 @@ Vec3 turned(const LocalMesh& lm, Index i, const Vec3& x, double turn) {
 // Seam (Blacker and Stephenson 1991, section 3.3): a small angle at b closes by merging its
 // neighbours a and c (the fixed one stays; two free ones meet half-way). Front -2, no quad.
 bool Paver::seam(Index l, Index k) {
-  op = "seam";
   const FrontLoop& L = loops[l];
   const Index a = at(L, k - 1), c = at(L, k + 1);
   if (lm.fixed(a) && lm.fixed(c)) return false;
@@ -248,7 +243,6 @@ bool Paver::seam(Index l, Index k) {
 
 // Two adjacent row ends b and c: the quad (a, b, c, d) closes them. Front -2.
 bool Paver::close_ends(Index l, Index k) {
-  op = "close_ends";
   const FrontLoop& L = loops[l];
   if (L.size() <= 4) return false;
   const LocalQuad q{at(L, k - 1), at(L, k), at(L, k + 1), at(L, k + 2)};
@@ -266,7 +260,6 @@ bool Paver::close_ends(Index l, Index k) {
 // of loop m. In the same loop this splits it into [c .. f] and [f .. a] (both must be even); with
 // another loop (a hole) it merges the two.
 bool Paver::join(Index l, Index k, Index m, Index j) {
-  op = "join";
   const FrontLoop& L = loops[l];
   const Index a = at(L, k - 1), b = at(L, k), c = at(L, k + 1), f = loops[m][j];
   const LocalQuad q{a, b, c, f};
@@ -299,7 +292,6 @@ bool Paver::join(Index l, Index k, Index m, Index j) {
 // Row end at b: the quad (a, b, c, P), P completing the parallelogram, or an existing front node
 // near P (join). The front keeps its size.
 bool Paver::row_end(Index l, Index k) {
-  op = "row_end";
   const FrontLoop& L = loops[l];
   const Index a = at(L, k - 1), b = at(L, k), c = at(L, k + 1);
   const double h = height(a, b, c), hs = target_size(b);
@@ -337,7 +329,6 @@ bool Paver::row_end(Index l, Index k) {
 // height. Front +2. Above a corner or reversal the new edge is square to (b, c), so that b later
 // gets the two or three more quads its angle calls for.
 bool Paver::insert(Index l, Index k) {
-  op = "insert";
   const FrontLoop& L = loops[l];
   const Index a = at(L, k - 1), b = at(L, k), c = at(L, k + 1), d = at(L, k + 2);
   const double tb = front_angle(lm, a, b, c), tc = front_angle(lm, b, c, d);
@@ -367,7 +358,6 @@ bool Paver::insert(Index l, Index k) {
 // Fronts that meet: the quad (b, c, x, y) on the front edge (b, c) and an opposite front edge
 // (x, y) less than bridge_gap row heights away. Splits the loop (even parts) or merges two loops.
 bool Paver::bridge(Index l, Index k) {
-  op = "bridge";
   const FrontLoop& L = loops[l];
   const Index n = static_cast<Index>(L.size());
   const Index a = at(L, k - 1), b = at(L, k), c = at(L, k + 1), d = at(L, k + 2);
@@ -460,7 +450,7 @@ bool Paver::row(Index l) {
     len += (lm.p[next[(k + 1) % next.size()]] - lm.p[next[k]]).norm();
     target += target_size(next[k]);
   }
-  if (len < 0.8 * target || len > 1.3 * target) return undo();
+  if (len < 0.6 * target || len > 1.3 * target) return undo();
   std::vector<LocalQuad> quads;
   std::vector<FrontLoop> all = loops;
   all.push_back(next);
@@ -535,6 +525,13 @@ bool Paver::step() {
   min_sj = opt.min_new_sj;
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l)
     if (fan(l)) return true;
+  // Last resort: the best closure of a small loop even if a quad is inverted; the untangling in
+  // smooth.h then gets its chance, and mesh_face() warns if it fails.
+  for (Index l = 0; l < static_cast<Index>(loops.size()); ++l) {
+    if (loops[l].size() > 12 || loops[l].size() % 2 != 0) continue;
+    const Closure c = best_closure(loops[l]);
+    if (!c.quads.empty()) { emit_closure(l, c); return true; }
+  }
   return false;
 }
 

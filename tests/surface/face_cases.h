@@ -152,10 +152,6 @@ inline FaceFigures face_figures(const AnalyticCad& cad, const Mesh& mesh, Index 
     const Projection pr = cad.project_to_face(face, c);
     const Vec3 n = surface::face_normal(cad, face, pr.u, pr.v);
     const double sj = surface::oriented_quad_sj(p, n);
-    if (sj < f.min_sj && std::getenv("PAVE_DEBUG"))
-      std::fprintf(stderr, "worst so far %.3f boundary corners %d%d%d%d\n", sj,
-                   mesh.quads[q][0] < first_new, mesh.quads[q][1] < first_new,
-                   mesh.quads[q][2] < first_new, mesh.quads[q][3] < first_new);
     f.min_sj = std::min(f.min_sj, sj);
     sum += sj;
     if (sj <= 0) ++f.inverted;
