@@ -86,6 +86,7 @@ struct Paver {
   bool bridge(Index l, Index k);
   bool try_node(Index l, Index k, double theta);
   bool row(Index l);
+  bool split_loop(Index l);
   bool step();
 };
 
@@ -443,6 +444,14 @@ bool Paver::row(Index l) {
       nw[k] = {n1, d, put(M_PI / 2, h)};
     }
   }
+  // A new node must not come near another front (fronts that meet are bridged, not overrun).
+  for (Index k = 0; k < n; ++k)
+    for (Index i : nw[k]) {
+      const double h = height(at(L, k - 1), L[k], at(L, k + 1));
+      if (nearest_front_node(lm, loops, lm.p[i], lm.n[L[k]], {at(L, k - 1), L[k], at(L, k + 1)},
+                             0.6 * h).loop != kNone)
+        return undo();
+    }
   FrontLoop next;
   double len = 0, target = 0;
   for (Index k = 0; k < n; ++k) for (Index i : nw[k]) next.push_back(i);
@@ -492,6 +501,38 @@ bool Paver::try_node(Index l, Index k, double theta) {
   return insert(l, k) || bridge(l, k - 1);
 }
 
+// A stuck large loop is cut in two by a new edge between two of its nodes an odd number of
+// positions apart (both parts even), the shortest such edge that lies inside the angles at both
+// ends and crosses no front.
+bool Paver::split_loop(Index l) {
+  const FrontLoop L = loops[l];
+  const Index n = static_cast<Index>(L.size());
+  if (n <= 12) return false;
+  const auto inside = [&](Index k, Index other) {
+    const Index b = at(L, k);
+    const double t = front_angle(lm, at(L, k - 1), b, at(L, k + 1));
+    const double a = front_angle(lm, other, b, at(L, k + 1));  // turn from next to `other`
+    return a > 0.15 * t && a < 0.85 * t;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  Index bi = kNone, bj = kNone;
+  for (Index i = 0; i < n; ++i)
+    for (Index d = 5; d <= n - 5; d += 2) {
+      const Index j = (i + d) % n;
+      if (j < i || lm.same(L[i], L[j])) continue;
+      const double len = (lm.p[L[i]] - lm.p[L[j]]).norm();
+      if (len >= best || !inside(i, L[j]) || !inside(j, L[i])) continue;
+      if (!front_clear(lm, loops, {{L[i], L[j]}}, {L[i], L[j], L[i], L[j]}, L[i], 2 * len)) continue;
+      best = len; bi = i; bj = j;
+    }
+  if (bi == kNone) return false;
+  FrontLoop one(L.begin() + bi, L.begin() + bj + 1);  // [i .. j], closed by j -> i
+  FrontLoop two(L.begin() + bj, L.end());             // [j .. end, 0 .. i]
+  two.insert(two.end(), L.begin(), L.begin() + bi + 1);
+  replace_loop(l, {std::move(one), std::move(two)});
+  return true;
+}
+
 bool Paver::step() {
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l) {
     const std::size_t n = loops[l].size();
@@ -525,6 +566,8 @@ bool Paver::step() {
   min_sj = opt.min_new_sj;
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l)
     if (fan(l)) return true;
+  for (Index l = 0; l < static_cast<Index>(loops.size()); ++l)
+    if (split_loop(l)) return true;
   // Last resort: the best closure of a small loop even if a quad is inverted; the untangling in
   // smooth.h then gets its chance, and mesh_face() warns if it fails.
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l) {
@@ -554,7 +597,7 @@ Status pave_face(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, c
     while (P.row(l)) {}
   while (!P.loops.empty()) {
     if (ctx.stop()) return Status::Failed("pave: cancelled");
-    if (static_cast<Index>(lm.quads.size()) > std::min<double>(opt.max_quads, 4.0 * total * total + 100))
+    if (static_cast<Index>(lm.quads.size()) > std::min<double>(opt.max_quads, 0.5 * total * total + 100))
       return Status::Failed("pave: face " + std::to_string(b.face) + " exceeded max_quads");
     if (!P.step())
       return Status::Failed("pave: face " + std::to_string(b.face) + ": no operation advances a " +
