@@ -132,7 +132,7 @@ int repair_flat_boundary(LocalMesh& lm, const std::vector<int>& ideal_of) {
     if (dirty[qi]) continue;
     const LocalQuad Q = lm.quads[qi];
     const int k = corner(Q, b1);
-    double best = 0;
+    double best = std::min(0.0, local_quad_sj(lm, Q));  // must beat the quad it replaces
     std::array<LocalQuad, 2> out;
     Index other = kNone;
     for (int side : {1, 2}) {  // far edges Q[k+1]->Q[k+2] and Q[k+2]->Q[k+3]

@@ -60,8 +60,8 @@ TEST(Pave, TwoHoles) {
   cad.faces.push_back({Surf::kPlane, 1.0, 0});
   LoopBuilder lb(cad, mesh, 0);
   circle_loop(lb, 64, 1.0, 1.0, true);
-  // Two holes of radius 0.25 centred at x = -0.45 and x = +0.45 (clockwise).
-  for (double cx : {-0.45, 0.45}) {
+  // Two holes of radius 0.25 centred at x = -0.5 and x = +0.5 (clockwise).
+  for (double cx : {-0.5, 0.5}) {
     for (int i = 0; i < 16; ++i) {
       const double t = -2 * M_PI * i / 16;
       const double x = cx + 0.25 * std::cos(t), y = 0.25 * std::sin(t);
