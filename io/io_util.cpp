@@ -1,5 +1,6 @@
 #include "io/io_util.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -152,6 +153,14 @@ void complete_read_mesh(Mesh& mesh) {
     }
   }
   if (mesh.quad_face.size() != mesh.quads.size()) mesh.quad_face.assign(mesh.quads.size(), kNone);
+  // Block ids must be positive and distinct (write_mesh relies on it): renumber offenders.
+  Index max_id = 0;
+  for (const Block& b : mesh.blocks) max_id = std::max(max_id, b.id);
+  for (std::size_t i = 0; i < mesh.blocks.size(); ++i) {
+    bool dup = mesh.blocks[i].id <= 0;
+    for (std::size_t j = 0; j < i && !dup; ++j) dup = mesh.blocks[j].id == mesh.blocks[i].id;
+    if (dup) mesh.blocks[i].id = ++max_id;
+  }
 }
 
 namespace {

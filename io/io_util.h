@@ -58,7 +58,8 @@ Index cad_face_of_name(std::string_view name);
 Status check_read_mesh(const std::string& path, const Mesh& mesh);
 
 // Fills missing per-element arrays of a mesh just read: hex_block (block 0, created if needed)
-// and quad_face (kNone); node owners default to kNone via Nodes::resize.
+// and quad_face (kNone); node owners default to kNone via Nodes::resize. Block ids that are not
+// positive or repeat an earlier one get new ids above the largest.
 void complete_read_mesh(Mesh& mesh);
 
 }  // namespace geode::io

@@ -130,5 +130,30 @@ TEST(VtuReader, RawAppendedBothByteOrders) {
   }
 }
 
+TEST(VtuReader, AsciiWithNonPositiveBlockIdsCanBeWrittenBack) {
+  TempDir t;
+  const std::string p = t.file("zero.vtu");
+  test::spit(p,
+             "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"12\" NumberOfCells=\"2\">"
+             "<CellData><DataArray type=\"Int32\" Name=\"block\">0 -3</DataArray></CellData>"
+             "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
+             "0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1 2 0 0 2 1 0 2 0 1 2 1 1</DataArray></Points>"
+             "<Cells><DataArray type=\"Int32\" Name=\"connectivity\">0 1 2 3 4 5 6 7 1 8 9 2 5 10 11 6</DataArray>"
+             "<DataArray type=\"Int32\" Name=\"offsets\">8 16</DataArray>"
+             "<DataArray type=\"UInt8\" Name=\"types\">12 12</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>");
+  Mesh r;
+  Status s = read_mesh(p, r);
+  ASSERT_TRUE(s.ok()) << s.message;
+  ASSERT_EQ(r.blocks.size(), 2u);
+  EXPECT_GT(r.blocks[0].id, 0);
+  EXPECT_GT(r.blocks[1].id, 0);
+  EXPECT_NE(r.blocks[0].id, r.blocks[1].id);
+  EXPECT_NE(r.hex_block[0], r.hex_block[1]);
+  for (const char* ext : {"exo", "vtu", "msh", "inp"}) {
+    s = write_mesh(t.file(std::string("back.") + ext), r);
+    EXPECT_TRUE(s.ok()) << ext << ": " << s.message;
+  }
+}
+
 }  // namespace
 }  // namespace geode
