@@ -46,6 +46,7 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
   } else {
     rep.scheme = "pave";
     if (Status s = surface::pave_face(cad, b, mesh, size, opt.pave, lm, ctx); !s.ok()) return s;
+    // pave_face() put the boundary loops first in lm, in this order: the same local ids.
     surface::LocalMesh probe;
     const auto loops = surface::add_boundary_loops(cad, b, mesh, true, probe);
     surface::smooth_local_mesh(cad, lm, opt.smooth);

@@ -10,24 +10,38 @@
 //   quads, and poles and apexes (one node with an averaged normal) and seams (the seam is twice on
 //   the boundary, the face is the simply connected region between) need no special case.
 // - Node classification by interior angle as in the paper: row end (< end_angle), side, corner,
-//   reversal. The front advances one quad at a time at the node of smallest angle (a row is
-//   thereby laid node by node from a row end along the sides):
+//   reversal.
+// - Row generation (section 3.2 of the paper) for whole loops without row ends or reversals: one
+//   new node per side node, three per corner, a quad per front edge plus one per corner. A row is
+//   kept only if every quad is valid, clear of all fronts and not near another front, and the new
+//   row's length stays within 0.6 to 1.3 target sizes per node. Rows are laid first, from every
+//   loop, as long as they are accepted.
+// - Then the front advances one quad at a time at the node of smallest angle (so a row is laid
+//   node by node from a row end along the sides):
 //   * seam: a node below seam_angle has its two neighbours merged (front -2);
 //   * row end: the quad (a, b, c, d) closes two adjacent row ends (front -2), else the quad
-//     (a, b, c, P) with P completing the parallelogram, or an existing front node near P (front
-//     joining: splits a loop, or merges a hole's loop with the outer one);
-//   * side, corner, reversal: a quad on the edge (b, c) with two new nodes (front +2) at the
-//     row height, directed along the bisector or square to the edge at corners and reversals, so
-//     that a corner gets three quads and a reversal four, as the paper's 3 and 5 new nodes do;
-//   * fronts that meet: a quad bridging the edge (b, c) to an opposite front edge (x, y).
-//   Rows that expand or contract therefore gain (wedge-like, +2) or lose (tuck-like, -2) nodes by
-//   the choice among these operations rather than by the paper's separate wedge and tuck passes
-//   over a completed row. Every new quad is checked against all front edges and nodes (no
-//   crossing, no node inside) in the tangent plane, and must have a positive scaled Jacobian.
-// - Closure: a loop of 4 is one quad, of 6 the best of its three two-quad splits, of 8 the best of
-//   the centre template (4 quads) and the 4 + 6 splits; loops split only into even parts, so an
-//   even boundary (guaranteed by interval assignment) always closes. A loop that no operation can
-//   advance is closed by a centre fan when that is valid; otherwise paving fails.
+//     (a, b, c, P) with P between the parallelogram point and the row height on the bisector, or
+//     an existing front node of the same loop near P (front joining: the loop splits);
+//   * tuck: at a row end where the new edges would be shorter than 0.6 target sizes, the quad on
+//     the neighbouring nodes removes two front nodes instead (front -2);
+//   * side, corner, reversal: a quad on the edge (b, c) with two new nodes (front +2, the
+//     wedge-like growth of an expanding front) at the row height, along the bisector or square to
+//     the edge at corners and reversals, so that a corner gets three quads and a reversal four;
+//   * fronts that meet: a quad bridging the edge (b, c) to an opposite front edge (x, y) less than
+//     bridge_gap row heights away; it splits a loop into two even loops or merges two loops (a
+//     hole's front into the outer one). A loop split must leave small parts closable (scaled
+//     Jacobian >= min_closure_sj).
+//   Every new quad is checked against all front edges and nodes (no crossing, no node inside) in
+//   the tangent plane, and must reach min_new_sj. The paper's separate wedge and tuck passes over
+//   a completed row, and its row-smoothing between rows, are not implemented as such.
+// - Closure: loops of up to 12 nodes are closed by the best of the quadrangulations that split
+//   off one quad at a time (up to 10 nodes) and the centre fans (6 to 12 nodes), when its worst
+//   quad is good enough (0.2 for 6 nodes, 0.3 for 8, 0.45 above). Loops split only into even
+//   parts, so an even boundary (guaranteed by interval assignment) can always close.
+// - A stuck front lowers the quality bar in two steps, then closes small loops at any positive
+//   quality, then cuts a large loop by its shortest inner edge into two even loops, and as a last
+//   resort closes a small loop even with an inverted quad (left to untangling; mesh_face() warns).
+//   Otherwise paving fails with a message.
 // Cleanup (cleanup.h) and smoothing (smooth.h) run afterwards, in mesh_face().
 #pragma once
 #include "mesher/core/cad_query.h"
