@@ -39,11 +39,21 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
   if (opt.scheme == FaceScheme::kMap && !map)
     return Status::Failed("face " + std::to_string(b.face) + ": not mappable (4 sides, equal "
                           "opposite counts)");
+  bool paved = !map;
   if (map) {
     rep.scheme = "map";
     if (Status s = surface::map_face(cad, b, mesh, *sides, lm); !s.ok()) return s;
-    if (opt.smooth_mapped) surface::smooth_local_mesh(cad, lm, opt.smooth);
-  } else {
+    if (opt.smooth_mapped) {
+      const surface::SmoothReport sr = surface::smooth_local_mesh(cad, lm, opt.smooth);
+      // A badly shaped four-sided face (strongly concave sides) maps poorly: pave it instead,
+      // unless mapping was asked for.
+      if (opt.scheme == FaceScheme::kAuto && sr.min_sj < opt.map_min_sj) {
+        lm = surface::LocalMesh{};
+        paved = true;
+      }
+    }
+  }
+  if (paved) {
     rep.scheme = "pave";
     if (Status s = surface::pave_face(cad, b, mesh, size, opt.pave, lm, ctx); !s.ok()) return s;
     // pave_face() put the boundary loops first in lm, in this order: the same local ids.

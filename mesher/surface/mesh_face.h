@@ -26,6 +26,7 @@ struct FaceMeshOptions {
   surface::CleanupOptions cleanup;
   surface::SmoothOptions smooth;
   bool smooth_mapped = true;  // smooth mapped faces too (moves are kept only where they help)
+  double map_min_sj = 0.2;    // kAuto: a mapped face whose worst quad stays below this is paved
 };
 
 struct FaceMeshReport {
