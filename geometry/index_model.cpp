@@ -147,8 +147,10 @@ void index_faces(CadModel::Impl& m) {
     BRepTools::UVBounds(g.face, g.umin, g.umax, g.vmin, g.vmax);
     BRepAdaptor_Surface as(g.face, false);
     f.type = surface_type(as.GetType());
-    f.periodic_u = as.IsUPeriodic();
-    f.periodic_v = as.IsVPeriodic();
+    // Periodicity of the Geom surface we evaluate (a trimmed cylinder is not periodic, although
+    // its adaptor says so): wrapping needs the period of this very surface.
+    f.periodic_u = g.surface->IsUPeriodic();
+    f.periodic_v = g.surface->IsVPeriodic();
     GProp_GProps props;
     BRepGProp::SurfaceProperties(g.face, props);
     f.area = props.Mass();

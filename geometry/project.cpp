@@ -35,6 +35,7 @@ struct CurveParams {
   bool periodic;
   double period;
   double fix(double t) const {
+    if (!std::isfinite(t)) t = 0.5 * (lo + hi);
     return periodic ? wrap(t, lo, hi, period) : std::clamp(t, lo, hi);
   }
 };
@@ -54,7 +55,9 @@ bool newton_curve(const Geom_Curve& c, const CurveParams& r, const Vec3& p, doub
     const double tn = r.fix(t - f / fp);
     const double moved = std::abs(tn - t) * c1.norm();
     t = tn;
-    if (moved < 1e-12 * (1.0 + res.norm()) || moved < 1e-13) return minimum;
+    // Converged only at an orthogonal foot: a point stuck at a clamped end is not one.
+    const bool foot = std::abs(f) <= 1e-8 * c1.norm() * res.norm() + 1e-300;
+    if (moved < 1e-12 * (1.0 + res.norm()) || moved < 1e-13) return minimum && foot;
   }
   return false;
 }
@@ -78,6 +81,8 @@ struct FaceParams {
   bool pu, pv;
   double per_u, per_v;
   void fix(double& u, double& v) const {
+    if (!std::isfinite(u)) u = 0.5 * (g.umin + g.umax);
+    if (!std::isfinite(v)) v = 0.5 * (g.vmin + g.vmax);
     u = pu ? wrap(u, g.umin, g.umax, per_u) : std::clamp(u, g.umin, g.umax);
     v = pv ? wrap(v, g.vmin, g.vmax, per_v) : std::clamp(v, g.vmin, g.vmax);
   }
@@ -114,16 +119,19 @@ bool newton_face(const FaceParams& fp, const Vec3& p, double& u, double& v) {
     fp.fix(un, vn);
     const double moved = std::abs(un - u) * a.norm() + std::abs(vn - v) * b.norm();
     u = un; v = vn;
-    if (moved < 1e-12 * (1.0 + r.norm()) || moved < 1e-13) return minimum;
+    // Converged only at an orthogonal foot: a point stuck on the clamped uv box is not one.
+    const bool foot = std::abs(gu) <= 1e-8 * a.norm() * r.norm() + 1e-300 &&
+                      std::abs(gv) <= 1e-8 * b.norm() * r.norm() + 1e-300;
+    if (moved < 1e-12 * (1.0 + r.norm()) || moved < 1e-13) return minimum && foot;
   }
   return false;
 }
 
-FaceParams face_params(const CadModel& m, const FaceGeom& g, Index face) {
-  const auto rng = m.face_range(face);
-  return {g, rng[0].periodic || m.faces()[face].periodic_u, rng[1].periodic || m.faces()[face].periodic_v,
-          g.surface->IsUPeriodic() ? g.surface->UPeriod() : 0.0,
-          g.surface->IsVPeriodic() ? g.surface->VPeriod() : 0.0};
+// Periodic parameters wrap (towards the face's centre), the others are clamped to the face's box.
+FaceParams face_params(const FaceGeom& g) {
+  const bool pu = g.surface->IsUPeriodic() && g.surface->UPeriod() > 0;
+  const bool pv = g.surface->IsVPeriodic() && g.surface->VPeriod() > 0;
+  return {g, pu, pv, pu ? g.surface->UPeriod() : 0.0, pv ? g.surface->VPeriod() : 0.0};
 }
 
 }  // namespace
@@ -166,9 +174,11 @@ Projection CadModel::project_to_curve(Index curve, const Vec3& p, std::optional<
 Projection CadModel::project_to_face(Index face, const Vec3& p,
                                      std::optional<std::array<double, 2>> uv_hint) const {
   const FaceGeom& g = impl_->fgeom.at(face);
-  const FaceParams fp = face_params(*this, g, face);
+  const FaceParams fp = face_params(g);
   const BRepTopAdaptor_FClass2d& cls = impl_->classifier(face);
-  auto inside = [&](double u, double v) { return cls.Perform(gp_Pnt2d(u, v)) != TopAbs_OUT; };
+  auto inside = [&](double u, double v) {
+    return std::isfinite(u) && std::isfinite(v) && cls.Perform(gp_Pnt2d(u, v)) != TopAbs_OUT;
+  };
   auto at = [&](double u, double v) { return make_proj(v3(g.surface->Value(u, v)), p, u, v); };
   Projection best;
   if (uv_hint) {
@@ -211,10 +221,9 @@ Projection CadModel::project_to_face(Index face, const Vec3& p,
     const gp_Pnt2d uv = c2->Value(std::clamp(pc.u, std::min(f, l), std::max(f, l)));
     double u = uv.X(), v = uv.Y();
     fp.fix(u, v);
-    Projection cand = pc;
-    cand.u = u;
-    cand.v = v;
-    keep_nearest(best, cand);
+    // The surface point at the p-curve's (u, v), not the 3D curve's point: they differ by the
+    // edge's tolerance, and a face-owned node must lie on the face at its parameters.
+    keep_nearest(best, at(u, v));
   }
   return best;
 }

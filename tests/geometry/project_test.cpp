@@ -175,3 +175,37 @@ TEST(Project, ThreadSafeAndRepeatable) {
 
 }  // namespace
 }  // namespace geode
+
+namespace geode {
+namespace {
+
+// On a real part with trimmed cylinders, splines and sliver faces: a point offset by eps along
+// the normal from a face point projects back within eps, whatever the warm start (a warm start
+// at a corner of the uv box once stuck on the clamped box: regression), and the projected point
+// is the surface point at its (u, v).
+TEST(Project, OffsetPointsComeBackOnARealPart) {
+  const std::string p = test::shared("piattello.stp");
+  GEODE_REQUIRE_FILE(p);
+  CadModel m = test::load_ok(p);
+  const double eps = 1e-3 * m.bbox().diagonal();
+  const Vec3 lo = m.bbox().lo, hi = m.bbox().hi;
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    SCOPED_TRACE("face " + std::to_string(f));
+    const auto r = m.face_range(f);
+    const Projection q = m.project_to_face(f, lo + 0.3 * (hi - lo));
+    ASSERT_TRUE(q.ok);
+    EXPECT_LT((m.eval_face(f, q.u, q.v).p - q.p).norm(), 1e-9 * m.bbox().diagonal());
+    const Vec3 p2 = q.p + eps * m.eval_face(f, q.u, q.v).normal;
+    for (const auto& hint : {std::optional<std::array<double, 2>>{},
+                             std::optional<std::array<double, 2>>{{q.u, q.v}},
+                             std::optional<std::array<double, 2>>{{r[0].lo, r[1].hi}}}) {
+      const Projection b = m.project_to_face(f, p2, hint);
+      ASSERT_TRUE(b.ok);
+      EXPECT_LE(b.distance, eps * (1 + 1e-6));
+      EXPECT_TRUE(std::isfinite(b.u) && std::isfinite(b.v));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace geode
