@@ -3,9 +3,14 @@
 #include <glpk.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <functional>
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <unordered_map>
+
+#include "mesher/curve/parity_repair.h"
 
 namespace geode {
 
@@ -29,25 +34,38 @@ struct Component {
   std::vector<Index> faces;   // ascending
 };
 
+// Coefficients rounded to 9 significant digits: GLPK 5.0's dual simplex was seen to stall in
+// branch and cut on exact 1/3-type coefficients that it solves at once when they are rounded.
+double rounded(double x) {
+  if (x == 0.0) return 0.0;
+  const double scale = std::pow(10.0, 8 - std::floor(std::log10(std::abs(x))));
+  return std::round(x * scale) / scale;
+}
+
 // A sparse GLPK model under construction (1-based triplets, as glp_load_matrix wants).
 struct Model {
   glp_prob* lp = glp_create_prob();
   std::vector<int> ia{0}, ja{0};
   std::vector<double> ar{0.0};
+  std::vector<int> tcol, kcol;          // deviation column per curve, parity column per face
+  std::unordered_map<Index, double> lb, ub;  // bounds of each curve's count
+  std::vector<double> start;            // an incumbent for branch and cut (1-based), or empty
+  bool start_given = false;
+  double lp_bound = 0.0;
   ~Model() { glp_delete_prob(lp); }
   int col(int kind, int type, double lb, double ub, double cost) {
     const int j = glp_add_cols(lp, 1);
     glp_set_col_kind(lp, j, kind);
     glp_set_col_bnds(lp, j, type, lb, ub);
-    glp_set_obj_coef(lp, j, cost);
+    glp_set_obj_coef(lp, j, rounded(cost));
     return j;
   }
   int row(int type, double lb, double ub) {
     const int i = glp_add_rows(lp, 1);
-    glp_set_row_bnds(lp, i, type, lb, ub);
+    glp_set_row_bnds(lp, i, type, rounded(lb), rounded(ub));
     return i;
   }
-  void add(int i, int j, double a) { ia.push_back(i); ja.push_back(j); ar.push_back(a); }
+  void add(int i, int j, double a) { ia.push_back(i); ja.push_back(j); ar.push_back(rounded(a)); }
   void load() {
     glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
   }
@@ -56,6 +74,7 @@ struct Model {
 double weight(const IntervalProblem::Curve& c) {
   return c.weight > 0.0 ? c.weight : 1.0 / std::max(c.goal, 1e-3);
 }
+
 
 // Adds the terms of one row, summing repeated columns (a seam used twice, a curve on two sides).
 void add_merged(Model& m, int row, std::vector<std::pair<int, double>>& terms) {
@@ -73,66 +92,92 @@ struct Named {
   std::string name;
 };
 
-// Builds the program of one component. With `elastic`, every constraint but n >= 0 gets
-// penalised slack columns, so the program is always feasible and the slacks in use name the
-// constraints in conflict.
-void build(const IntervalProblem& pb, const Component& comp, bool elastic, Model& m,
-           std::vector<int>& ncol, std::vector<Named>& named) {
+// Deviation cost t >= f~(n), the piecewise-linear interpolation of f(n) = w |n - g| between
+// integers: the two arms of f and the chord between floor(g) and ceil(g). The chord is valid
+// for every integer n (a secant of a convex function lies below it outside its interval) and
+// makes the LP bound equal the rounding cost instead of 0, which is what lets branch and cut
+// prune (without it a 1,200-face grid did not finish in 120 s).
+void deviation_rows(Model& m, int n, int t, double g, double w) {
+  const int r1 = m.row(GLP_LO, w * g, 0.0);   // t + w n >= w g
+  m.add(r1, t, 1.0); m.add(r1, n, w);
+  const int r2 = m.row(GLP_LO, -w * g, 0.0);  // t - w n >= -w g
+  m.add(r2, t, 1.0); m.add(r2, n, -w);
+  const double fl = std::floor(g), ce = fl + 1.0;
+  if (g - fl > 1e-12) {
+    const double a = w * (g - fl), slope = w * (ce - g) - a;  // chord: a + slope (n - fl)
+    const int r3 = m.row(GLP_LO, a - slope * fl, 0.0);       // t - slope n >= a - slope fl
+    m.add(r3, t, 1.0); m.add(r3, n, -slope);
+  }
+}
+
+// Builds the program of one component. With `elastic`, every constraint but n >= 0 is named and,
+// unless `hard` marks it (by its position in `named`), gets penalised slack columns; the slacks
+// in use then name constraints in conflict (Chinneck's elastic filter, "Feasibility and
+// infeasibility in optimization", 2008, ch. 6).
+void build(const IntervalProblem& pb, const Component& comp, bool elastic,
+           const std::vector<char>& hard, Model& m, std::vector<int>& ncol,
+           std::vector<Named>& named) {
+  m.tcol.assign(pb.curves.size(), 0);
+  m.kcol.assign(pb.faces.size(), 0);
   glp_set_obj_dir(m.lp, GLP_MIN);
   const double big = 1e4;
-  auto slack_pair = [&](int row, Named& nm) {
-    const int ep = m.col(GLP_CV, GLP_LO, 0.0, 0.0, big);
-    const int em = m.col(GLP_CV, GLP_LO, 0.0, 0.0, big);
-    m.add(row, ep, 1.0);
-    m.add(row, em, -1.0);
-    nm.slacks.push_back(ep);
-    nm.slacks.push_back(em);
+  // Finite bounds on every integer: branch and cut on unbounded general integers was seen not to
+  // terminate. No optimum needs more than twice the largest goal (or bound) of its component.
+  double cap = 8.0;
+  for (Index c : comp.curves) {
+    const auto& cv = pb.curves[c];
+    cap = std::max({cap, 2.0 * std::ceil(cv.goal) + 8.0, cv.min_count + 8.0, cv.fixed + 8.0});
+  }
+  auto constraint = [&](int row, std::string name) {
+    if (!elastic) return;
+    Named nm{{}, std::move(name)};
+    if (named.size() >= hard.size() || !hard[named.size()]) {
+      const int ep = m.col(GLP_CV, GLP_DB, 0.0, 4.0 * cap, big);
+      const int em = m.col(GLP_CV, GLP_DB, 0.0, 4.0 * cap, big);
+      m.add(row, ep, 1.0);
+      m.add(row, em, -1.0);
+      nm.slacks = {ep, em};
+    }
+    named.push_back(std::move(nm));
   };
   for (Index c : comp.curves) {
     const IntervalProblem::Curve& cv = pb.curves[c];
     double lb = cv.fixed >= 0 ? cv.fixed : std::max<Index>(cv.min_count, 0);
     double ub = cv.fixed >= 0 ? cv.fixed : (cv.max_count >= 0 ? cv.max_count : 0.0);
-    int type = cv.fixed >= 0 ? GLP_FX : (cv.max_count >= 0 ? GLP_DB : GLP_LO);
-    if (type == GLP_DB && ub <= lb) type = ub == lb ? GLP_FX : GLP_DB;
-    if (elastic) { type = GLP_LO; lb = 0.0; ub = 0.0; }
+    if (cv.fixed < 0 && cv.max_count < 0) ub = std::max(cap, lb);
+    int type = cv.fixed >= 0 || ub == lb ? GLP_FX : GLP_DB;
+    if (elastic) { type = GLP_DB; lb = 0.0; ub = cap; }
     const int n = m.col(GLP_IV, type, lb, ub, 0.0);
     ncol[c] = n;
-    const double w = weight(cv);
-    const int dp = m.col(GLP_CV, GLP_LO, 0.0, 0.0, w);
-    const int dm = m.col(GLP_CV, GLP_LO, 0.0, 0.0, w);
-    const int r = m.row(GLP_FX, cv.goal, cv.goal);  // n - d+ + d- = goal
-    m.add(r, n, 1.0); m.add(r, dp, -1.0); m.add(r, dm, 1.0);
+    const int t = m.col(GLP_CV, GLP_LO, 0.0, 0.0, 1.0);
+    m.tcol[c] = t;
+    m.lb[c] = lb;
+    m.ub[c] = ub;
+    deviation_rows(m, n, t, cv.goal, weight(cv));
     if (!elastic) continue;
-    auto bound_row = [&](double value, const std::string& what) {
-      Named nm{{}, "curve " + std::to_string(c) + " " + what + " " + std::to_string(int(value))};
-      const int br = m.row(GLP_FX, value, value);
+    auto bound_row = [&](double value, const char* what, int type_row) {
+      const int br = m.row(type_row, type_row == GLP_UP ? 0.0 : value, value);
       m.add(br, n, 1.0);
-      slack_pair(br, nm);
-      if (what == "min") glp_set_row_bnds(m.lp, br, GLP_LO, value, 0.0);
-      if (what == "max") glp_set_row_bnds(m.lp, br, GLP_UP, 0.0, value);
-      named.push_back(nm);
+      constraint(br, "curve " + std::to_string(c) + " " + what + " " + std::to_string(int(value)));
     };
-    if (cv.fixed >= 0) bound_row(cv.fixed, "fixed");
+    if (cv.fixed >= 0) bound_row(cv.fixed, "fixed", GLP_FX);
     else {
-      if (cv.min_count > 0) bound_row(cv.min_count, "min");
-      if (cv.max_count >= 0) bound_row(cv.max_count, "max");
+      if (cv.min_count > 0) bound_row(cv.min_count, "min", GLP_LO);
+      if (cv.max_count >= 0) bound_row(cv.max_count, "max", GLP_UP);
     }
   }
   for (Index f : comp.faces) {
     const IntervalProblem::Face& fc = pb.faces[f];
     if (fc.even) {
-      const int k = m.col(GLP_IV, GLP_LO, 0.0, 0.0, 0.0);
+      const int k = m.col(GLP_IV, GLP_DB, 0.0, 0.5 * cap * fc.uses.size() + 1.0, 0.0);
+      m.kcol[f] = k;
       const int r = m.row(GLP_FX, 0.0, 0.0);  // sum of uses - 2 k = 0
       std::vector<std::pair<int, double>> terms;
       for (Index c : fc.uses)
         if (ncol[c] > 0) terms.push_back({ncol[c], 1.0});
       add_merged(m, r, terms);
       m.add(r, k, -2.0);
-      if (elastic) {
-        Named nm{{}, "face " + std::to_string(f) + " even boundary"};
-        slack_pair(r, nm);
-        named.push_back(nm);
-      }
+      constraint(r, "face " + std::to_string(f) + " even boundary");
     }
     if (!fc.mapped()) continue;
     for (int s = 0; s < 2; ++s) {
@@ -141,49 +186,125 @@ void build(const IntervalProblem& pb, const Component& comp, bool elastic, Model
       for (Index c : fc.sides[s]) if (ncol[c] > 0) terms.push_back({ncol[c], 1.0});
       for (Index c : fc.sides[s + 2]) if (ncol[c] > 0) terms.push_back({ncol[c], -1.0});
       add_merged(m, r, terms);
-      if (elastic) {
-        Named nm{{}, "face " + std::to_string(f) + " mapped sides " + std::to_string(s) + "/" +
-                         std::to_string(s + 2)};
-        slack_pair(r, nm);
-        named.push_back(nm);
-      }
+      constraint(r, "face " + std::to_string(f) + " mapped sides " + std::to_string(s) + "/" +
+                        std::to_string(s + 2));
     }
   }
   m.load();
 }
 
-int solve(Model& m, const IntervalOptions& opt) {
+// The LP relaxation first (simplex with the LP presolver), then branch and cut from its optimal
+// basis. GLPK 5.0's MIP presolver (glp_iocp::presolve) loops forever on some infeasible
+// programs (checked on the mapped-cycle test), so it stays off; an infeasible relaxation is
+// caught by the simplex.
+// GLPK callback: hands the incumbent to branch and cut once, when it first asks for heuristics.
+void give_start(glp_tree* tree, void* info) {
+  Model* m = static_cast<Model*>(info);
+  if (glp_ios_reason(tree) != GLP_IHEUR || m->start.empty() || m->start_given) return;
+  m->start_given = true;
+  glp_ios_heur_sol(tree, m->start.data());
+}
+
+// The incumbent: the relaxation's counts rounded, parity repaired (parity_repair.h), deviation
+// and parity columns filled in. Empty when rounding breaks a mapped side or the repair fails.
+void make_start(const IntervalProblem& pb, const Component& comp, const std::vector<int>& ncol,
+                Model& m) {
+  std::vector<Index> n(pb.curves.size(), 0);
+  std::vector<double> lb(pb.curves.size(), 0.0), ub(pb.curves.size(), 0.0);
+  for (Index c : comp.curves) {
+    lb[c] = m.lb[c];
+    ub[c] = m.ub[c];
+    n[c] = static_cast<Index>(std::clamp(std::round(glp_get_col_prim(m.lp, ncol[c])), lb[c], ub[c]));
+  }
+  for (Index f : comp.faces) {
+    const auto& fc = pb.faces[f];
+    if (!fc.mapped()) continue;
+    for (int s = 0; s < 2; ++s) {
+      Index a = 0, b = 0;
+      for (Index c : fc.sides[s]) a += n[c];
+      for (Index c : fc.sides[s + 2]) b += n[c];
+      if (a != b) return;
+    }
+  }
+  if (!parity_repair(pb, comp.faces, lb, ub, n)) return;
+  m.start.assign(glp_get_num_cols(m.lp) + 1, 0.0);
+  for (Index c : comp.curves) {
+    m.start[ncol[c]] = n[c];
+    m.start[m.tcol[c]] = weight(pb.curves[c]) * std::abs(n[c] - pb.curves[c].goal);
+  }
+  for (Index f : comp.faces) {
+    if (!m.kcol[f]) continue;
+    Index sum = 0;
+    for (Index c : pb.faces[f].uses) sum += n[c];
+    m.start[m.kcol[f]] = sum / 2;
+  }
+}
+
+int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
+          const std::function<void(Model&)>& start = {}) {
+  if (std::getenv("GEODE_GLPK_DUMP")) { static int k = 0; glp_write_prob(m.lp, 0, (std::string(std::getenv("GEODE_GLPK_DUMP")) + std::to_string(k++) + ".lp").c_str()); }
+  glp_smcp sm;
+  glp_init_smcp(&sm);
+  sm.msg_lev = GLP_MSG_OFF;
+  sm.presolve = GLP_ON;
+  const int lp_ret = glp_simplex(m.lp, &sm);
+  if (lp_ret != 0 || glp_get_status(m.lp) != GLP_OPT) {
+    // The presolver may report infeasibility without a basis: retry plainly to be sure.
+    sm.presolve = GLP_OFF;
+    if (glp_simplex(m.lp, &sm) != 0 || glp_get_status(m.lp) != GLP_OPT) return GLP_NOFEAS;
+  }
+  m.lp_bound = glp_get_obj_val(m.lp);
+  if (start) start(m);
   glp_iocp parm;
   glp_init_iocp(&parm);
-  parm.presolve = GLP_ON;
-  parm.msg_lev = GLP_MSG_OFF;
+  parm.cb_func = give_start;
+  parm.cb_info = &m;
+  parm.presolve = GLP_OFF;
+  parm.msg_lev = std::getenv("GEODE_GLPK_DUMP") ? GLP_MSG_ALL : GLP_MSG_OFF;
   parm.mip_gap = opt.mip_gap;
   parm.tm_lim = static_cast<int>(std::min(opt.time_limit_s * 1000.0, 2.0e9));
   parm.fp_heur = GLP_ON;
+  parm.flip = GLP_OFF;
+  parm.pp_tech = GLP_PP_NONE;
   const int ret = glp_intopt(m.lp, &parm);
+  if (ret == GLP_ETMLIM && timed_out) *timed_out = true;
   if (ret != 0 && ret != GLP_ETMLIM) return GLP_NOFEAS;
   return glp_mip_status(m.lp);
 }
 
+// Elastic filter: solve the elastic program, harden the constraints whose slacks it used, and
+// repeat until the hardened set alone is infeasible; that set holds an irreducible conflict.
 std::string diagnose(const IntervalProblem& pb, const Component& comp, const IntervalOptions& opt) {
+  std::vector<char> hard;
+  for (int round = 0; round < 25; ++round) {
+    Model m;
+    std::vector<int> ncol(pb.curves.size(), 0);
+    std::vector<Named> named;
+    build(pb, comp, true, hard, m, ncol, named);
+    hard.resize(named.size(), 0);
+    const int st = solve(m, opt);
+    if (st != GLP_OPT && st != GLP_FEAS) break;  // the hardened set conflicts by itself
+    bool grew = false;
+    for (std::size_t i = 0; i < named.size(); ++i) {
+      double sum = 0.0;
+      for (int j : named[i].slacks) sum += glp_mip_col_val(m.lp, j);
+      if (sum > 1e-6) { hard[i] = 1; grew = true; }
+    }
+    if (!grew) break;
+  }
+  // Names of the hardened constraints (same order as built).
   Model m;
   std::vector<int> ncol(pb.curves.size(), 0);
   std::vector<Named> named;
-  build(pb, comp, true, m, ncol, named);
-  const int st = solve(m, opt);
+  build(pb, comp, true, {}, m, ncol, named);
   std::string names;
   int shown = 0;
-  if (st == GLP_OPT || st == GLP_FEAS) {
-    for (const Named& nm : named) {
-      double s = 0.0;
-      for (int j : nm.slacks) s += glp_mip_col_val(m.lp, j);
-      if (s > 1e-6 && shown < 12) {
-        names += (shown++ ? ", " : "") + nm.name;
-      }
-    }
+  for (std::size_t i = 0; i < named.size() && i < hard.size(); ++i) {
+    if (!hard[i]) continue;
+    if (shown == 12) { names += ", ..."; break; }
+    names += (shown++ ? ", " : "") + named[i].name;
   }
-  if (names.empty()) names = "(could not isolate them)";
-  return names;
+  return names.empty() ? "(could not isolate them)" : names;
 }
 
 std::vector<Component> components(const IntervalProblem& pb, bool decompose) {
@@ -234,7 +355,7 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
     if (!std::isfinite(pb.curves[c].goal) || pb.curves[c].goal < 0.0)
       return Status::BadInput("interval assignment: curve " + std::to_string(c) + " has a bad goal");
   out.count.assign(nc, 0);
-  const int term = glp_term_out(GLP_OFF);
+  const int term = glp_term_out(std::getenv("GEODE_GLPK_DUMP") ? GLP_ON : GLP_OFF);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<Component> comps = components(pb, opt.decompose);
   Status status = Status::Ok();
@@ -244,8 +365,15 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
     Model m;
     std::vector<int> ncol(nc, 0);
     std::vector<Named> unused;
-    build(pb, comp, false, m, ncol, unused);
-    const int st = solve(m, opt);
+    build(pb, comp, false, {}, m, ncol, unused);
+    bool timed_out = false;
+    const int st = solve(m, opt, &timed_out, [&](Model& mm) { make_start(pb, comp, ncol, mm); });
+    if (st != GLP_OPT && st != GLP_FEAS && timed_out) {
+      status = Status::Failed("interval assignment: no solution within the time limit (component "
+                              "of curve " + std::to_string(comp.curves.front()) + ", " +
+                              std::to_string(comp.curves.size()) + " curves)");
+      break;
+    }
     if (st != GLP_OPT && st != GLP_FEAS) {
       status = Status::Failed("interval assignment infeasible (component of curve " +
                               std::to_string(comp.curves.front()) + ", " +
@@ -254,6 +382,7 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
       break;
     }
     if (st != GLP_OPT) out.optimal = false;
+    out.lower_bound += m.lp_bound;
     for (Index c : comp.curves) out.count[c] = static_cast<Index>(std::lround(glp_mip_col_val(m.lp, ncol[c])));
     out.components++;
     out.largest_component = std::max<Index>(out.largest_component, static_cast<Index>(comp.curves.size()));

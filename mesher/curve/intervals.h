@@ -41,7 +41,9 @@ struct IntervalProblem {
 };
 
 struct IntervalOptions {
-  double time_limit_s = 120.0;   // per component (GLPK tm_lim); best solution found is kept
+  // Per component (GLPK tm_lim); the best solution found is kept (a warning). Branch and cut
+  // starts from a rounded, parity-repaired incumbent (parity_repair.h).
+  double time_limit_s = 20.0;
   double mip_gap = 1e-6;         // relative MIP gap at which branch and cut stops
   bool decompose = true;         // one program per independent component
 };
@@ -49,6 +51,7 @@ struct IntervalOptions {
 struct IntervalResult {
   std::vector<Index> count;      // intervals per curve (0 for degenerate curves)
   double objective = 0.0;        // sum of w_c |n_c - g_c|
+  double lower_bound = 0.0;      // LP relaxation bound on the objective (sum over components)
   double max_rel_deviation = 0.0;// max |n - g| / max(g, 1) over curves
   Index components = 0;          // programs solved
   Index largest_component = 0;   // curves in the largest program

@@ -1,0 +1,277 @@
+#include "mesher/curve/intervals.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <cstdlib>
+#include <random>
+
+namespace geode {
+namespace {
+
+IntervalProblem::Curve goal(double g) {
+  IntervalProblem::Curve c;
+  c.goal = g;
+  return c;
+}
+
+double objective(const IntervalProblem& pb, const std::vector<Index>& n) {
+  double s = 0.0;
+  for (std::size_t c = 0; c < pb.curves.size(); ++c)
+    s += std::abs(n[c] - pb.curves[c].goal) / std::max(pb.curves[c].goal, 1e-3);
+  return s;
+}
+
+void expect_constraints(const IntervalProblem& pb, const std::vector<Index>& n) {
+  for (std::size_t c = 0; c < pb.curves.size(); ++c) {
+    const auto& cv = pb.curves[c];
+    if (cv.degenerate) { EXPECT_EQ(n[c], 0); continue; }
+    EXPECT_GE(n[c], cv.min_count) << "curve " << c;
+    if (cv.max_count >= 0) EXPECT_LE(n[c], cv.max_count) << "curve " << c;
+    if (cv.fixed >= 0) EXPECT_EQ(n[c], cv.fixed) << "curve " << c;
+  }
+  for (std::size_t f = 0; f < pb.faces.size(); ++f) {
+    const auto& fc = pb.faces[f];
+    Index sum = 0;
+    for (Index c : fc.uses) sum += n[c];
+    if (fc.even) EXPECT_EQ(sum % 2, 0) << "face " << f;
+    if (!fc.mapped()) continue;
+    for (int s = 0; s < 2; ++s) {
+      Index a = 0, b = 0;
+      for (Index c : fc.sides[s]) a += n[c];
+      for (Index c : fc.sides[s + 2]) b += n[c];
+      EXPECT_EQ(a, b) << "face " << f << " sides " << s;
+    }
+  }
+}
+
+// One mapped rectangle: bottom 3.2, right 5.1, top 3.8, left 4.6. Equal opposite sides: the
+// bottom/top count x minimises |x-3.2|/3.2 + |x-3.8|/3.8 (x = 3: 0.273 < x = 4: 0.303) and the
+// left/right count y minimises |y-5.1|/5.1 + |y-4.6|/4.6 (y = 5).
+TEST(Intervals, MappedRectangleKnownOptimum) {
+  IntervalProblem pb;
+  pb.curves = {goal(3.2), goal(5.1), goal(3.8), goal(4.6)};
+  IntervalProblem::Face f;
+  f.uses = {0, 1, 2, 3};
+  f.sides = {std::vector<Index>{0}, {1}, {2}, {3}};
+  pb.faces.push_back(f);
+  IntervalResult r;
+  ASSERT_TRUE(assign_intervals(pb, {}, r, {}).ok());
+  EXPECT_EQ(r.count, (std::vector<Index>{3, 5, 3, 5}));
+  EXPECT_NEAR(r.objective, 0.2 / 3.2 + 0.8 / 3.8 + 0.1 / 5.1 + 0.4 / 4.6, 1e-9);
+  EXPECT_TRUE(r.optimal);
+}
+
+// Parity alone on a triangle face with goals 3, 3, 3: the odd total 9 must move one curve by one.
+TEST(Intervals, ParityMovesTheCheapestCurve) {
+  IntervalProblem pb;
+  pb.curves = {goal(3.0), goal(3.0), goal(3.4)};
+  IntervalProblem::Face f;
+  f.uses = {0, 1, 2};
+  pb.faces.push_back(f);
+  IntervalResult r;
+  ASSERT_TRUE(assign_intervals(pb, {}, r, {}).ok());
+  // Cheapest: curve 2 to 4 (|4-3.4|/3.4 = 0.176) against 3 -> 4 on curve 0 or 1 (0.333 + 0.118).
+  EXPECT_EQ(r.count, (std::vector<Index>{3, 3, 4}));
+}
+
+// The box's 12 edges and 6 faces: 3 x 4 parallel edges (0..3 along x, 4..7 along y, 8..11 along
+// z). Faces of the box: each pair of directions, 2 faces each.
+IntervalProblem box_problem(const std::array<double, 12>& g, bool mapped) {
+  IntervalProblem pb;
+  for (double x : g) pb.curves.push_back(goal(x));
+  // Edge ids by direction d and (a, b) offsets in the other two directions.
+  auto edge = [](int d, int a, int b) { return d * 4 + a * 2 + b; };
+  for (int d1 = 0; d1 < 3; ++d1) {
+    const int d2 = (d1 + 1) % 3, d3 = (d1 + 2) % 3;
+    (void)d3;
+    for (int side = 0; side < 2; ++side) {
+      // Face normal to direction d3 at offset `side`: two d1 edges and two d2 edges. Offsets of a
+      // d1 edge are (its d2 offset, its d3 offset), of a d2 edge (its d3 offset, its d1 offset).
+      IntervalProblem::Face f;
+      const Index a0 = edge(d1, 0, side), a1 = edge(d1, 1, side);
+      const Index b0 = edge(d2, side, 0), b1 = edge(d2, side, 1);
+      f.uses = {a0, b1, a1, b0};
+      if (mapped) f.sides = {std::vector<Index>{a0}, {b1}, {a1}, {b0}};
+      pb.faces.push_back(f);
+    }
+  }
+  return pb;
+}
+
+TEST(Intervals, MappedBoxCompromise) {
+  // All faces mapped: the 4 edges of each direction must be equal; the optimum of the weighted
+  // deviation is found by brute force over the common count of each direction.
+  const std::array<double, 12> g{3.0, 4.0, 5.0, 6.5, 2.2, 2.4, 7.9, 2.6, 1.0, 1.4, 9.0, 1.2};
+  const IntervalProblem pb = box_problem(g, true);
+  IntervalResult r;
+  ASSERT_TRUE(assign_intervals(pb, {}, r, {}).ok());
+  expect_constraints(pb, r.count);
+  double best_total = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    double best = 1e300;
+    for (int n = 1; n <= 20; ++n) {
+      double s = 0.0;
+      for (int k = 0; k < 4; ++k) s += std::abs(n - g[d * 4 + k]) / g[d * 4 + k];
+      best = std::min(best, s);
+    }
+    best_total += best;
+    for (int k = 1; k < 4; ++k) EXPECT_EQ(r.count[d * 4 + k], r.count[d * 4]);
+  }
+  EXPECT_NEAR(r.objective, best_total, 1e-9);
+  EXPECT_EQ(r.components, 1);
+}
+
+TEST(Intervals, ParityBoxMatchesBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ug(0.6, 9.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::array<double, 12> g;
+    for (double& x : g) x = ug(rng);
+    const IntervalProblem pb = box_problem(g, false);
+    IntervalResult r;
+    ASSERT_TRUE(assign_intervals(pb, {}, r, {}).ok());
+    expect_constraints(pb, r.count);
+    // Brute force over round(g) - 1 .. round(g) + 1 (>= 1) for every curve: 3^12 candidates.
+    double best = 1e300;
+    std::vector<Index> n(12);
+    for (int code = 0; code < 531441; ++code) {
+      int x = code;
+      for (int c = 0; c < 12; ++c, x /= 3) n[c] = std::max<Index>(1, std::lround(g[c]) - 1 + x % 3);
+      bool ok = true;
+      for (const auto& f : pb.faces) {
+        Index s = 0;
+        for (Index c : f.uses) s += n[c];
+        ok = ok && s % 2 == 0;
+      }
+      if (ok) best = std::min(best, objective(pb, n));
+    }
+    EXPECT_LE(r.objective, best + 1e-9) << "trial " << trial;
+    EXPECT_NEAR(r.objective, objective(pb, r.count), 1e-9);
+  }
+}
+
+TEST(Intervals, InfeasibleMappedCycleIsNamed) {
+  // Face 0 maps {0, 1} against {2}; face 1 maps {2} against {0}: curve 1 would need 0 intervals.
+  IntervalProblem pb;
+  for (int c = 0; c < 6; ++c) pb.curves.push_back(goal(3.0));
+  IntervalProblem::Face f0, f1;
+  f0.uses = {0, 1, 3, 2, 4};
+  f0.sides = {std::vector<Index>{0, 1}, {3}, {2}, {4}};
+  f1.uses = {2, 5, 0, 5};
+  f1.sides = {std::vector<Index>{2}, {5}, {0}, {5}};
+  pb.faces = {f0, f1};
+  IntervalResult r;
+  const Status st = assign_intervals(pb, {}, r, {});
+  EXPECT_EQ(st.code, StatusCode::kFailed);
+  EXPECT_NE(st.message.find("infeasible"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("face 0 mapped sides 0/2"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("face 1 mapped sides 0/2"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("curve 1 min"), std::string::npos) << st.message;
+}
+
+TEST(Intervals, FixedOddCountOnALoneCircleIsInfeasible) {
+  IntervalProblem pb;
+  pb.curves = {goal(7.0)};
+  pb.curves[0].fixed = 7;
+  IntervalProblem::Face f;
+  f.uses = {0};
+  pb.faces = {f};
+  IntervalResult r;
+  const Status st = assign_intervals(pb, {}, r, {});
+  EXPECT_EQ(st.code, StatusCode::kFailed);
+  EXPECT_NE(st.message.find("curve 0 fixed 7"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("face 0 even"), std::string::npos) << st.message;
+  pb.curves[0].fixed = kNone;
+  ASSERT_TRUE(assign_intervals(pb, {}, r, {}).ok());
+  EXPECT_EQ(r.count[0] % 2, 0);
+}
+
+TEST(Intervals, SeamCountsTwiceAndDegenerateIsZero) {
+  // Cylinder-like lateral face: circles 0 and 1 (goal 7.2 and 7.4), seam 2 used twice (goal
+  // 2.5), plus a degenerate curve 3. With the seam counted twice, n0 + n1 must be even.
+  IntervalProblem pb;
+  pb.curves = {goal(7.2), goal(7.4), goal(2.5), goal(0.0)};
+  pb.curves[3].degenerate = true;
+  IntervalProblem::Face lat, d0, d1;
+  lat.uses = {0, 2, 1, 2, 3};
+  d0.uses = {0};
+  d1.uses = {1};
+  pb.faces = {lat, d0, d1};
+  IntervalResult r;
+  ASSERT_TRUE(assign_intervals(pb, {}, r, {}).ok());
+  expect_constraints(pb, r.count);
+  EXPECT_EQ(r.count[0], 8);
+  EXPECT_EQ(r.count[1], 8);
+  EXPECT_EQ(r.count[3], 0);
+}
+
+// Random quad-grid "surface": R x C faces, each bounded by 4 grid edges shared with its
+// neighbours (one connected component), goals random, some faces mapped. Parity on every face.
+IntervalProblem grid_problem(int R, int C, double mapped_fraction, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ug(0.5, 20.0), u01(0.0, 1.0);
+  IntervalProblem pb;
+  const int horiz = (R + 1) * C, vert = R * (C + 1);
+  for (int c = 0; c < horiz + vert; ++c) pb.curves.push_back(goal(ug(rng)));
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < C; ++j) {
+      const Index bottom = i * C + j, top = (i + 1) * C + j;
+      const Index left = horiz + i * (C + 1) + j, right = left + 1;
+      IntervalProblem::Face f;
+      f.uses = {bottom, right, top, left};
+      if (u01(rng) < mapped_fraction) f.sides = {std::vector<Index>{bottom}, {right}, {top}, {left}};
+      pb.faces.push_back(f);
+    }
+  return pb;
+}
+
+TEST(Intervals, RandomGridParityAndMapping) {
+  const IntervalProblem pb = grid_problem(30, 40, 0.1, 3);
+  IntervalResult r;
+  IntervalOptions opt;
+  opt.time_limit_s = 10.0;
+  ASSERT_TRUE(assign_intervals(pb, opt, r, {}).ok());
+  expect_constraints(pb, r.count);
+  EXPECT_LE(r.lower_bound, r.objective + 1e-9);
+}
+
+TEST(Intervals, ScaleHundredThousandCurves) {
+  // 224 x 223 grid: 100,127 curves, 49,952 faces, one component.
+  const IntervalProblem pb = grid_problem(224, 223, 0.05, 11);
+  ASSERT_GE(pb.curves.size(), 100000u);
+  IntervalOptions opt;
+  opt.time_limit_s = 30.0;
+  opt.mip_gap = 1e-3;
+  IntervalResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Status st = assign_intervals(pb, opt, r, {});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "[ scale ] " << pb.curves.size() << " curves, " << pb.faces.size() << " faces: "
+            << s << " s, optimal " << r.optimal << ", objective " << r.objective
+            << ", LP bound " << r.lower_bound
+            << ", max rel deviation " << r.max_rel_deviation << "\n";
+  ASSERT_TRUE(st.ok()) << st.message;
+  expect_constraints(pb, r.count);
+}
+
+}  // namespace
+}  // namespace geode
+
+namespace geode {
+namespace {
+TEST(IntervalsBench, DISABLED_Grid) {
+  const int R = std::atoi(std::getenv("R")), C = std::atoi(std::getenv("C"));
+  const double mf = std::atof(std::getenv("MF"));
+  const IntervalProblem pb = grid_problem(R, C, mf, 3);
+  IntervalOptions opt;
+  opt.time_limit_s = std::atof(std::getenv("TL"));
+  opt.mip_gap = std::atof(std::getenv("GAP"));
+  IntervalResult r;
+  const Status st = assign_intervals(pb, opt, r, {});
+  std::cout << pb.curves.size() << " curves " << r.seconds << " s optimal " << r.optimal << " obj " << r.objective << " lp bound " << r.lower_bound << " status " << st.message << "\n";
+}
+}  // namespace
+}  // namespace geode
