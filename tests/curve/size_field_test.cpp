@@ -1,0 +1,132 @@
+#include "mesher/curve/size_field.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "mesher/curve/interval_problem.h"
+#include "mesher/curve/intervals.h"
+#include "tests/curve/analytic_cad.h"
+
+namespace geode {
+namespace {
+
+using test::make_box;
+using test::make_cylinder;
+
+TEST(SizeField, KdTreeEqualsBruteForceClosure) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), uh(0.01, 0.5);
+  std::vector<Vec3> pts;
+  std::vector<double> h;
+  for (int i = 0; i < 3000; ++i) { pts.emplace_back(u(rng), u(rng), u(rng)); h.push_back(uh(rng)); }
+  const double H = 0.4, hmin = 0.02, g = 1.25;
+  SizeField sf;
+  sf.build(pts, h, H, hmin, g);
+  for (int q = 0; q < 2000; ++q) {
+    const Vec3 p(1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng));
+    double expect = H;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      expect = std::min(expect, std::max(h[i], hmin) + (g - 1.0) * (p - pts[i]).norm());
+    expect = std::max(expect, hmin);
+    ASSERT_NEAR(sf.at(p), expect, 1e-14) << q;
+  }
+}
+
+TEST(SizeField, GradationLimitHolds) {
+  SizeField sf;
+  sf.build({Vec3::Zero()}, {0.01}, 1.0, 0.001, 1.2);
+  EXPECT_DOUBLE_EQ(sf.at(Vec3::Zero()), 0.01);
+  EXPECT_NEAR(sf.at(Vec3(1, 0, 0)), 0.01 + 0.2, 1e-15);
+  EXPECT_DOUBLE_EQ(sf.at(Vec3(10, 0, 0)), 1.0);  // capped at H
+  EXPECT_EQ(SizeField(0.5).at(Vec3(3, 4, 5)), 0.5);
+}
+
+TEST(SizeField, BaseSizeFromTargetHexes) {
+  SizeOptions o;
+  o.target_hexes = 1000;
+  o.volume = 8.0;
+  EXPECT_NEAR(base_size(o), 0.2, 1e-15);
+  o.size = 0.3;
+  EXPECT_EQ(base_size(o), 0.3);
+  SizeOptions bad;
+  SizeField sf;
+  EXPECT_EQ(build_size_field(make_box(1, 1, 1), bad, sf, {}).code, StatusCode::kBadInput);
+}
+
+// The pipeline the lead calls: size field -> interval program -> counts.
+IntervalResult intervals_for(const CadQuery& cad, const SizeOptions& so, SizeField& sf) {
+  EXPECT_TRUE(build_size_field(cad, so, sf, {}).ok());
+  IntervalProblem pb;
+  IntervalBuildOptions bo;
+  bo.max_angle_deg = so.max_angle_deg;
+  EXPECT_TRUE(build_interval_problem(cad, sf.fn(), bo, pb, {}).ok());
+  IntervalResult r;
+  const Status st = assign_intervals(pb, {}, r, {});
+  EXPECT_TRUE(st.ok()) << st.message;
+  return r;
+}
+
+TEST(SizeField, UniformBoxGetsLengthOverH) {
+  const auto box = make_box(2.0, 1.0, 0.5);
+  SizeOptions so;
+  so.size = 0.25;
+  SizeField sf;
+  const IntervalResult r = intervals_for(box, so, sf);
+  EXPECT_EQ(sf.num_sources(), 0);
+  for (Index c = 0; c < box.num_curves(); ++c) {
+    const double len = box.curves[c].hi;
+    EXPECT_EQ(r.count[c], std::lround(len / 0.25)) << "curve " << c;
+  }
+}
+
+TEST(SizeField, CurvatureGivesAtLeastTwoPiOverMaxAngle) {
+  const double r = 1.0;
+  const auto cyl = make_cylinder(r, 3.0);
+  SizeOptions so;
+  so.size = 10.0;            // far coarser than the circle
+  so.max_angle_deg = 20.0;
+  so.min_size_ratio = 0.01;  // the floor (H / 100 = 0.1) must not hide the curvature size
+  SizeField sf;
+  const IntervalResult res = intervals_for(cyl, so, sf);
+  EXPECT_GE(res.count[0], 18);  // 360 / 20
+  EXPECT_GE(res.count[1], 18);
+  EXPECT_EQ(res.count[0] % 2, 0);  // a disk alone needs an even count
+  // The size on the lateral face is bounded by angle * radius.
+  EXPECT_LE(sf.at(Vec3(r, 0, 1.5)), 20.0 * M_PI / 180.0 * r + 1e-12);
+}
+
+TEST(SizeField, ThinSlabGetsTwoIntervalsAcross) {
+  const double t = 0.2;
+  const auto slab = make_box(5.0, 4.0, t);
+  SizeOptions so;
+  so.size = 1.0;
+  SizeField sf;
+  const IntervalResult r = intervals_for(slab, so, sf);
+  for (Index c = 0; c < slab.num_curves(); ++c) {
+    if (std::abs(slab.curves[c].dir.z()) > 0.5) {
+      EXPECT_GE(r.count[c], 2) << "curve " << c << " across the thickness";
+    }
+  }
+  // Wall thickness: the size in the middle of the big faces is about t / 2 (not H).
+  EXPECT_LE(sf.at(Vec3(2.5, 2.0, t)), 0.5 * t + 0.3 * 5.0 / 12.0);
+}
+
+TEST(SizeField, SliverDoesNotBlowUp) {
+  // A 1 x 1 x 1e-4 plate: the floor H / 20 bounds the refinement; 2 across is impossible.
+  const auto plate = make_box(1.0, 1.0, 1e-4);
+  SizeOptions so;
+  so.size = 0.5;
+  SizeField sf;
+  const IntervalResult r = intervals_for(plate, so, sf);
+  EXPECT_GE(sf.at(Vec3(0.5, 0.5, 0)), 0.5 / 20 - 1e-15);
+  Index total = 0;
+  for (Index n : r.count) total += n;
+  EXPECT_LE(total, 8 * 1 / (0.5 / 20) + 4 * 2);  // 8 long edges at the floor size at most
+  for (Index c = 0; c < plate.num_curves(); ++c)
+    if (std::abs(plate.curves[c].dir.z()) > 0.5) EXPECT_EQ(r.count[c], 1);
+}
+
+}  // namespace
+}  // namespace geode
