@@ -25,6 +25,56 @@ Status check_boundary(const FaceBoundary& b, const Mesh& mesh) {
   return Status::Ok();
 }
 
+double worst_sj(const surface::LocalMesh& lm) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const surface::LocalQuad& q : lm.quads)
+    if (q[0] != kNone) m = std::min(m, surface::local_quad_sj(lm, q));
+  return m;
+}
+
+// Paving, smoothing, cleanup and smoothing again.
+Status pave_once(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, const SizeFn& size,
+                 const FaceMeshOptions& opt, const surface::PaveOptions& popt,
+                 surface::LocalMesh& lm, surface::CleanupReport& cleanup, const Context& ctx) {
+  if (Status s = surface::pave_face(cad, b, mesh, size, popt, lm, ctx); !s.ok()) return s;
+  // pave_face() put the boundary loops first in lm, in this order: the same local ids.
+  surface::LocalMesh probe;
+  const auto loops = surface::add_boundary_loops(cad, b, mesh, true, probe);
+  surface::smooth_local_mesh(cad, lm, opt.smooth);
+  cleanup = surface::cleanup_local_mesh(lm, surface::boundary_ideal_valence(lm, loops), opt.cleanup);
+  surface::smooth_local_mesh(cad, lm, opt.smooth);
+  return Status::Ok();
+}
+
+// Paving is greedy; where it fails or leaves an inverted quad, variants of the options (no seams;
+// earlier bridging and joining; a stricter bar for new quads) often succeed. The first result
+// without an inverted quad is kept, else the one with the best worst quad.
+Status pave_with_retries(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh,
+                         const SizeFn& size, const FaceMeshOptions& opt, surface::LocalMesh& lm,
+                         surface::CleanupReport& cleanup, const Context& ctx) {
+  std::vector<surface::PaveOptions> variants(4, opt.pave);
+  variants[1].seam_angle = 0.0;
+  variants[2].bridge_gap = 1.9;
+  variants[2].join_radius = 0.7;
+  variants[3].min_new_sj = 0.35;
+  Status first_error;
+  bool have = false;
+  double best = -std::numeric_limits<double>::infinity();
+  for (const surface::PaveOptions& popt : variants) {
+    surface::LocalMesh trial;
+    surface::CleanupReport cr;
+    const Status s = pave_once(cad, b, mesh, size, opt, popt, trial, cr, ctx);
+    if (!s.ok()) {
+      if (first_error.ok()) first_error = s;
+      continue;
+    }
+    const double w = worst_sj(trial);
+    if (w > best) { best = w; lm = std::move(trial); cleanup = cr; have = true; }
+    if (best > 0 || ctx.stop()) break;
+  }
+  return have ? Status::Ok() : first_error;
+}
+
 }  // namespace
 
 Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
@@ -55,14 +105,8 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
   }
   if (paved) {
     rep.scheme = "pave";
-    if (Status s = surface::pave_face(cad, b, mesh, size, opt.pave, lm, ctx); !s.ok()) return s;
-    // pave_face() put the boundary loops first in lm, in this order: the same local ids.
-    surface::LocalMesh probe;
-    const auto loops = surface::add_boundary_loops(cad, b, mesh, true, probe);
-    surface::smooth_local_mesh(cad, lm, opt.smooth);
-    rep.cleanup = surface::cleanup_local_mesh(lm, surface::boundary_ideal_valence(lm, loops),
-                                              opt.cleanup);
-    surface::smooth_local_mesh(cad, lm, opt.smooth);
+    if (Status s = pave_with_retries(cad, b, mesh, size, opt, lm, rep.cleanup, ctx); !s.ok())
+      return s;
   }
   rep.min_sj = std::numeric_limits<double>::infinity();
   double sum = 0;

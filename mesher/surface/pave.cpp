@@ -578,6 +578,23 @@ bool Paver::step() {
   return false;
 }
 
+// Area of the face over the (u, v) box of its boundary (an upper bound of the trimmed face's
+// area, for the runaway guard), by the midpoint rule on 24 x 24 cells.
+double box_area(const CadQuery& cad, const FaceBoundary& b) {
+  if (b.u.empty()) return 0.0;
+  const auto [ulo, uhi] = std::minmax_element(b.u.begin(), b.u.end());
+  const auto [vlo, vhi] = std::minmax_element(b.v.begin(), b.v.end());
+  const int n = 24;
+  const double du = (*uhi - *ulo) / n, dv = (*vhi - *vlo) / n;
+  double area = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const FaceEval e = cad.eval_face(b.face, *ulo + (i + 0.5) * du, *vlo + (j + 0.5) * dv);
+      area += e.du.cross(e.dv).norm() * du * dv;
+    }
+  return area;
+}
+
 }  // namespace
 
 Status pave_face(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, const SizeFn& size,
@@ -590,6 +607,9 @@ Status pave_face(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, c
     for (std::size_t k = 0; k < L.size(); ++k) length += (lm.p[L[(k + 1) % L.size()]] - lm.p[L[k]]).norm();
   }
   P.mean_edge = total > 0 ? length / total : 1.0;
+  const double guard = std::min<double>(
+      opt.max_quads, opt.max_quads_per_node2 * total * total +
+                         4.0 * box_area(cad, b) / (P.mean_edge * P.mean_edge) + 200);
   if (total % 2 != 0)
     return Status::Failed("pave: face " + std::to_string(b.face) + " has an odd boundary (" +
                           std::to_string(total) + " intervals)");
@@ -597,7 +617,7 @@ Status pave_face(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, c
     while (P.row(l)) {}
   while (!P.loops.empty()) {
     if (ctx.stop()) return Status::Failed("pave: cancelled");
-    if (static_cast<Index>(lm.quads.size()) > std::min<double>(opt.max_quads, 0.5 * total * total + 100))
+    if (static_cast<Index>(lm.quads.size()) > guard)
       return Status::Failed("pave: face " + std::to_string(b.face) + " exceeded max_quads");
     if (!P.step())
       return Status::Failed("pave: face " + std::to_string(b.face) + ": no operation advances a " +

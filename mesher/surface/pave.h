@@ -62,6 +62,9 @@ struct PaveOptions {
   double min_closure_sj = 0.3;  // a loop split must leave parts of <= 10 nodes closable this well
   double size_blend = 0.5;    // row height = blend * size(p) + (1 - blend) * local front edge
   Index max_quads = 2000000;  // hard stop
+  double max_quads_per_node2 = 0.25;  // and stop at this x (boundary nodes)^2 + 4 x (area of
+                                      // the boundary's (u,v) box) / (mean boundary edge)^2 + 200
+                                      // quads: more means fronts overrunning each other
 };
 
 // Fills `lm` (empty on entry) with the local boundary nodes of all loops of `b` and the paved
