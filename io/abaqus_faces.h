@@ -8,8 +8,8 @@
 namespace geode::io {
 
 // Corners (0-based, our = Abaqus corner order) of faces S1..S6.
-inline constexpr std::array<std::array<int, 4>, 6> kAbaqusC3D8Faces = {{
-    {0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}}};
+inline constexpr std::array<std::array<int, 4>, 6> kAbaqusC3D8Faces = {
+    {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}}};
 
 // Abaqus face number (1..6) of our side s (kHexFaces[s], Exodus side s+1).
 inline constexpr std::array<int, 6> kAbaqusFaceOfSide = {3, 4, 5, 6, 1, 2};

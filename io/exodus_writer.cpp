@@ -31,7 +31,7 @@ struct ExoBlock {
   std::string name;
   bool hex = true;
   Index volume = kNone;
-  std::vector<Index> elems;   // hex or quad indices
+  std::vector<Index> elems;  // hex or quad indices
 };
 
 std::vector<ExoBlock> exo_blocks(const Mesh& mesh) {
@@ -43,7 +43,8 @@ std::vector<ExoBlock> exo_blocks(const Mesh& mesh) {
     out[b].volume = mesh.blocks[b].volume;
     base = std::max(base, out[b].id);
   }
-  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) out[mesh.hex_block[h]].elems.push_back(static_cast<Index>(h));
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
+    out[mesh.hex_block[h]].elems.push_back(static_cast<Index>(h));
   std::vector<Index> faces(mesh.quads.size(), kNone);
   if (!mesh.quad_face.empty()) faces = mesh.quad_face;
   std::vector<Index> distinct = faces;
@@ -59,11 +60,14 @@ std::vector<ExoBlock> exo_blocks(const Mesh& mesh) {
     out.push_back(b);
   }
   for (std::size_t q = 0; q < faces.size(); ++q)
-    out[first + (std::lower_bound(distinct.begin(), distinct.end(), faces[q]) - distinct.begin())].elems.push_back(static_cast<Index>(q));
+    out[first + (std::lower_bound(distinct.begin(), distinct.end(), faces[q]) - distinct.begin())]
+        .elems.push_back(static_cast<Index>(q));
   return out;
 }
 
-std::string truncated(const std::string& s, std::size_t n) { return s.size() > n ? s.substr(0, n) : s; }
+std::string truncated(const std::string& s, std::size_t n) {
+  return s.size() > n ? s.substr(0, n) : s;
+}
 
 // Longest entity name stored (set on the database right after ex_create; the default is 32).
 constexpr int kMaxName = 80;
@@ -93,7 +97,8 @@ struct Writer {
     std::vector<std::string> names;
     for (const ExoBlock& b : blks) {
       const int npe = b.hex ? 8 : 4;
-      if (ex_put_block(exoid, EX_ELEM_BLOCK, b.id, b.hex ? "HEX8" : "SHELL4", b.elems.size(), npe, 0, 0, 0) < 0)
+      if (ex_put_block(exoid, EX_ELEM_BLOCK, b.id, b.hex ? "HEX8" : "SHELL4", b.elems.size(), npe,
+                       0, 0, 0) < 0)
         return fail("element block");
       std::vector<int> conn;
       conn.reserve(b.elems.size() * npe);
@@ -107,34 +112,45 @@ struct Writer {
           elem_map.push_back(static_cast<int>(mesh.hexes.size()) + e + 1);
         }
       }
-      if (!b.elems.empty() && ex_put_conn(exoid, EX_ELEM_BLOCK, b.id, conn.data(), nullptr, nullptr) < 0)
+      if (!b.elems.empty() &&
+          ex_put_conn(exoid, EX_ELEM_BLOCK, b.id, conn.data(), nullptr, nullptr) < 0)
         return fail("connectivity");
       names.push_back(b.name);
     }
     if (put_names(exoid, EX_ELEM_BLOCK, names) < 0) return fail("block names");
-    if (!elem_map.empty() && ex_put_id_map(exoid, EX_ELEM_MAP, elem_map.data()) < 0) return fail("element map");
+    if (!elem_map.empty() && ex_put_id_map(exoid, EX_ELEM_MAP, elem_map.data()) < 0)
+      return fail("element map");
     for (const ExoBlock& b : blks)
-      if (b.hex && ex_put_prop(exoid, EX_ELEM_BLOCK, b.id, "CAD_VOLUME", b.volume) < 0) return fail("block property");
+      if (b.hex && ex_put_prop(exoid, EX_ELEM_BLOCK, b.id, "CAD_VOLUME", b.volume) < 0)
+        return fail("block property");
     return Status::Ok();
   }
 
   Status sets(const std::vector<int>& hex_pos) {
     std::vector<std::string> names;
     for (const SideSet& ss : mesh.side_sets) {
-      if (ex_put_set_param(exoid, EX_SIDE_SET, ss.id, ss.hex.size(), 0) < 0) return fail("side set");
+      if (ex_put_set_param(exoid, EX_SIDE_SET, ss.id, ss.hex.size(), 0) < 0)
+        return fail("side set");
       std::vector<int> el, sd;
-      for (std::size_t k = 0; k < ss.hex.size(); ++k) { el.push_back(hex_pos[ss.hex[k]]); sd.push_back(ss.side[k] + 1); }
-      if (!el.empty() && ex_put_set(exoid, EX_SIDE_SET, ss.id, el.data(), sd.data()) < 0) return fail("side set");
-      if (ex_put_prop(exoid, EX_SIDE_SET, ss.id, "CAD_FACE", ss.cad_face) < 0) return fail("side set property");
+      for (std::size_t k = 0; k < ss.hex.size(); ++k) {
+        el.push_back(hex_pos[ss.hex[k]]);
+        sd.push_back(ss.side[k] + 1);
+      }
+      if (!el.empty() && ex_put_set(exoid, EX_SIDE_SET, ss.id, el.data(), sd.data()) < 0)
+        return fail("side set");
+      if (ex_put_prop(exoid, EX_SIDE_SET, ss.id, "CAD_FACE", ss.cad_face) < 0)
+        return fail("side set property");
       names.push_back(ss.name);
     }
     if (put_names(exoid, EX_SIDE_SET, names) < 0) return fail("side set names");
     names.clear();
     for (const NodeSet& ns : mesh.node_sets) {
-      if (ex_put_set_param(exoid, EX_NODE_SET, ns.id, ns.nodes.size(), 0) < 0) return fail("node set");
+      if (ex_put_set_param(exoid, EX_NODE_SET, ns.id, ns.nodes.size(), 0) < 0)
+        return fail("node set");
       std::vector<int> nd;
       for (Index v : ns.nodes) nd.push_back(v + 1);
-      if (!nd.empty() && ex_put_set(exoid, EX_NODE_SET, ns.id, nd.data(), nullptr) < 0) return fail("node set");
+      if (!nd.empty() && ex_put_set(exoid, EX_NODE_SET, ns.id, nd.data(), nullptr) < 0)
+        return fail("node set");
       names.push_back(ns.name);
     }
     if (put_names(exoid, EX_NODE_SET, names) < 0) return fail("node set names");
@@ -163,14 +179,18 @@ struct Writer {
     std::string n0 = "owner_dim", n1 = "owner_id", n2 = "owner_u", n3 = "owner_v";
     char* names[4] = {n0.data(), n1.data(), n2.data(), n3.data()};
     double t0 = 0.0;
-    if (ex_put_variable_param(exoid, EX_NODAL, 4) < 0 || ex_put_variable_names(exoid, EX_NODAL, 4, names) < 0 ||
-        ex_put_time(exoid, 1, &t0) < 0)
+    if (ex_put_variable_param(exoid, EX_NODAL, 4) < 0 ||
+        ex_put_variable_names(exoid, EX_NODAL, 4, names) < 0 || ex_put_time(exoid, 1, &t0) < 0)
       return fail("nodal variables");
     std::vector<double> val(nd.size());
     for (int k = 0; k < 4; ++k) {
       for (Index i = 0; i < nd.size(); ++i)
-        val[i] = k == 0 ? static_cast<double>(nd.owner_dim[i]) : k == 1 ? nd.owner_id[i] : k == 2 ? nd.u[i] : nd.v[i];
-      if (ex_put_var(exoid, 1, EX_NODAL, k + 1, 1, nd.size(), val.data()) < 0) return fail("nodal variables");
+        val[i] = k == 0   ? static_cast<double>(nd.owner_dim[i])
+                 : k == 1 ? nd.owner_id[i]
+                 : k == 2 ? nd.u[i]
+                          : nd.v[i];
+      if (ex_put_var(exoid, 1, EX_NODAL, k + 1, 1, nd.size(), val.data()) < 0)
+        return fail("nodal variables");
     }
     return Status::Ok();
   }
@@ -178,10 +198,12 @@ struct Writer {
   Status all(const WriteOptions& opt) {
     std::vector<ExoBlock> blks = exo_blocks(mesh);
     std::string title = truncated(opt.title, 80);
-    if (ex_put_init(exoid, title.c_str(), 3, mesh.nodes.size(), mesh.hexes.size() + mesh.quads.size(),
-                    blks.size(), mesh.node_sets.size(), mesh.side_sets.size()) < 0)
+    if (ex_put_init(exoid, title.c_str(), 3, mesh.nodes.size(),
+                    mesh.hexes.size() + mesh.quads.size(), blks.size(), mesh.node_sets.size(),
+                    mesh.side_sets.size()) < 0)
       return fail("header");
-    if (ex_put_coord(exoid, mesh.nodes.x.data(), mesh.nodes.y.data(), mesh.nodes.z.data()) < 0) return fail("coordinates");
+    if (ex_put_coord(exoid, mesh.nodes.x.data(), mesh.nodes.y.data(), mesh.nodes.z.data()) < 0)
+      return fail("coordinates");
     std::string cx = "x", cy = "y", cz = "z";
     char* cn[3] = {cx.data(), cy.data(), cz.data()};
     if (ex_put_coord_names(exoid, cn) < 0) return fail("coordinate names");
@@ -205,7 +227,8 @@ Status write_exodus(const std::string& tmp_path, const std::string& path, const 
   if (exoid < 0) return Status::Failed(path + ": cannot create the Exodus file: " + exodus_error());
   ex_set_max_name_length(exoid, kMaxName);  // before ex_put_init: sizes the len_name dimension
   Status s = Writer{path, mesh, exoid}.all(opt);
-  if (ex_close(exoid) < 0 && s.ok()) s = Status::Failed(path + ": cannot close the Exodus file: " + exodus_error());
+  if (ex_close(exoid) < 0 && s.ok())
+    s = Status::Failed(path + ": cannot close the Exodus file: " + exodus_error());
   return s;
 }
 

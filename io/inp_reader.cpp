@@ -31,12 +31,20 @@ struct InpReader {
   std::size_t line_no = 0;
   std::unordered_map<std::int64_t, Index> node_of;
   std::vector<std::int64_t> node_ids;
-  struct Elem { std::int64_t id; bool hex; Index block_or_face; std::array<std::int64_t, 8> n; };
+  struct Elem {
+    std::int64_t id;
+    bool hex;
+    Index block_or_face;
+    std::array<std::int64_t, 8> n;
+  };
   std::vector<Elem> elems;
   std::unordered_map<std::int64_t, std::size_t> elem_of;
   std::map<std::string, std::vector<std::int64_t>> elsets, nsets;  // upper-case label -> ids
   std::map<std::string, Index> block_of_label;
-  struct Surf { SideSet ss; std::vector<std::pair<std::string, int>> refs; };
+  struct Surf {
+    SideSet ss;
+    std::vector<std::pair<std::string, int>> refs;
+  };
   std::vector<Surf> surfaces;
   std::vector<std::pair<std::string, NodeSet>> node_set_labels;
   GeodeNote note;
@@ -65,12 +73,14 @@ struct InpReader {
     note.kind = std::string(toks[1]);
     for (std::size_t i = 2; i < toks.size(); ++i) {
       std::size_t eq = toks[i].find('=');
-      if (eq != std::string_view::npos) note.kv[std::string(toks[i].substr(0, eq))] = std::string(toks[i].substr(eq + 1));
+      if (eq != std::string_view::npos)
+        note.kv[std::string(toks[i].substr(0, eq))] = std::string(toks[i].substr(eq + 1));
     }
   }
   bool note_int(const char* kind, const char* key, Index& v) {
     std::int64_t x;
-    if (note.used || note.kind != kind || !note.kv.count(key) || !parse_int(note.kv[key], x)) return false;
+    if (note.used || note.kind != kind || !note.kv.count(key) || !parse_int(note.kv[key], x))
+      return false;
     v = static_cast<Index>(x);
     return true;
   }
@@ -119,10 +129,16 @@ struct InpReader {
 
   Status begin_element() {
     const std::string type = to_upper(params["TYPE"]);
-    const bool hex = type.rfind("C3D8", 0) == 0 && (type.size() == 4 || !std::isdigit(static_cast<unsigned char>(type[4])));
-    static const char* quad_types[] = {"S4", "S4R", "S4R5", "M3D4", "M3D4R", "R3D4", "SFM3D4", "SFM3D4R", "CPS4", "CPS4R", "CPE4", "CPE4R", "S4RS"};
-    const bool quad = std::find(std::begin(quad_types), std::end(quad_types), type) != std::end(quad_types);
-    if (!hex && !quad) return bad("element type '" + params["TYPE"] + "' is not supported (C3D8 hexahedra and 4-node quadrilaterals only)");
+    const bool hex = type.rfind("C3D8", 0) == 0 &&
+                     (type.size() == 4 || !std::isdigit(static_cast<unsigned char>(type[4])));
+    static const char* quad_types[] = {"S4",   "S4R",    "S4R5",    "M3D4", "M3D4R",
+                                       "R3D4", "SFM3D4", "SFM3D4R", "CPS4", "CPS4R",
+                                       "CPE4", "CPE4R",  "S4RS"};
+    const bool quad =
+        std::find(std::begin(quad_types), std::end(quad_types), type) != std::end(quad_types);
+    if (!hex && !quad)
+      return bad("element type '" + params["TYPE"] +
+                 "' is not supported (C3D8 hexahedra and 4-node quadrilaterals only)");
     hex_type = hex;
     const std::string label = params["ELSET"];
     if (hex) {
@@ -153,7 +169,8 @@ struct InpReader {
 
   Status begin_surface() {
     const std::string type = params.count("TYPE") ? to_upper(params["TYPE"]) : "ELEMENT";
-    if (type != "ELEMENT") return bad("*SURFACE, TYPE=" + type + " is not supported (element-based only)");
+    if (type != "ELEMENT")
+      return bad("*SURFACE, TYPE=" + type + " is not supported (element-based only)");
     Surf s;
     s.ss.id = static_cast<Index>(surfaces.size()) + 1;
     s.ss.name = params["NAME"];
@@ -173,7 +190,8 @@ struct InpReader {
     if (f.size() < 3 || f.size() > 4 || !parse_int(f[0], id))
       return bad("a *NODE line needs 'id, x, y[, z]'");
     for (std::size_t k = 1; k < f.size(); ++k)
-      if (!parse_double(f[k], c[k - 1])) return bad("non-numeric coordinate '" + std::string(f[k].substr(0, 40)) + "'");
+      if (!parse_double(f[k], c[k - 1]))
+        return bad("non-numeric coordinate '" + std::string(f[k].substr(0, 40)) + "'");
     const Index i = m.nodes.add(Vec3(c[0], c[1], c[2]));
     if (!node_of.emplace(id, i).second) return bad("node " + std::to_string(id) + " defined twice");
     if (!node_set_labels.empty() && params.count("NSET"))
@@ -186,27 +204,33 @@ struct InpReader {
     for (std::string_view t : f) {
       if (t.empty()) continue;
       std::int64_t v;
-      if (!parse_int(t, v)) return bad("non-integer field '" + std::string(t.substr(0, 40)) + "' in *ELEMENT data");
+      if (!parse_int(t, v))
+        return bad("non-integer field '" + std::string(t.substr(0, 40)) + "' in *ELEMENT data");
       pending.push_back(v);
     }
     const std::size_t want = hex_type ? 9 : 5;
     if (pending.size() < want) return Status::Ok();  // continued on the next line
     if (pending.size() > want)
-      return bad("element " + std::to_string(pending[0]) + " has " + std::to_string(pending.size() - 1) + " nodes, expected " + std::to_string(want - 1));
+      return bad("element " + std::to_string(pending[0]) + " has " +
+                 std::to_string(pending.size() - 1) + " nodes, expected " +
+                 std::to_string(want - 1));
     Elem e{pending[0], hex_type, cur, {}};
     for (std::size_t k = 1; k < want; ++k) e.n[k - 1] = pending[k];
-    if (!elem_of.emplace(e.id, elems.size()).second) return bad("element " + std::to_string(e.id) + " defined twice");
+    if (!elem_of.emplace(e.id, elems.size()).second)
+      return bad("element " + std::to_string(e.id) + " defined twice");
     elems.push_back(e);
     pending.clear();
     return Status::Ok();
   }
 
   // Ids of a *ELSET/*NSET data line: integers, "a, b, step" with GENERATE, or earlier set labels.
-  Status set_line(const std::vector<std::string_view>& f, std::map<std::string, std::vector<std::int64_t>>& sets,
+  Status set_line(const std::vector<std::string_view>& f,
+                  std::map<std::string, std::vector<std::int64_t>>& sets,
                   std::vector<std::int64_t>& ids) {
     if (params.count("GENERATE")) {
       std::int64_t a, b, st = 1;
-      if (f.size() < 2 || !parse_int(f[0], a) || !parse_int(f[1], b) || (f.size() > 2 && !parse_int(f[2], st)) || st <= 0 || b < a)
+      if (f.size() < 2 || !parse_int(f[0], a) || !parse_int(f[1], b) ||
+          (f.size() > 2 && !parse_int(f[2], st)) || st <= 0 || b < a)
         return bad("bad GENERATE line");
       if ((b - a) / st > 100000000) return bad("GENERATE range too large");
       for (std::int64_t v = a; v <= b; v += st) ids.push_back(v);
@@ -215,16 +239,21 @@ struct InpReader {
     for (std::string_view t : f) {
       if (t.empty()) continue;
       std::int64_t v;
-      if (parse_int(t, v)) { ids.push_back(v); continue; }
+      if (parse_int(t, v)) {
+        ids.push_back(v);
+        continue;
+      }
       auto it = sets.find(to_upper(t));
-      if (it == sets.end()) return bad("unknown set or non-integer '" + std::string(t.substr(0, 40)) + "'");
+      if (it == sets.end())
+        return bad("unknown set or non-integer '" + std::string(t.substr(0, 40)) + "'");
       ids.insert(ids.end(), it->second.begin(), it->second.end());
     }
     return Status::Ok();
   }
 
   Status surface_line(const std::vector<std::string_view>& f) {
-    if (f.size() < 2 || f[1].size() != 2 || (f[1][0] != 'S' && f[1][0] != 's') || f[1][1] < '1' || f[1][1] > '6')
+    if (f.size() < 2 || f[1].size() != 2 || (f[1][0] != 'S' && f[1][0] != 's') || f[1][1] < '1' ||
+        f[1][1] > '6')
       return bad("a *SURFACE line needs 'element or elset, S1..S6'");
     surfaces.back().refs.push_back({std::string(f[0]), f[1][1] - '0'});
     return Status::Ok();
@@ -261,11 +290,15 @@ Status InpReader::run(const std::string& text) {
       if (line.substr(0, 8) == "**geode ") parse_note(line);
       continue;
     }
-    if (line[0] == '*' && !pending.empty()) return bad("incomplete element " + std::to_string(pending[0]));
+    if (line[0] == '*' && !pending.empty())
+      return bad("incomplete element " + std::to_string(pending[0]));
     Status s = line[0] == '*' ? keyword(line) : data_line(line);
     if (!s.ok()) return s;
   }
-  if (!pending.empty()) { line_no = static_cast<std::size_t>(pending_line); return bad("incomplete element at end of file"); }
+  if (!pending.empty()) {
+    line_no = static_cast<std::size_t>(pending_line);
+    return bad("incomplete element at end of file");
+  }
   return finish();
 }
 
@@ -273,14 +306,17 @@ Status InpReader::finish() {
   // Hexes and quads in element-id order; node ids to indices.
   std::vector<std::size_t> order(elems.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return elems[a].id < elems[b].id; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return elems[a].id < elems[b].id; });
   std::unordered_map<std::int64_t, Index> hex_of;
   for (std::size_t i : order) {
     const Elem& e = elems[i];
     std::array<Index, 8> c{};
     for (int k = 0; k < (e.hex ? 8 : 4); ++k) {
       auto it = node_of.find(e.n[k]);
-      if (it == node_of.end()) return Status::BadInput(path + ": element " + std::to_string(e.id) + " refers to undefined node " + std::to_string(e.n[k]));
+      if (it == node_of.end())
+        return Status::BadInput(path + ": element " + std::to_string(e.id) +
+                                " refers to undefined node " + std::to_string(e.n[k]));
       c[k] = it->second;
     }
     if (e.hex) {
@@ -296,12 +332,18 @@ Status InpReader::finish() {
     for (const auto& [label, face] : s.refs) {
       std::vector<std::int64_t> ids;
       std::int64_t id;
-      if (parse_int(label, id)) ids.push_back(id);
-      else if (elsets.count(to_upper(label))) ids = elsets[to_upper(label)];
-      else return Status::BadInput(path + ": surface " + s.ss.name + " refers to unknown elset " + label);
+      if (parse_int(label, id))
+        ids.push_back(id);
+      else if (elsets.count(to_upper(label)))
+        ids = elsets[to_upper(label)];
+      else
+        return Status::BadInput(path + ": surface " + s.ss.name + " refers to unknown elset " +
+                                label);
       for (std::int64_t e : ids) {
         auto it = hex_of.find(e);
-        if (it == hex_of.end()) return Status::BadInput(path + ": surface " + s.ss.name + " refers to element " + std::to_string(e) + ", which is not a C3D8 hex");
+        if (it == hex_of.end())
+          return Status::BadInput(path + ": surface " + s.ss.name + " refers to element " +
+                                  std::to_string(e) + ", which is not a C3D8 hex");
         s.ss.hex.push_back(it->second);
         s.ss.side.push_back(static_cast<std::int8_t>(kSideOfAbaqusFace[face - 1]));
       }
@@ -311,7 +353,9 @@ Status InpReader::finish() {
   for (auto& [label, ns] : node_set_labels) {
     for (std::int64_t id : nsets[label]) {
       auto it = node_of.find(id);
-      if (it == node_of.end()) return Status::BadInput(path + ": node set " + ns.name + " refers to undefined node " + std::to_string(id));
+      if (it == node_of.end())
+        return Status::BadInput(path + ": node set " + ns.name + " refers to undefined node " +
+                                std::to_string(id));
       ns.nodes.push_back(it->second);
     }
     m.node_sets.push_back(std::move(ns));
@@ -325,7 +369,8 @@ Status read_inp(const std::string& path, Mesh& out) {
   std::string text;
   Status s = load_file(path, text);
   if (!s.ok()) return s;
-  if (text.find('\0') != std::string::npos) return Status::BadInput(path + ": binary data in an Abaqus input file");
+  if (text.find('\0') != std::string::npos)
+    return Status::BadInput(path + ": binary data in an Abaqus input file");
   InpReader r(path, out);
   return r.run(text);
 }

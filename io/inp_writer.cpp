@@ -23,7 +23,8 @@ class Labels {
   std::string make(const std::string& want, const std::string& fallback) {
     std::string s;
     for (char c : want) s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-    if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) s = fallback + (s.empty() ? "" : "_" + s);
+    if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0])))
+      s = fallback + (s.empty() ? "" : "_" + s);
     if (s.size() > 72) s.resize(72);
     std::string u = s;
     for (int k = 2; used_.count(to_upper(u)); ++k) u = s + "_" + std::to_string(k);
@@ -51,15 +52,21 @@ void write_ids(std::string& o, const std::vector<std::int64_t>& ids) {
 
 void write_elements(std::string& o, const Mesh& mesh, Labels& labels) {
   std::vector<std::vector<Index>> of_block(mesh.blocks.size());
-  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) of_block[mesh.hex_block[h]].push_back(static_cast<Index>(h));
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
+    of_block[mesh.hex_block[h]].push_back(static_cast<Index>(h));
   for (std::size_t b = 0; b < mesh.blocks.size(); ++b) {
     const Block& blk = mesh.blocks[b];
     o += "**geode block id=" + std::to_string(blk.id) + " volume=" + std::to_string(blk.volume) +
-         " scheme=" + (blk.scheme.empty() ? "-" : one_line(blk.scheme)) + " name=" + one_line(blk.name) + "\n";
-    o += "*ELEMENT, TYPE=C3D8, ELSET=" + labels.make(blk.name, "BLOCK" + std::to_string(blk.id)) + "\n";
+         " scheme=" + (blk.scheme.empty() ? "-" : one_line(blk.scheme)) +
+         " name=" + one_line(blk.name) + "\n";
+    o += "*ELEMENT, TYPE=C3D8, ELSET=" + labels.make(blk.name, "BLOCK" + std::to_string(blk.id)) +
+         "\n";
     for (Index h : of_block[b]) {
       append_int(o, static_cast<std::int64_t>(h) + 1);
-      for (Index v : mesh.hexes[h]) { o += ", "; append_int(o, std::int64_t(v) + 1); }
+      for (Index v : mesh.hexes[h]) {
+        o += ", ";
+        append_int(o, std::int64_t(v) + 1);
+      }
       o += '\n';
     }
   }
@@ -70,14 +77,19 @@ void write_elements(std::string& o, const Mesh& mesh, Labels& labels) {
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   std::vector<std::vector<Index>> of_face(distinct.size());
   for (std::size_t q = 0; q < faces.size(); ++q)
-    of_face[std::lower_bound(distinct.begin(), distinct.end(), faces[q]) - distinct.begin()].push_back(static_cast<Index>(q));
+    of_face[std::lower_bound(distinct.begin(), distinct.end(), faces[q]) - distinct.begin()]
+        .push_back(static_cast<Index>(q));
   for (std::size_t k = 0; k < distinct.size(); ++k) {
     const Index f = distinct[k];
     o += "**geode quads face=" + std::to_string(f) + "\n";
-    o += "*ELEMENT, TYPE=S4, ELSET=" + labels.make(f >= 0 ? "face" + std::to_string(f) : "unassigned", "QUADS") + "\n";
+    o += "*ELEMENT, TYPE=S4, ELSET=" +
+         labels.make(f >= 0 ? "face" + std::to_string(f) : "unassigned", "QUADS") + "\n";
     for (Index q : of_face[k]) {
       append_int(o, static_cast<std::int64_t>(mesh.hexes.size() + q) + 1);
-      for (Index v : mesh.quads[q]) { o += ", "; append_int(o, std::int64_t(v) + 1); }
+      for (Index v : mesh.quads[q]) {
+        o += ", ";
+        append_int(o, std::int64_t(v) + 1);
+      }
       o += '\n';
     }
   }
@@ -88,18 +100,24 @@ void write_elements(std::string& o, const Mesh& mesh, Labels& labels) {
 Status write_inp(const std::string& tmp_path, const std::string& path, const Mesh& mesh,
                  const WriteOptions& opt) {
   Labels labels;
-  std::string o = "** Abaqus input file written by geode\n*HEADING\n" + one_line(opt.title) + "\n*NODE\n";
+  std::string o =
+      "** Abaqus input file written by geode\n*HEADING\n" + one_line(opt.title) + "\n*NODE\n";
   for (Index i = 0; i < mesh.nodes.size(); ++i) {
-    append_int(o, std::int64_t(i) + 1); o += ", ";
-    append_double(o, mesh.nodes.x[i]); o += ", ";
-    append_double(o, mesh.nodes.y[i]); o += ", ";
-    append_double(o, mesh.nodes.z[i]); o += '\n';
+    append_int(o, std::int64_t(i) + 1);
+    o += ", ";
+    append_double(o, mesh.nodes.x[i]);
+    o += ", ";
+    append_double(o, mesh.nodes.y[i]);
+    o += ", ";
+    append_double(o, mesh.nodes.z[i]);
+    o += '\n';
   }
   write_elements(o, mesh, labels);
   for (const SideSet& ss : mesh.side_sets) {
-    o += "**geode sideset id=" + std::to_string(ss.id) + " cad_face=" + std::to_string(ss.cad_face) +
-         " name=" + one_line(ss.name) + "\n";
-    o += "*SURFACE, TYPE=ELEMENT, NAME=" + labels.make(ss.name, "SURF" + std::to_string(ss.id)) + "\n";
+    o += "**geode sideset id=" + std::to_string(ss.id) +
+         " cad_face=" + std::to_string(ss.cad_face) + " name=" + one_line(ss.name) + "\n";
+    o += "*SURFACE, TYPE=ELEMENT, NAME=" + labels.make(ss.name, "SURF" + std::to_string(ss.id)) +
+         "\n";
     for (std::size_t k = 0; k < ss.hex.size(); ++k) {
       append_int(o, std::int64_t(ss.hex[k]) + 1);
       o += ", S" + std::to_string(kAbaqusFaceOfSide[ss.side[k]]) + "\n";

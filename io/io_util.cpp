@@ -30,8 +30,14 @@ Status load_file(const std::string& path, std::string& text, std::uint64_t max_b
 }
 
 void append_double(std::string& out, double v) {
-  if (std::isnan(v)) { out += "nan"; return; }
-  if (std::isinf(v)) { out += v > 0 ? "inf" : "-inf"; return; }
+  if (std::isnan(v)) {
+    out += "nan";
+    return;
+  }
+  if (std::isinf(v)) {
+    out += v > 0 ? "inf" : "-inf";
+    return;
+  }
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest exact round trip (C++17)
   out.append(buf, r.ptr);
@@ -56,9 +62,18 @@ bool parse_double(std::string_view s, double& v) {
   if (r.ec == std::errc() && r.ptr == s.data() + s.size()) return true;
   // from_chars rejects "nan"/"inf" spellings written by some tools in upper case; accept those.
   std::string u = to_upper(s);
-  if (u == "NAN" || u == "-NAN") { v = std::nan(""); return true; }
-  if (u == "INF" || u == "INFINITY") { v = HUGE_VAL; return true; }
-  if (u == "-INF" || u == "-INFINITY") { v = -HUGE_VAL; return true; }
+  if (u == "NAN" || u == "-NAN") {
+    v = std::nan("");
+    return true;
+  }
+  if (u == "INF" || u == "INFINITY") {
+    v = HUGE_VAL;
+    return true;
+  }
+  if (u == "-INF" || u == "-INFINITY") {
+    v = -HUGE_VAL;
+    return true;
+  }
   return false;
 }
 
@@ -182,8 +197,8 @@ Status check_elements(const std::string& path, const std::vector<std::array<Inde
 Status check_read_mesh(const std::string& path, const Mesh& mesh) {
   const Nodes& nd = mesh.nodes;
   const std::size_t n = nd.x.size();
-  if (nd.y.size() != n || nd.z.size() != n || nd.owner_dim.size() != n ||
-      nd.owner_id.size() != n || nd.u.size() != n || nd.v.size() != n)
+  if (nd.y.size() != n || nd.z.size() != n || nd.owner_dim.size() != n || nd.owner_id.size() != n ||
+      nd.u.size() != n || nd.v.size() != n)
     return Status::Internal(path + ": node arrays of different sizes after reading");
   if (mesh.hexes.empty() && mesh.quads.empty())
     return Status::BadInput(path + ": the file holds no hexahedra or quadrilaterals");
@@ -208,9 +223,9 @@ Status check_read_mesh(const std::string& path, const Mesh& mesh) {
   for (const NodeSet& ns : mesh.node_sets)
     for (Index v : ns.nodes)
       if (v < 0 || v >= nd.size())
-        return Status::BadInput(path + ": node set " + std::to_string(ns.id) +
-                                " refers to node " + std::to_string(std::int64_t(v) + 1) +
-                                ", outside 1.." + std::to_string(nd.size()));
+        return Status::BadInput(path + ": node set " + std::to_string(ns.id) + " refers to node " +
+                                std::to_string(std::int64_t(v) + 1) + ", outside 1.." +
+                                std::to_string(nd.size()));
   return Status::Ok();
 }
 

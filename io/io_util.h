@@ -35,8 +35,8 @@ std::string to_upper(std::string_view s);
 class TokenReader {
  public:
   explicit TokenReader(std::string_view text) : text_(text) {}
-  bool next(std::string_view& tok);   // false at end of text
-  bool next_int(std::int64_t& v);     // false at end or when the token is not an integer
+  bool next(std::string_view& tok);  // false at end of text
+  bool next_int(std::int64_t& v);    // false at end or when the token is not an integer
   bool next_double(double& v);
   // Reads the rest of the current line (without the newline), false at end of text.
   bool rest_of_line(std::string_view& line);

@@ -28,11 +28,16 @@ MeshFormat mesh_format_of(const std::string& path) {
 
 const char* to_string(MeshFormat f) {
   switch (f) {
-    case MeshFormat::kExodus: return "exodus";
-    case MeshFormat::kVtu: return "vtu";
-    case MeshFormat::kMsh: return "msh";
-    case MeshFormat::kInp: return "inp";
-    case MeshFormat::kUnknown: break;
+    case MeshFormat::kExodus:
+      return "exodus";
+    case MeshFormat::kVtu:
+      return "vtu";
+    case MeshFormat::kMsh:
+      return "msh";
+    case MeshFormat::kInp:
+      return "inp";
+    case MeshFormat::kUnknown:
+      break;
   }
   return "unknown";
 }
@@ -41,13 +46,19 @@ namespace {
 
 Status read_dispatch(const std::string& path, MeshFormat f, Mesh& out) {
   switch (f) {
-    case MeshFormat::kExodus: return io::read_exodus(path, out);
-    case MeshFormat::kVtu: return io::read_vtu(path, out);
-    case MeshFormat::kMsh: return io::read_msh(path, out);
-    case MeshFormat::kInp: return io::read_inp(path, out);
-    case MeshFormat::kUnknown: break;
+    case MeshFormat::kExodus:
+      return io::read_exodus(path, out);
+    case MeshFormat::kVtu:
+      return io::read_vtu(path, out);
+    case MeshFormat::kMsh:
+      return io::read_msh(path, out);
+    case MeshFormat::kInp:
+      return io::read_inp(path, out);
+    case MeshFormat::kUnknown:
+      break;
   }
-  return Status::BadInput(path + ": unknown mesh file extension (use .exo, .e, .vtu, .msh or .inp)");
+  return Status::BadInput(path +
+                          ": unknown mesh file extension (use .exo, .e, .vtu, .msh or .inp)");
 }
 
 }  // namespace
@@ -139,11 +150,16 @@ Status write_mesh(const std::string& path, const Mesh& mesh, const WriteOptions&
   if (!s.ok()) return s;
   return write_atomically(path, [&](const std::string& tmp) -> Status {
     switch (f) {
-      case MeshFormat::kExodus: return io::write_exodus(tmp, path, mesh, opt);
-      case MeshFormat::kVtu: return io::write_vtu(tmp, path, mesh, opt);
-      case MeshFormat::kMsh: return io::write_msh(tmp, path, mesh, opt);
-      case MeshFormat::kInp: return io::write_inp(tmp, path, mesh, opt);
-      case MeshFormat::kUnknown: break;
+      case MeshFormat::kExodus:
+        return io::write_exodus(tmp, path, mesh, opt);
+      case MeshFormat::kVtu:
+        return io::write_vtu(tmp, path, mesh, opt);
+      case MeshFormat::kMsh:
+        return io::write_msh(tmp, path, mesh, opt);
+      case MeshFormat::kInp:
+        return io::write_inp(tmp, path, mesh, opt);
+      case MeshFormat::kUnknown:
+        break;
     }
     return Status::Internal(path + ": unknown format");
   });

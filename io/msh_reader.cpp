@@ -25,7 +25,7 @@ struct RawElem {
   int type = 0;
   int dim = 0;
   std::int64_t entity = 0, tag = 0;
-  std::int64_t physical = -1;   // MSH 2.2: first tag; MSH 4.1: from the entity
+  std::int64_t physical = -1;  // MSH 2.2: first tag; MSH 4.1: from the entity
   std::array<std::int64_t, 8> nodes{};
 };
 
@@ -40,8 +40,8 @@ struct MshData {
 
 // Nodes per element of the Gmsh element types up to 31; 0 for unknown.
 int nodes_of_type(std::int64_t t) {
-  static const int n[] = {0, 2, 3, 4, 4, 8, 6, 5, 3, 6, 9, 10, 27, 18, 14, 1, 8, 20, 15, 13,
-                          9, 10, 12, 15, 15, 21, 4, 5, 6, 20, 35, 56};
+  static const int n[] = {0, 2,  3,  4,  4, 8,  6,  5,  3,  6,  9, 10, 27, 18, 14, 1,
+                          8, 20, 15, 13, 9, 10, 12, 15, 15, 21, 4, 5,  6,  20, 35, 56};
   return t >= 0 && t < 32 ? n[t] : 0;
 }
 
@@ -54,7 +54,9 @@ struct Parser {
     return Status::BadInput(path + ": line " + std::to_string(tr.line()) + ": " + what);
   }
   bool get_int(std::int64_t& v) { return tr.next_int(v); }
-  bool get_count(std::int64_t& v) { return tr.next_int(v) && v >= 0 && static_cast<std::uint64_t>(v) <= tr.remaining(); }
+  bool get_count(std::int64_t& v) {
+    return tr.next_int(v) && v >= 0 && static_cast<std::uint64_t>(v) <= tr.remaining();
+  }
 
   Status end_of(const std::string& name) {
     std::string_view tok;
@@ -67,9 +69,12 @@ struct Parser {
     std::int64_t ft = 0, ds = 0;
     if (!tr.next(ver) || !get_int(ft) || !get_int(ds)) return bad("malformed $MeshFormat");
     if (ft != 0) return bad("binary MSH files are not supported; save as ASCII");
-    if (ver == "4.1") d.v2 = false;
-    else if (ver.size() >= 2 && ver.substr(0, 2) == "2.") d.v2 = true;
-    else return bad("MSH version " + std::string(ver) + " is not supported (4.1 or 2.2)");
+    if (ver == "4.1")
+      d.v2 = false;
+    else if (ver.size() >= 2 && ver.substr(0, 2) == "2.")
+      d.v2 = true;
+    else
+      return bad("MSH version " + std::string(ver) + " is not supported (4.1 or 2.2)");
     return end_of("MeshFormat");
   }
 
@@ -79,9 +84,11 @@ struct Parser {
     for (std::int64_t i = 0; i < n; ++i) {
       std::int64_t dim, tag;
       std::string_view rest;
-      if (!get_int(dim) || !get_int(tag) || !tr.rest_of_line(rest)) return bad("malformed physical name");
+      if (!get_int(dim) || !get_int(tag) || !tr.rest_of_line(rest))
+        return bad("malformed physical name");
       std::string_view name = trim(rest);
-      if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
+      if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
+        name = name.substr(1, name.size() - 2);
       d.phys_names[{static_cast<int>(dim), tag}] = std::string(name);
     }
     return end_of("PhysicalNames");
@@ -89,13 +96,15 @@ struct Parser {
 
   Status entities() {
     std::int64_t count[4];
-    for (auto& c : count) if (!get_count(c)) return bad("bad counts in $Entities");
+    for (auto& c : count)
+      if (!get_count(c)) return bad("bad counts in $Entities");
     for (int dim = 0; dim < 4; ++dim)
       for (std::int64_t i = 0; i < count[dim]; ++i) {
         std::int64_t tag, np, nb;
         double x;
         if (!get_int(tag)) return bad("bad entity tag");
-        for (int k = 0; k < (dim == 0 ? 3 : 6); ++k) if (!tr.next_double(x)) return bad("bad entity box");
+        for (int k = 0; k < (dim == 0 ? 3 : 6); ++k)
+          if (!tr.next_double(x)) return bad("bad entity box");
         if (!get_count(np)) return bad("bad physical tag count");
         std::vector<std::int64_t>& phys = d.entity_phys[{dim, tag}];
         for (std::int64_t k = 0; k < np; ++k) {
@@ -105,14 +114,16 @@ struct Parser {
         }
         if (dim == 0) continue;
         if (!get_count(nb)) return bad("bad bounding entity count");
-        for (std::int64_t k = 0; k < nb; ++k) if (!get_int(np)) return bad("bad bounding entity");
+        for (std::int64_t k = 0; k < nb; ++k)
+          if (!get_int(np)) return bad("bad bounding entity");
       }
     return end_of("Entities");
   }
 
   Status nodes4() {
     std::int64_t nblocks, nn, lo, hi;
-    if (!get_count(nblocks) || !get_count(nn) || !get_int(lo) || !get_int(hi)) return bad("malformed $Nodes header");
+    if (!get_count(nblocks) || !get_count(nn) || !get_int(lo) || !get_int(hi))
+      return bad("malformed $Nodes header");
     for (std::int64_t b = 0; b < nblocks; ++b) {
       std::int64_t dim, tag, param, n;
       if (!get_int(dim) || !get_int(tag) || !get_int(param) || !get_count(n) || dim < 0 || dim > 3)
@@ -126,13 +137,17 @@ struct Parser {
       const int extra = param ? static_cast<int>(dim) : 0;
       for (std::int64_t i = 0; i < n; ++i) {
         double c[3], p;
-        for (double& v : c) if (!tr.next_double(v)) return bad("bad coordinate of node " + std::to_string(d.node_tags[first + i]));
-        for (int k = 0; k < extra; ++k) if (!tr.next_double(p)) return bad("bad parametric coordinate");
+        for (double& v : c)
+          if (!tr.next_double(v))
+            return bad("bad coordinate of node " + std::to_string(d.node_tags[first + i]));
+        for (int k = 0; k < extra; ++k)
+          if (!tr.next_double(p)) return bad("bad parametric coordinate");
         d.xyz.insert(d.xyz.end(), c, c + 3);
       }
     }
     if (static_cast<std::int64_t>(d.node_tags.size()) != nn)
-      return bad("$Nodes declares " + std::to_string(nn) + " nodes but lists " + std::to_string(d.node_tags.size()));
+      return bad("$Nodes declares " + std::to_string(nn) + " nodes but lists " +
+                 std::to_string(d.node_tags.size()));
     return end_of("Nodes");
   }
 
@@ -152,13 +167,17 @@ struct Parser {
 
   Status elements4() {
     std::int64_t nblocks, ne, lo, hi;
-    if (!get_count(nblocks) || !get_count(ne) || !get_int(lo) || !get_int(hi)) return bad("malformed $Elements header");
+    if (!get_count(nblocks) || !get_count(ne) || !get_int(lo) || !get_int(hi))
+      return bad("malformed $Elements header");
     std::int64_t seen = 0;
     for (std::int64_t b = 0; b < nblocks; ++b) {
       std::int64_t dim, tag, type, n;
-      if (!get_int(dim) || !get_int(tag) || !get_int(type) || !get_count(n)) return bad("malformed element block header");
+      if (!get_int(dim) || !get_int(tag) || !get_int(type) || !get_count(n))
+        return bad("malformed element block header");
       RawElem e;
-      e.dim = static_cast<int>(dim); e.entity = tag; e.type = static_cast<int>(type);
+      e.dim = static_cast<int>(dim);
+      e.entity = tag;
+      e.type = static_cast<int>(type);
       for (std::int64_t i = 0; i < n; ++i, ++seen) {
         if (!get_int(e.tag)) return bad("bad element tag");
         Status s = element_nodes(e);
@@ -166,7 +185,9 @@ struct Parser {
         if (type == 5 || type == 3) d.elems.push_back(e);
       }
     }
-    if (seen != ne) return bad("$Elements declares " + std::to_string(ne) + " elements but lists " + std::to_string(seen));
+    if (seen != ne)
+      return bad("$Elements declares " + std::to_string(ne) + " elements but lists " +
+                 std::to_string(seen));
     return end_of("Elements");
   }
 
@@ -190,7 +211,8 @@ struct Parser {
     for (std::int64_t i = 0; i < ne; ++i) {
       RawElem e;
       std::int64_t type, ntags;
-      if (!get_int(e.tag) || !get_int(type) || !get_count(ntags)) return bad("malformed element line");
+      if (!get_int(e.tag) || !get_int(type) || !get_count(ntags))
+        return bad("malformed element line");
       e.type = static_cast<int>(type);
       for (std::int64_t k = 0; k < ntags; ++k) {
         std::int64_t t;
@@ -218,23 +240,31 @@ struct Parser {
     std::string_view tok;
     bool format_seen = false;
     while (tr.next(tok)) {
-      if (!format_seen && tok != "$MeshFormat") return bad("not a Gmsh MSH file (no $MeshFormat first)");
-      if (tok.size() < 2 || tok[0] != '$') return bad("expected a $Section, found '" + std::string(tok.substr(0, 40)) + "'");
+      if (!format_seen && tok != "$MeshFormat")
+        return bad("not a Gmsh MSH file (no $MeshFormat first)");
+      if (tok.size() < 2 || tok[0] != '$')
+        return bad("expected a $Section, found '" + std::string(tok.substr(0, 40)) + "'");
       std::string name(tok.substr(1));
       Status s;
-      if (name == "MeshFormat") { s = mesh_format(); format_seen = true; }
-      else if (name == "PhysicalNames") s = physical_names();
-      else if (name == "Entities" && !d.v2) s = entities();
-      else if (name == "Nodes") s = d.v2 ? nodes2() : nodes4();
-      else if (name == "Elements") s = d.v2 ? elements2() : elements4();
-      else s = skip(name);
+      if (name == "MeshFormat") {
+        s = mesh_format();
+        format_seen = true;
+      } else if (name == "PhysicalNames")
+        s = physical_names();
+      else if (name == "Entities" && !d.v2)
+        s = entities();
+      else if (name == "Nodes")
+        s = d.v2 ? nodes2() : nodes4();
+      else if (name == "Elements")
+        s = d.v2 ? elements2() : elements4();
+      else
+        s = skip(name);
       if (!s.ok()) return s;
     }
     if (!format_seen) return bad("not a Gmsh MSH file");
     return Status::Ok();
   }
 };
-
 
 // (hex, side) of every hex face keyed by its sorted corners, to turn quads back into side sets.
 struct FaceIndex {
@@ -276,13 +306,16 @@ std::int64_t group_of(const MshData& d, const RawElem& e) {
 }
 
 std::string group_name(const MshData& d, const RawElem& e, std::int64_t g, const char* prefix) {
-  const bool physical = d.v2 ? e.physical >= 0 : d.entity_phys.count({e.dim, e.entity}) && !d.entity_phys.at({e.dim, e.entity}).empty();
+  const bool physical =
+      d.v2 ? e.physical >= 0
+           : d.entity_phys.count({e.dim, e.entity}) && !d.entity_phys.at({e.dim, e.entity}).empty();
   auto it = d.phys_names.find({e.dim, g});
   if (physical && it != d.phys_names.end()) return it->second;
   return prefix + std::to_string(g);
 }
 
-Status add_hexes(const std::string& path, const MshData& d, const std::vector<const RawElem*>& hexes,
+Status add_hexes(const std::string& path, const MshData& d,
+                 const std::vector<const RawElem*>& hexes,
                  const std::unordered_map<std::int64_t, Index>& node, Mesh& m) {
   std::map<std::int64_t, Index> block_of;
   for (const RawElem* e : hexes) {
@@ -299,7 +332,9 @@ Status add_hexes(const std::string& path, const MshData& d, const std::vector<co
     Hex h;
     for (int k = 0; k < 8; ++k) {
       auto n = node.find(e->nodes[k]);
-      if (n == node.end()) return Status::BadInput(path + ": element " + std::to_string(e->tag) + " refers to undefined node " + std::to_string(e->nodes[k]));
+      if (n == node.end())
+        return Status::BadInput(path + ": element " + std::to_string(e->tag) +
+                                " refers to undefined node " + std::to_string(e->nodes[k]));
       h[k] = n->second;
     }
     m.hexes.push_back(h);
@@ -308,7 +343,8 @@ Status add_hexes(const std::string& path, const MshData& d, const std::vector<co
   return Status::Ok();
 }
 
-Status add_quads(const std::string& path, const MshData& d, const std::vector<const RawElem*>& quads,
+Status add_quads(const std::string& path, const MshData& d,
+                 const std::vector<const RawElem*>& quads,
                  const std::unordered_map<std::int64_t, Index>& node, Mesh& m) {
   FaceIndex faces(m);
   std::map<std::int64_t, std::size_t> set_of;
@@ -316,7 +352,9 @@ Status add_quads(const std::string& path, const MshData& d, const std::vector<co
     Quad q;
     for (int k = 0; k < 4; ++k) {
       auto n = node.find(e->nodes[k]);
-      if (n == node.end()) return Status::BadInput(path + ": element " + std::to_string(e->tag) + " refers to undefined node " + std::to_string(e->nodes[k]));
+      if (n == node.end())
+        return Status::BadInput(path + ": element " + std::to_string(e->tag) +
+                                " refers to undefined node " + std::to_string(e->nodes[k]));
       q[k] = n->second;
     }
     const std::int64_t g = group_of(d, *e);
@@ -346,14 +384,18 @@ Status build_msh_mesh(const std::string& path, const MshData& d, Mesh& m) {
   // Nodes in tag order (entity blocks list them grouped by entity).
   std::vector<std::size_t> order(d.node_tags.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d.node_tags[a] < d.node_tags[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return d.node_tags[a] < d.node_tags[b]; });
   std::unordered_map<std::int64_t, Index> node;
   m.nodes.resize(d.node_tags.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::size_t k = order[i];
     if (!node.emplace(d.node_tags[k], static_cast<Index>(i)).second)
-      return Status::BadInput(path + ": node tag " + std::to_string(d.node_tags[k]) + " appears twice");
-    m.nodes.x[i] = d.xyz[3 * k]; m.nodes.y[i] = d.xyz[3 * k + 1]; m.nodes.z[i] = d.xyz[3 * k + 2];
+      return Status::BadInput(path + ": node tag " + std::to_string(d.node_tags[k]) +
+                              " appears twice");
+    m.nodes.x[i] = d.xyz[3 * k];
+    m.nodes.y[i] = d.xyz[3 * k + 1];
+    m.nodes.z[i] = d.xyz[3 * k + 2];
   }
   std::vector<const RawElem*> hexes, quads;
   for (const RawElem& e : d.elems) (e.type == 5 ? hexes : quads).push_back(&e);

@@ -23,10 +23,10 @@ namespace {
 
 struct Entity {
   int dim = 3;
-  Index tag = 0;        // entity tag
-  Index physical = 0;   // physical group tag
+  Index tag = 0;       // entity tag
+  Index physical = 0;  // physical group tag
   std::string name;
-  int type = 5;         // Gmsh element type: 5 hex, 3 quad
+  int type = 5;  // Gmsh element type: 5 hex, 3 quad
   std::vector<std::int64_t> elem_tags;
   std::vector<std::array<Index, 8>> elems;  // first 4 used for quads
 };
@@ -59,7 +59,8 @@ std::vector<Entity> make_entities(const Mesh& mesh) {
     for (std::size_t k = 0; k < mesh.side_sets.size(); ++k) {
       const SideSet& ss = mesh.side_sets[k];
       Entity e;
-      e.dim = 2; e.type = 3;
+      e.dim = 2;
+      e.type = 3;
       e.tag = static_cast<Index>(k) + 1;
       e.physical = ss.id;
       e.name = ss.name.empty() ? "sideset" + std::to_string(ss.id) : ss.name;
@@ -76,14 +77,16 @@ std::vector<Entity> make_entities(const Mesh& mesh) {
   Index max_face = -1;
   for (Index f : mesh.quad_face) max_face = std::max(max_face, f);
   std::vector<Index> faces(mesh.quads.size());
-  for (std::size_t q = 0; q < faces.size(); ++q) faces[q] = mesh.quad_face.empty() ? kNone : mesh.quad_face[q];
+  for (std::size_t q = 0; q < faces.size(); ++q)
+    faces[q] = mesh.quad_face.empty() ? kNone : mesh.quad_face[q];
   std::vector<Index> distinct = faces;
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   const std::size_t first = ents.size();
   for (Index f : distinct) {
     Entity e;
-    e.dim = 2; e.type = 3;
+    e.dim = 2;
+    e.type = 3;
     e.tag = e.physical = f >= 0 ? f + 1 : max_face + 2;
     e.name = f >= 0 ? "face" + std::to_string(f) : "unassigned";
     ents.push_back(std::move(e));
@@ -111,11 +114,17 @@ void write_entities(std::string& o, const Mesh& mesh, const std::vector<Entity>&
       for (const auto& c : e.elems)
         for (int j = 0; j < nc; ++j) {
           const Vec3 p = mesh.nodes.point(c[j]);
-          for (int a = 0; a < 3; ++a) { box[a] = std::min(box[a], p[a]); box[3 + a] = std::max(box[3 + a], p[a]); }
+          for (int a = 0; a < 3; ++a) {
+            box[a] = std::min(box[a], p[a]);
+            box[3 + a] = std::max(box[3 + a], p[a]);
+          }
         }
       if (e.elems.empty()) box.fill(0.0);
       append_int(o, e.tag);
-      for (double b : box) { o += ' '; append_double(o, b); }
+      for (double b : box) {
+        o += ' ';
+        append_double(o, b);
+      }
       o += " 1 ";
       append_int(o, e.physical);
       o += " 0\n";
@@ -138,15 +147,23 @@ void write_nodes(std::string& o, const Mesh& mesh, const std::vector<Entity>& en
   for (Index i = 0; i < nn; ++i) by[owner[i]].push_back(i);
   std::size_t nblocks = 0;
   for (const auto& b : by) nblocks += !b.empty();
-  o += "$Nodes\n" + std::to_string(nblocks) + " " + std::to_string(nn) + " 1 " + std::to_string(nn) + "\n";
+  o += "$Nodes\n" + std::to_string(nblocks) + " " + std::to_string(nn) + " 1 " +
+       std::to_string(nn) + "\n";
   for (std::size_t k = 0; k < ents.size(); ++k) {
     if (by[k].empty()) continue;
-    o += std::to_string(ents[k].dim) + " " + std::to_string(ents[k].tag) + " 0 " + std::to_string(by[k].size()) + "\n";
-    for (Index i : by[k]) { append_int(o, std::int64_t(i) + 1); o += '\n'; }
+    o += std::to_string(ents[k].dim) + " " + std::to_string(ents[k].tag) + " 0 " +
+         std::to_string(by[k].size()) + "\n";
     for (Index i : by[k]) {
-      append_double(o, mesh.nodes.x[i]); o += ' ';
-      append_double(o, mesh.nodes.y[i]); o += ' ';
-      append_double(o, mesh.nodes.z[i]); o += '\n';
+      append_int(o, std::int64_t(i) + 1);
+      o += '\n';
+    }
+    for (Index i : by[k]) {
+      append_double(o, mesh.nodes.x[i]);
+      o += ' ';
+      append_double(o, mesh.nodes.y[i]);
+      o += ' ';
+      append_double(o, mesh.nodes.z[i]);
+      o += '\n';
     }
   }
   o += "$EndNodes\n";
@@ -154,15 +171,23 @@ void write_nodes(std::string& o, const Mesh& mesh, const std::vector<Entity>& en
 
 void write_elements(std::string& o, const std::vector<Entity>& ents) {
   std::size_t nblocks = 0, ne = 0;
-  for (const Entity& e : ents) { nblocks += !e.elems.empty(); ne += e.elems.size(); }
-  o += "$Elements\n" + std::to_string(nblocks) + " " + std::to_string(ne) + " 1 " + std::to_string(ne) + "\n";
+  for (const Entity& e : ents) {
+    nblocks += !e.elems.empty();
+    ne += e.elems.size();
+  }
+  o += "$Elements\n" + std::to_string(nblocks) + " " + std::to_string(ne) + " 1 " +
+       std::to_string(ne) + "\n";
   for (const Entity& e : ents) {
     if (e.elems.empty()) continue;
-    o += std::to_string(e.dim) + " " + std::to_string(e.tag) + " " + std::to_string(e.type) + " " + std::to_string(e.elems.size()) + "\n";
+    o += std::to_string(e.dim) + " " + std::to_string(e.tag) + " " + std::to_string(e.type) + " " +
+         std::to_string(e.elems.size()) + "\n";
     const int nc = e.type == 5 ? 8 : 4;
     for (std::size_t i = 0; i < e.elems.size(); ++i) {
       append_int(o, e.elem_tags[i]);
-      for (int j = 0; j < nc; ++j) { o += ' '; append_int(o, std::int64_t(e.elems[i][j]) + 1); }
+      for (int j = 0; j < nc; ++j) {
+        o += ' ';
+        append_int(o, std::int64_t(e.elems[i][j]) + 1);
+      }
       o += '\n';
     }
   }

@@ -10,19 +10,25 @@ namespace geode::io {
 namespace {
 
 struct Header {
-  std::string buf;          // the first bytes of the file
+  std::string buf;  // the first bytes of the file
   std::uint64_t file_size = 0;
   std::size_t pos = 0;
-  int version = 1;          // 1, 2 or 5
+  int version = 1;             // 1, 2 or 5
   bool short_of_data = false;  // ran past buf (may need a longer read)
 
   bool take(std::size_t n) {
-    if (n > buf.size() - pos) { short_of_data = true; return false; }
+    if (n > buf.size() - pos) {
+      short_of_data = true;
+      return false;
+    }
     pos += n;
     return true;
   }
   bool be(int bytes, std::uint64_t& v) {
-    if (static_cast<std::size_t>(bytes) > buf.size() - pos) { short_of_data = true; return false; }
+    if (static_cast<std::size_t>(bytes) > buf.size() - pos) {
+      short_of_data = true;
+      return false;
+    }
     v = 0;
     for (int i = 0; i < bytes; ++i) v = (v << 8) | static_cast<unsigned char>(buf[pos + i]);
     pos += static_cast<std::size_t>(bytes);
@@ -38,10 +44,21 @@ struct Header {
 
 int type_size(std::uint64_t t) {
   switch (t) {
-    case 1: case 2: case 7: return 1;   // byte, char, ubyte
-    case 3: case 8: return 2;           // short, ushort
-    case 4: case 5: case 9: return 4;   // int, float, uint
-    case 6: case 10: case 11: return 8; // double, int64, uint64
+    case 1:
+    case 2:
+    case 7:
+      return 1;  // byte, char, ubyte
+    case 3:
+    case 8:
+      return 2;  // short, ushort
+    case 4:
+    case 5:
+    case 9:
+      return 4;  // int, float, uint
+    case 6:
+    case 10:
+    case 11:
+      return 8;  // double, int64, uint64
   }
   return 0;
 }
@@ -73,7 +90,10 @@ Parse parse(Header& h, std::string& error) {
   h.pos = 4;
   h.short_of_data = false;
   std::uint64_t numrecs, ndims, nvars;
-  auto fail = [&](const char* what) { error = what; return h.short_of_data ? Parse::kShort : Parse::kBad; };
+  auto fail = [&](const char* what) {
+    error = what;
+    return h.short_of_data ? Parse::kShort : Parse::kBad;
+  };
   if (!h.count(numrecs)) return fail("truncated netCDF header");
   if (!list_header(h, 0x0A, ndims)) return fail("corrupt netCDF dimension list");
   std::vector<std::uint64_t> dims;
@@ -84,7 +104,10 @@ Parse parse(Header& h, std::string& error) {
   }
   if (!attributes(h)) return fail("corrupt netCDF global attributes");
   if (!list_header(h, 0x0B, nvars)) return fail("corrupt netCDF variable list");
-  struct Var { std::uint64_t begin, size; bool rec; };
+  struct Var {
+    std::uint64_t begin, size;
+    bool rec;
+  };
   std::vector<Var> vars;
   std::uint64_t recsize = 0;
   for (std::uint64_t i = 0; i < nvars; ++i) {
@@ -95,8 +118,12 @@ Parse parse(Header& h, std::string& error) {
     for (std::uint64_t k = 0; k < nd; ++k) {
       std::uint64_t id;
       if (!h.count(id) || id >= dims.size()) return fail("corrupt netCDF variable shape");
-      if (dims[id] == 0 && k == 0) { rec = true; continue; }
-      if (dims[id] != 0 && elems > h.file_size / dims[id] + 1) return fail("netCDF variable larger than the file");
+      if (dims[id] == 0 && k == 0) {
+        rec = true;
+        continue;
+      }
+      if (dims[id] != 0 && elems > h.file_size / dims[id] + 1)
+        return fail("netCDF variable larger than the file");
       elems *= dims[id];
     }
     if (!attributes(h) || !h.be(4, type) || !h.count(vsize) || !h.be(h.version == 1 ? 4 : 8, begin))
@@ -110,16 +137,21 @@ Parse parse(Header& h, std::string& error) {
   std::size_t nrec = 0;
   for (const Var& v : vars) nrec += v.rec;
   if (nrec == 1)  // a single record variable is not padded
-    for (const Var& v : vars) if (v.rec) recsize = v.size;
+    for (const Var& v : vars)
+      if (v.rec) recsize = v.size;
   if (numrecs == (h.version == 5 ? ~std::uint64_t(0) : 0xFFFFFFFFu)) numrecs = 0;  // streaming
   for (const Var& v : vars) {
     std::uint64_t end = v.begin + v.size;
     if (v.rec && numrecs > 0) {
-      if (recsize && numrecs - 1 > h.file_size / recsize) return fail("netCDF record count larger than the file");
+      if (recsize && numrecs - 1 > h.file_size / recsize)
+        return fail("netCDF record count larger than the file");
       end = v.begin + (numrecs - 1) * recsize + v.size;
     }
     if ((v.rec && numrecs == 0) || v.size == 0) continue;
-    if (v.begin < h.pos || end > h.file_size) { error = "truncated netCDF file (data beyond the end of the file)"; return Parse::kBad; }
+    if (v.begin < h.pos || end > h.file_size) {
+      error = "truncated netCDF file (data beyond the end of the file)";
+      return Parse::kBad;
+    }
   }
   return Parse::kOk;
 }
@@ -130,11 +162,15 @@ bool check_netcdf_classic(const std::string& path, std::string& error) {
   Header h;
   std::error_code ec;
   h.file_size = std::filesystem::file_size(path, ec);
-  if (ec) { error = "cannot read the file size"; return false; }
+  if (ec) {
+    error = "cannot read the file size";
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   char magic[4] = {0, 0, 0, 0};
   in.read(magic, 4);
-  if (in.gcount() == 4 && static_cast<unsigned char>(magic[0]) == 0x89 && magic[1] == 'H') return true;
+  if (in.gcount() == 4 && static_cast<unsigned char>(magic[0]) == 0x89 && magic[1] == 'H')
+    return true;
   if (in.gcount() < 4 || magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F' ||
       (magic[3] != 1 && magic[3] != 2 && magic[3] != 5)) {
     error = "no netCDF signature";
@@ -147,7 +183,10 @@ bool check_netcdf_classic(const std::string& path, std::string& error) {
     in.clear();
     in.seekg(0);
     in.read(h.buf.data(), static_cast<std::streamsize>(n));
-    if (static_cast<std::uint64_t>(in.gcount()) != n) { error = "cannot read the file"; return false; }
+    if (static_cast<std::uint64_t>(in.gcount()) != n) {
+      error = "cannot read the file";
+      return false;
+    }
     Parse p = parse(h, error);
     if (p == Parse::kOk) return true;
     if (p == Parse::kBad || n == h.file_size) return false;

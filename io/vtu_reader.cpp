@@ -61,9 +61,12 @@ Status parse_root(const std::string& path, const Tag& root, vtu::Encoding& enc) 
                             ") is not supported; write it uncompressed");
   enc.big_endian = attr(root, "byte_order") == "BigEndian";
   std::string ht = attr(root, "header_type");
-  if (ht == "UInt64") enc.header_bytes = 8;
-  else if (ht.empty() || ht == "UInt32") enc.header_bytes = 4;
-  else return Status::BadInput(path + ": unsupported header_type " + ht);
+  if (ht == "UInt64")
+    enc.header_bytes = 8;
+  else if (ht.empty() || ht == "UInt32")
+    enc.header_bytes = 4;
+  else
+    return Status::BadInput(path + ": unsupported header_type " + ht);
   return Status::Ok();
 }
 
@@ -94,16 +97,24 @@ Status parse_tags(const std::string& path, const std::vector<Tag>& tags, vtu::En
       std::string err;
       if (!vtu::decode(t, enc, data, err)) return Status::BadInput(path + ": " + err);
       const std::string parent = stack.empty() ? "" : stack.back(), name = attr(t, "Name");
-      if (parent == "FieldData") { f.field[name] = std::move(data); }
-      else if (f.pieces.empty()) return Status::BadInput(path + ": DataArray outside a <Piece>");
+      if (parent == "FieldData") {
+        f.field[name] = std::move(data);
+      } else if (f.pieces.empty())
+        return Status::BadInput(path + ": DataArray outside a <Piece>");
       else {
         Piece& p = f.pieces.back();
-        if (parent == "Points") p.points = std::move(data);
-        else if (parent == "Cells" && name == "connectivity") p.conn = std::move(data);
-        else if (parent == "Cells" && name == "offsets") p.offsets = std::move(data);
-        else if (parent == "Cells" && name == "types") p.types = std::move(data);
-        else if (parent == "PointData") p.point_data[name] = std::move(data);
-        else if (parent == "CellData") p.cell_data[name] = std::move(data);
+        if (parent == "Points")
+          p.points = std::move(data);
+        else if (parent == "Cells" && name == "connectivity")
+          p.conn = std::move(data);
+        else if (parent == "Cells" && name == "offsets")
+          p.offsets = std::move(data);
+        else if (parent == "Cells" && name == "types")
+          p.types = std::move(data);
+        else if (parent == "PointData")
+          p.point_data[name] = std::move(data);
+        else if (parent == "CellData")
+          p.cell_data[name] = std::move(data);
       }
     }
     if (!t.self_closing) stack.push_back(t.name);
@@ -116,38 +127,57 @@ Status parse_tags(const std::string& path, const std::vector<Tag>& tags, vtu::En
 bool is_index(double v, double limit) { return v >= 0 && v < limit && v == std::floor(v); }
 
 // Appends one piece's nodes, hexes and quads (cell data "block" and "cad_face" into raw ids).
-Status add_piece(const std::string& path, const Piece& p, Mesh& m, std::vector<double>& hex_block_id) {
-  const std::size_t np = static_cast<std::size_t>(p.num_points), nc = static_cast<std::size_t>(p.num_cells);
+Status add_piece(const std::string& path, const Piece& p, Mesh& m,
+                 std::vector<double>& hex_block_id) {
+  const std::size_t np = static_cast<std::size_t>(p.num_points),
+                    nc = static_cast<std::size_t>(p.num_cells);
   if (p.points.size() != 3 * np)
     return Status::BadInput(path + ": Points has " + std::to_string(p.points.size()) +
                             " values for " + std::to_string(np) + " points (3 each)");
   if (p.offsets.size() != nc || p.types.size() != nc)
-    return Status::BadInput(path + ": Cells offsets/types do not match NumberOfCells=" + std::to_string(nc));
+    return Status::BadInput(
+        path + ": Cells offsets/types do not match NumberOfCells=" + std::to_string(nc));
   const Index base = m.nodes.size();
   m.nodes.resize(base + np);
-  auto pd = [&](const char* n) { auto it = p.point_data.find(n); return it != p.point_data.end() && it->second.size() == np ? &it->second : nullptr; };
-  const std::vector<double> *od = pd("owner_dim"), *oi = pd("owner_id"), *ou = pd("owner_u"), *ov = pd("owner_v");
+  auto pd = [&](const char* n) {
+    auto it = p.point_data.find(n);
+    return it != p.point_data.end() && it->second.size() == np ? &it->second : nullptr;
+  };
+  const std::vector<double>*od = pd("owner_dim"), *oi = pd("owner_id"), *ou = pd("owner_u"),
+        *ov = pd("owner_v");
   for (std::size_t i = 0; i < np; ++i) {
-    m.nodes.x[base + i] = p.points[3 * i]; m.nodes.y[base + i] = p.points[3 * i + 1]; m.nodes.z[base + i] = p.points[3 * i + 2];
-    if (od && (*od)[i] >= -1 && (*od)[i] <= 3) m.nodes.owner_dim[base + i] = static_cast<OwnerDim>(static_cast<int>((*od)[i]));
+    m.nodes.x[base + i] = p.points[3 * i];
+    m.nodes.y[base + i] = p.points[3 * i + 1];
+    m.nodes.z[base + i] = p.points[3 * i + 2];
+    if (od && (*od)[i] >= -1 && (*od)[i] <= 3)
+      m.nodes.owner_dim[base + i] = static_cast<OwnerDim>(static_cast<int>((*od)[i]));
     if (oi && std::abs((*oi)[i]) < 2.2e9) m.nodes.owner_id[base + i] = static_cast<Index>((*oi)[i]);
     if (ou) m.nodes.u[base + i] = (*ou)[i];
     if (ov) m.nodes.v[base + i] = (*ov)[i];
   }
-  auto cd = [&](const char* n) { auto it = p.cell_data.find(n); return it != p.cell_data.end() && it->second.size() == nc ? &it->second : nullptr; };
-  const std::vector<double> *block = cd("block"), *face = cd("cad_face");
+  auto cd = [&](const char* n) {
+    auto it = p.cell_data.find(n);
+    return it != p.cell_data.end() && it->second.size() == nc ? &it->second : nullptr;
+  };
+  const std::vector<double>*block = cd("block"), *face = cd("cad_face");
   double start = 0;
   for (std::size_t c = 0; c < nc; ++c) {
     const double end = p.offsets[c];
     if (!(end >= start && end <= static_cast<double>(p.conn.size()) && end == std::floor(end)))
       return Status::BadInput(path + ": cell " + std::to_string(c + 1) + " has a bad offset");
-    const std::size_t s = static_cast<std::size_t>(start), len = static_cast<std::size_t>(end - start);
+    const std::size_t s = static_cast<std::size_t>(start),
+                      len = static_cast<std::size_t>(end - start);
     const int type = static_cast<int>(p.types[c]);
     if (!((type == 12 && len == 8) || (type == 9 && len == 4)))
-      return Status::BadInput(path + ": cell " + std::to_string(c + 1) + " is VTK type " + std::to_string(type) + " with " + std::to_string(len) + " nodes; only hexahedra (12, 8 nodes) and quads (9, 4 nodes) are read");
+      return Status::BadInput(
+          path + ": cell " + std::to_string(c + 1) + " is VTK type " + std::to_string(type) +
+          " with " + std::to_string(len) +
+          " nodes; only hexahedra (12, 8 nodes) and quads (9, 4 nodes) are read");
     for (std::size_t k = 0; k < len; ++k)
       if (!is_index(p.conn[s + k], static_cast<double>(np)))
-        return Status::BadInput(path + ": cell " + std::to_string(c + 1) + " refers to point " + format_double(p.conn[s + k]) + ", outside 0.." + std::to_string(np - 1 + (np == 0)));
+        return Status::BadInput(path + ": cell " + std::to_string(c + 1) + " refers to point " +
+                                format_double(p.conn[s + k]) + ", outside 0.." +
+                                std::to_string(np - 1 + (np == 0)));
     if (type == 12) {
       Hex h;
       for (int k = 0; k < 8; ++k) h[k] = base + static_cast<Index>(p.conn[s + k]);
@@ -157,7 +187,8 @@ Status add_piece(const std::string& path, const Piece& p, Mesh& m, std::vector<d
       Quad q;
       for (int k = 0; k < 4; ++k) q[k] = base + static_cast<Index>(p.conn[s + k]);
       m.quads.push_back(q);
-      m.quad_face.push_back(face && std::abs((*face)[c]) < 2.2e9 ? static_cast<Index>((*face)[c]) : kNone);
+      m.quad_face.push_back(face && std::abs((*face)[c]) < 2.2e9 ? static_cast<Index>((*face)[c])
+                                                                 : kNone);
     }
     start = end;
   }
@@ -168,18 +199,24 @@ std::vector<std::string> split_names(const std::vector<double>* bytes) {
   std::vector<std::string> out(1);
   if (!bytes || bytes->empty()) return {};
   for (double b : *bytes) {
-    if (b == '\n') out.emplace_back();
-    else out.back() += static_cast<char>(static_cast<int>(b));
+    if (b == '\n')
+      out.emplace_back();
+    else
+      out.back() += static_cast<char>(static_cast<int>(b));
   }
   return out;
 }
 
 // Blocks from geode's FieldData when it matches, else one block per distinct "block" value.
 void make_blocks(const VtuFile& f, const std::vector<double>& ids, Mesh& m) {
-  auto fd = [&](const char* n) { auto it = f.field.find(n); return it == f.field.end() ? nullptr : &it->second; };
+  auto fd = [&](const char* n) {
+    auto it = f.field.find(n);
+    return it == f.field.end() ? nullptr : &it->second;
+  };
   const std::vector<double>* bid = fd("geode_block_id");
   const std::vector<double>* bvol = fd("geode_block_volume");
-  std::vector<std::string> names = split_names(fd("geode_block_names")), schemes = split_names(fd("geode_block_schemes"));
+  std::vector<std::string> names = split_names(fd("geode_block_names")),
+                           schemes = split_names(fd("geode_block_schemes"));
   std::map<double, Index> index;
   if (bid) {
     for (std::size_t k = 0; k < bid->size(); ++k) {
@@ -206,20 +243,26 @@ void make_blocks(const VtuFile& f, const std::vector<double>& ids, Mesh& m) {
 }
 
 Status make_sets(const std::string& path, const VtuFile& f, Mesh& m) {
-  auto fd = [&](const std::string& n) { auto it = f.field.find(n); return it == f.field.end() ? nullptr : &it->second; };
+  auto fd = [&](const std::string& n) {
+    auto it = f.field.find(n);
+    return it == f.field.end() ? nullptr : &it->second;
+  };
   const std::vector<double>* sid = fd("geode_side_set_ids");
   const std::vector<double>* sface = fd("geode_side_set_cad_face");
   std::vector<std::string> snames = split_names(fd("geode_side_set_names"));
   for (std::size_t k = 0; sid && k < sid->size(); ++k) {
     const std::vector<double>* pairs = fd("geode_side_set_" + std::to_string(k));
-    if (!pairs || pairs->size() % 2) return Status::BadInput(path + ": side set " + std::to_string(k) + " data missing or odd");
+    if (!pairs || pairs->size() % 2)
+      return Status::BadInput(path + ": side set " + std::to_string(k) + " data missing or odd");
     SideSet s;
     s.id = static_cast<Index>((*sid)[k]);
     if (sface && k < sface->size()) s.cad_face = static_cast<Index>((*sface)[k]);
     if (k < snames.size()) s.name = snames[k];
     for (std::size_t i = 0; i < pairs->size(); i += 2) {
-      if (!is_index((*pairs)[i], static_cast<double>(m.hexes.size())) || !is_index((*pairs)[i + 1], 6))
-        return Status::BadInput(path + ": side set " + std::to_string(s.id) + " holds a bad (hex, side) pair");
+      if (!is_index((*pairs)[i], static_cast<double>(m.hexes.size())) ||
+          !is_index((*pairs)[i + 1], 6))
+        return Status::BadInput(path + ": side set " + std::to_string(s.id) +
+                                " holds a bad (hex, side) pair");
       s.hex.push_back(static_cast<Index>((*pairs)[i]));
       s.side.push_back(static_cast<std::int8_t>((*pairs)[i + 1]));
     }
@@ -235,7 +278,8 @@ Status make_sets(const std::string& path, const VtuFile& f, Mesh& m) {
     if (k < nnames.size()) s.name = nnames[k];
     for (double v : *nodes) {
       if (!is_index(v, static_cast<double>(m.nodes.size())))
-        return Status::BadInput(path + ": node set " + std::to_string(s.id) + " refers to a node outside the mesh");
+        return Status::BadInput(path + ": node set " + std::to_string(s.id) +
+                                " refers to a node outside the mesh");
       s.nodes.push_back(static_cast<Index>(v));
     }
     m.node_sets.push_back(std::move(s));

@@ -8,8 +8,9 @@
 // (the Block::id of a hex, 0 for quads), cad_face (quads; -1 for hexes), scaled_jacobian when
 // WriteOptions::cell_quality is given (NaN for quads when only hex values are given). geode's own
 // metadata travels in FieldData so a read-back is lossless: geode_block_{id,volume,names,schemes},
-// geode_side_set_{ids,cad_face,names} and geode_side_set_<id> (hex, side) pairs, geode_node_set_ids,
-// geode_node_set_names and geode_node_set_<id>. Names are UInt8 arrays of '\n'-joined strings.
+// geode_side_set_{ids,cad_face,names} and geode_side_set_<id> (hex, side) pairs,
+// geode_node_set_ids, geode_node_set_names and geode_node_set_<id>. Names are UInt8 arrays of
+// '\n'-joined strings.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -35,7 +36,7 @@ bool little_endian() {
 
 // One DataArray of the appended block; `bytes` is its raw little-endian payload.
 struct Array {
-  std::string type;   // VTK type name
+  std::string type;  // VTK type name
   std::string name;
   int components = 1;
   std::string bytes;
@@ -61,11 +62,20 @@ std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -92,8 +102,10 @@ std::vector<Array> field_arrays(const Mesh& mesh) {
   std::vector<std::int32_t> bid, bvol;
   std::vector<std::string> bnames, bschemes;
   for (const Block& b : mesh.blocks) {
-    bid.push_back(b.id); bvol.push_back(b.volume);
-    bnames.push_back(b.name); bschemes.push_back(b.scheme);
+    bid.push_back(b.id);
+    bvol.push_back(b.volume);
+    bnames.push_back(b.name);
+    bschemes.push_back(b.scheme);
   }
   f.push_back(make_array("Int32", "geode_block_id", bid));
   f.push_back(make_array("Int32", "geode_block_volume", bvol));
@@ -102,7 +114,9 @@ std::vector<Array> field_arrays(const Mesh& mesh) {
   std::vector<std::int32_t> sid, sface;
   std::vector<std::string> snames;
   for (const SideSet& s : mesh.side_sets) {
-    sid.push_back(s.id); sface.push_back(s.cad_face); snames.push_back(s.name);
+    sid.push_back(s.id);
+    sface.push_back(s.cad_face);
+    snames.push_back(s.name);
   }
   f.push_back(make_array("Int32", "geode_side_set_ids", sid));
   f.push_back(make_array("Int32", "geode_side_set_cad_face", sface));
@@ -110,16 +124,23 @@ std::vector<Array> field_arrays(const Mesh& mesh) {
   for (std::size_t k = 0; k < mesh.side_sets.size(); ++k) {
     const SideSet& s = mesh.side_sets[k];
     std::vector<std::int32_t> pairs;
-    for (std::size_t i = 0; i < s.hex.size(); ++i) { pairs.push_back(s.hex[i]); pairs.push_back(s.side[i]); }
+    for (std::size_t i = 0; i < s.hex.size(); ++i) {
+      pairs.push_back(s.hex[i]);
+      pairs.push_back(s.side[i]);
+    }
     f.push_back(make_array("Int32", "geode_side_set_" + std::to_string(k), pairs, 2));
   }
   std::vector<std::int32_t> nid;
   std::vector<std::string> nnames;
-  for (const NodeSet& n : mesh.node_sets) { nid.push_back(n.id); nnames.push_back(n.name); }
+  for (const NodeSet& n : mesh.node_sets) {
+    nid.push_back(n.id);
+    nnames.push_back(n.name);
+  }
   f.push_back(make_array("Int32", "geode_node_set_ids", nid));
   f.push_back(names_array("geode_node_set_names", nnames));
   for (std::size_t k = 0; k < mesh.node_sets.size(); ++k)
-    f.push_back(make_array("Int32", "geode_node_set_" + std::to_string(k), mesh.node_sets[k].nodes));
+    f.push_back(
+        make_array("Int32", "geode_node_set_" + std::to_string(k), mesh.node_sets[k].nodes));
   return f;
 }
 
@@ -134,12 +155,14 @@ std::vector<Array> cell_arrays(const Mesh& mesh, const WriteOptions& opt) {
   const std::size_t nh = mesh.hexes.size(), nq = mesh.quads.size();
   std::vector<std::int32_t> block(nh + nq, 0), face(nh + nq, -1);
   for (std::size_t h = 0; h < nh; ++h) block[h] = mesh.blocks[mesh.hex_block[h]].id;
-  for (std::size_t q = 0; q < nq; ++q) face[nh + q] = mesh.quad_face.empty() ? -1 : mesh.quad_face[q];
+  for (std::size_t q = 0; q < nq; ++q)
+    face[nh + q] = mesh.quad_face.empty() ? -1 : mesh.quad_face[q];
   std::vector<Array> c{make_array("Int32", "block", block)};
   if (nq) c.push_back(make_array("Int32", "cad_face", face));
   if (!opt.cell_quality.empty()) {
     std::vector<double> sj(nh + nq, std::nan(""));
-    for (std::size_t i = 0; i < opt.cell_quality.size() && i < sj.size(); ++i) sj[i] = opt.cell_quality[i];
+    for (std::size_t i = 0; i < opt.cell_quality.size() && i < sj.size(); ++i)
+      sj[i] = opt.cell_quality[i];
     c.push_back(make_array("Float64", "scaled_jacobian", sj));
   }
   return c;
@@ -149,7 +172,9 @@ std::vector<Array> geometry_arrays(const Mesh& mesh, Array& points) {
   const Nodes& nd = mesh.nodes;
   std::vector<double> xyz(3 * static_cast<std::size_t>(nd.size()));
   for (Index i = 0; i < nd.size(); ++i) {
-    xyz[3 * i] = nd.x[i]; xyz[3 * i + 1] = nd.y[i]; xyz[3 * i + 2] = nd.z[i];
+    xyz[3 * i] = nd.x[i];
+    xyz[3 * i + 1] = nd.y[i];
+    xyz[3 * i + 2] = nd.z[i];
   }
   points = make_array("Float64", "Points", xyz, 3);
   std::vector<std::int64_t> conn, offsets;
@@ -173,15 +198,17 @@ std::vector<Array> geometry_arrays(const Mesh& mesh, Array& points) {
 
 Status write_vtu(const std::string& tmp_path, const std::string& path, const Mesh& mesh,
                  const WriteOptions& opt) {
-  if (!little_endian()) return Status::Internal(path + ": the VTU writer assumes a little-endian host");
+  if (!little_endian())
+    return Status::Internal(path + ": the VTU writer assumes a little-endian host");
   std::vector<Array> field = field_arrays(mesh), pdata = point_arrays(mesh.nodes),
                      cdata = cell_arrays(mesh, opt);
   Array points;
   std::vector<Array> cells = geometry_arrays(mesh, points);
   std::uint64_t off = 0;
-  std::string x = "<?xml version=\"1.0\"?>\n"
-                  "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
-                  " header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <FieldData>\n";
+  std::string x =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
+      " header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <FieldData>\n";
   declare(x, field, off, "      ", true);
   x += "    </FieldData>\n    <Piece NumberOfPoints=\"" + std::to_string(mesh.nodes.size()) +
        "\" NumberOfCells=\"" + std::to_string(mesh.hexes.size() + mesh.quads.size()) + "\">\n";
@@ -193,7 +220,8 @@ Status write_vtu(const std::string& tmp_path, const std::string& path, const Mes
   declare(x, {points}, off, "        ", false);
   x += "      </Points>\n      <Cells>\n";
   declare(x, cells, off, "        ", false);
-  x += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"base64\">\n   _";
+  x += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData "
+       "encoding=\"base64\">\n   _";
   x.reserve(x.size() + off + 64);
   auto append = [&x](const Array& a) {
     std::uint64_t n = a.bytes.size();

@@ -21,9 +21,10 @@ TEST(ExodusReader, MeshioWrittenNetcdf4) {
   TempDir t;
   const Mesh m = test::grid_mesh();
   ASSERT_TRUE(write_mesh(t.file("g.inp"), m).ok());
-  const std::string cmd = "/usr/bin/python3 -c \"import meshio; m = meshio.read('" + t.file("g.inp") +
-                          "'); m.point_sets = {}; m.cell_sets = {}; meshio.write('" + t.file("mio.exo") +
-                          "', m)\" > /dev/null 2>&1";
+  const std::string cmd = "/usr/bin/python3 -c \"import meshio; m = meshio.read('" +
+                          t.file("g.inp") +
+                          "'); m.point_sets = {}; m.cell_sets = {}; meshio.write('" +
+                          t.file("mio.exo") + "', m)\" > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_EQ(test::slurp(t.file("mio.exo")).substr(1, 3), "HDF");
   Mesh r;

@@ -14,7 +14,8 @@ namespace {
 using test::TempDir;
 
 // Abaqus Analysis User's Guide, C3D8 faces, 1-based corners, copied literally.
-const int kManual[6][4] = {{1, 2, 3, 4}, {5, 8, 7, 6}, {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 8, 4}, {4, 8, 5, 1}};
+const int kManual[6][4] = {{1, 2, 3, 4}, {5, 8, 7, 6}, {1, 5, 6, 2},
+                           {2, 6, 7, 3}, {3, 7, 8, 4}, {4, 8, 5, 1}};
 
 TEST(AbaqusFaces, TableMatchesTheManualAndHexTable) {
   for (int k = 0; k < 6; ++k)
@@ -49,8 +50,10 @@ TEST(AbaqusFaces, WrittenSurfacesLieOnTheirPlanes) {
       const int face = line[line.find('S') + 1] - '0';
       for (int j = 0; j < 4; ++j) {
         const Vec3 p = m.nodes.point(m.hexes[elem - 1][kManual[face - 1][j] - 1]);
-        if (std::string(name) == "face3") EXPECT_EQ(p.x(), 0.0) << line;  // x = 0
-        else EXPECT_NEAR(p.z(), M_PI, 1e-12) << line;                        // z = max
+        if (std::string(name) == "face3")
+          EXPECT_EQ(p.x(), 0.0) << line;  // x = 0
+        else
+          EXPECT_NEAR(p.z(), M_PI, 1e-12) << line;  // z = max
       }
       ++lines;
     }

@@ -35,8 +35,8 @@ TEST_P(RoundTrip, HexGrid) {
   Mesh r;
   Status s = read_mesh(path, r);
   ASSERT_TRUE(s.ok()) << s.message;
-  const bool owners = ext == "exo" || ext == "vtu";   // MSH and INP do not carry owners
-  const bool node_sets = ext != "msh";                // MSH does not carry node sets
+  const bool owners = ext == "exo" || ext == "vtu";  // MSH and INP do not carry owners
+  const bool node_sets = ext != "msh";               // MSH does not carry node sets
   test::expect_same_nodes(m, r, owners);
   test::expect_same_volume(m, r, node_sets);
   EXPECT_TRUE(r.quads.empty());

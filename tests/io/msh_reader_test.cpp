@@ -45,7 +45,8 @@ std::array<Vec3, 4> side_points(const Mesh& m, Index h, int s) {
 void expect_box(const Mesh& m) {
   ASSERT_EQ(m.nodes.size(), 27);
   ASSERT_EQ(m.num_hexes(), 8);
-  for (Index h = 0; h < 8; ++h) EXPECT_NEAR(corner_det(m, h), 0.5 * 1.0 * 1.5, 1e-12) << "hex " << h;
+  for (Index h = 0; h < 8; ++h)
+    EXPECT_NEAR(corner_det(m, h), 0.5 * 1.0 * 1.5, 1e-12) << "hex " << h;
   for (Index i = 0; i < 27; ++i) {
     EXPECT_TRUE(m.nodes.x[i] == 0 || m.nodes.x[i] == 0.5 || m.nodes.x[i] == 1);
     EXPECT_TRUE(m.nodes.z[i] == 0 || m.nodes.z[i] == 1.5 || m.nodes.z[i] == 3);
@@ -82,7 +83,8 @@ TEST_F(GmshBox, Msh41WithPhysicalGroups) {
     std::set<Index> hexes(ss.hex.begin(), ss.hex.end());
     EXPECT_EQ(hexes.size(), 4u);
     for (std::size_t k = 0; k < 4; ++k)
-      for (const Vec3& p : side_points(m, ss.hex[k], ss.side[k])) EXPECT_EQ(p.z(), 0.0);  // OCC face 5 is z = 0
+      for (const Vec3& p : side_points(m, ss.hex[k], ss.side[k]))
+        EXPECT_EQ(p.z(), 0.0);  // OCC face 5 is z = 0
     EXPECT_TRUE(m.quads.empty());
   }
 }
@@ -120,7 +122,8 @@ TEST_F(GmshBox, GmshReadsAndResavesOurFile) {
     // coordinates rounded to 1e-9.
     ASSERT_EQ(r.nodes.size(), m.nodes.size());
     auto key = [](const Mesh& mesh, Index i) {
-      return std::array<long long, 3>{std::llround(mesh.nodes.x[i] * 1e9), std::llround(mesh.nodes.y[i] * 1e9),
+      return std::array<long long, 3>{std::llround(mesh.nodes.x[i] * 1e9),
+                                      std::llround(mesh.nodes.y[i] * 1e9),
                                       std::llround(mesh.nodes.z[i] * 1e9)};
     };
     std::map<std::array<long long, 3>, Index> by_xyz;
@@ -136,7 +139,8 @@ TEST_F(GmshBox, GmshReadsAndResavesOurFile) {
       std::set<std::pair<Hex, std::string>> out;
       for (Index h = 0; h < mesh.num_hexes(); ++h) {
         Hex c = mesh.hexes[h];
-        if (map) for (Index& v : c) v = (*map)[v];
+        if (map)
+          for (Index& v : c) v = (*map)[v];
         out.insert({c, mesh.blocks[mesh.hex_block[h]].name});
       }
       return out;
@@ -164,9 +168,12 @@ TEST(Msh22, HandWritten) {
   TempDir t;
   const std::string p = t.file("v2.msh");
   test::spit(p,
-             "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n3 9 \"steel part\"\n$EndPhysicalNames\n"
-             "$Nodes\n8\n10 0 0 0\n11 1 0 0\n12 1 1 0\n13 0 1 0\n14 0 0 1\n15 1 0 1\n16 1 1 1\n17 0 1 1\n$EndNodes\n"
-             "$Elements\n3\n1 15 2 0 1 10\n2 5 2 9 1 10 11 12 13 14 15 16 17\n3 3 2 4 2 14 15 16 17\n$EndElements\n");
+             "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n3 9 \"steel "
+             "part\"\n$EndPhysicalNames\n"
+             "$Nodes\n8\n10 0 0 0\n11 1 0 0\n12 1 1 0\n13 0 1 0\n14 0 0 1\n15 1 0 1\n16 1 1 1\n17 "
+             "0 1 1\n$EndNodes\n"
+             "$Elements\n3\n1 15 2 0 1 10\n2 5 2 9 1 10 11 12 13 14 15 16 17\n3 3 2 4 2 14 15 16 "
+             "17\n$EndElements\n");
   Mesh m;
   Status s = read_mesh(p, m);
   ASSERT_TRUE(s.ok()) << s.message;

@@ -44,12 +44,18 @@ inline Mesh grid_mesh() {
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i) {
         const Index h = m.num_hexes();
-        m.hexes.push_back({node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k), node(i, j + 1, k),
-                           node(i, j, k + 1), node(i + 1, j, k + 1), node(i + 1, j + 1, k + 1),
-                           node(i, j + 1, k + 1)});
+        m.hexes.push_back({node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k),
+                           node(i, j + 1, k), node(i, j, k + 1), node(i + 1, j, k + 1),
+                           node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)});
         m.hex_block.push_back(i);
-        if (i == 0) { left.hex.push_back(h); left.side.push_back(3); }
-        if (k == 1) { top.hex.push_back(h); top.side.push_back(5); }
+        if (i == 0) {
+          left.hex.push_back(h);
+          left.side.push_back(3);
+        }
+        if (k == 1) {
+          top.hex.push_back(h);
+          top.side.push_back(5);
+        }
       }
   for (Index v = 0; v < m.nodes.size(); v += 3) fixed.nodes.push_back(v);
   m.side_sets = {left, top};
@@ -133,12 +139,19 @@ struct TempDir {
   fs::path dir;
   TempDir() {
     std::random_device rd;
-    dir = fs::temp_directory_path() / ("geode_io_test_" + std::to_string(rd()) + std::to_string(::getpid()));
+    dir = fs::temp_directory_path() /
+          ("geode_io_test_" + std::to_string(rd()) + std::to_string(::getpid()));
     fs::create_directories(dir);
   }
-  ~TempDir() { std::error_code ec; fs::remove_all(dir, ec); }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
   std::string file(const std::string& name) const { return (dir / name).string(); }
-  std::size_t entries() const { return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator())); }
+  std::size_t entries() const {
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+  }
 };
 
 inline std::string slurp(const std::string& path) {

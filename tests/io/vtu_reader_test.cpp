@@ -23,9 +23,10 @@ bool have_meshio() {
 // Writes the grid mesh with meshio from the .inp we write (coordinates as 17-digit decimals).
 bool meshio_convert(const std::string& in, const std::string& out, const std::string& kwargs) {
   const std::string cmd = "/usr/bin/python3 -c \"import meshio, numpy; m = meshio.read('" + in +
-                          "'); m.cell_data = {'block': [numpy.full(len(c.data), 7 if i else 1, dtype=numpy.int32) for i, c in enumerate(m.cells)]};"
-                          " m.cell_sets = {}; m.point_sets = {}; meshio.write('" + out + "', m" + kwargs +
-                          ")\" > /dev/null 2>&1";
+                          "'); m.cell_data = {'block': [numpy.full(len(c.data), 7 if i else 1, "
+                          "dtype=numpy.int32) for i, c in enumerate(m.cells)]};"
+                          " m.cell_sets = {}; m.point_sets = {}; meshio.write('" +
+                          out + "', m" + kwargs + ")\" > /dev/null 2>&1";
   return std::system(cmd.c_str()) == 0;
 }
 
@@ -34,8 +35,13 @@ TEST(VtuReader, MeshioAsciiAndBase64) {
   TempDir t;
   const Mesh m = test::grid_mesh();
   ASSERT_TRUE(write_mesh(t.file("grid.inp"), m).ok());
-  struct Case { const char* name; const char* kwargs; bool ok; };
-  for (const Case& c : {Case{"ascii.vtu", ", binary=False", true}, Case{"base64.vtu", ", binary=True, compression=None", true},
+  struct Case {
+    const char* name;
+    const char* kwargs;
+    bool ok;
+  };
+  for (const Case& c : {Case{"ascii.vtu", ", binary=False", true},
+                        Case{"base64.vtu", ", binary=True, compression=None", true},
                         Case{"zlib.vtu", ", binary=True, compression='zlib'", false}}) {
     ASSERT_TRUE(meshio_convert(t.file("grid.inp"), t.file(c.name), c.kwargs)) << c.name;
     Mesh r;
@@ -96,10 +102,15 @@ std::string raw_vtu(bool big) {
   add("<DataArray type=\"Int32\" Name=\"connectivity\"", conn);
   add("<DataArray type=\"Int32\" Name=\"offsets\"", offs);
   add("<DataArray type=\"UInt8\" Name=\"types\"", types);
-  return std::string("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"") +
-         (big ? "BigEndian" : "LittleEndian") + "\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"8\" NumberOfCells=\"2\">\n<Points>" +
-         decl[0] + "</Points>\n<Cells>" + decl[1] + decl[2] + decl[3] + "</Cells>\n</Piece>\n</UnstructuredGrid>\n"
-         "<AppendedData encoding=\"raw\">\n_" + data + "\n</AppendedData>\n</VTKFile>\n";
+  return std::string(
+             "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+             "byte_order=\"") +
+         (big ? "BigEndian" : "LittleEndian") +
+         "\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"8\" NumberOfCells=\"2\">\n<Points>" +
+         decl[0] + "</Points>\n<Cells>" + decl[1] + decl[2] + decl[3] +
+         "</Cells>\n</Piece>\n</UnstructuredGrid>\n"
+         "<AppendedData encoding=\"raw\">\n_" +
+         data + "\n</AppendedData>\n</VTKFile>\n";
 }
 
 TEST(VtuReader, RawAppendedBothByteOrders) {
@@ -133,14 +144,18 @@ TEST(VtuReader, RawAppendedBothByteOrders) {
 TEST(VtuReader, AsciiWithNonPositiveBlockIdsCanBeWrittenBack) {
   TempDir t;
   const std::string p = t.file("zero.vtu");
-  test::spit(p,
-             "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"12\" NumberOfCells=\"2\">"
-             "<CellData><DataArray type=\"Int32\" Name=\"block\">0 -3</DataArray></CellData>"
-             "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
-             "0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1 2 0 0 2 1 0 2 0 1 2 1 1</DataArray></Points>"
-             "<Cells><DataArray type=\"Int32\" Name=\"connectivity\">0 1 2 3 4 5 6 7 1 8 9 2 5 10 11 6</DataArray>"
-             "<DataArray type=\"Int32\" Name=\"offsets\">8 16</DataArray>"
-             "<DataArray type=\"UInt8\" Name=\"types\">12 12</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>");
+  test::spit(
+      p,
+      "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"12\" "
+      "NumberOfCells=\"2\">"
+      "<CellData><DataArray type=\"Int32\" Name=\"block\">0 -3</DataArray></CellData>"
+      "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
+      "0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1 2 0 0 2 1 0 2 0 1 2 1 1</DataArray></Points>"
+      "<Cells><DataArray type=\"Int32\" Name=\"connectivity\">0 1 2 3 4 5 6 7 1 8 9 2 5 10 11 "
+      "6</DataArray>"
+      "<DataArray type=\"Int32\" Name=\"offsets\">8 16</DataArray>"
+      "<DataArray type=\"UInt8\" Name=\"types\">12 "
+      "12</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>");
   Mesh r;
   Status s = read_mesh(p, r);
   ASSERT_TRUE(s.ok()) << s.message;
