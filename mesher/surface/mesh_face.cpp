@@ -47,16 +47,19 @@ Status pave_once(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, c
 }
 
 // Paving is greedy; where it fails or leaves an inverted quad, variants of the options (no seams;
-// earlier bridging and joining; a stricter bar for new quads) often succeed. The first result
+// earlier bridging and joining; a stricter bar for new quads; fewer row ends; row height from the
+// front alone) often succeed. The first result
 // without an inverted quad is kept, else the one with the best worst quad.
 Status pave_with_retries(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh,
                          const SizeFn& size, const FaceMeshOptions& opt, surface::LocalMesh& lm,
                          surface::CleanupReport& cleanup, const Context& ctx) {
-  std::vector<surface::PaveOptions> variants(4, opt.pave);
+  std::vector<surface::PaveOptions> variants(6, opt.pave);
   variants[1].seam_angle = 0.0;
   variants[2].bridge_gap = 1.9;
   variants[2].join_radius = 0.7;
   variants[3].min_new_sj = 0.35;
+  variants[4].end_angle = 120.0;
+  variants[5].size_blend = 0.0;
   Status first_error;
   bool have = false;
   double best = -std::numeric_limits<double>::infinity();
