@@ -246,8 +246,14 @@ int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
   glp_smcp sm;
   glp_init_smcp(&sm);
   sm.msg_lev = GLP_MSG_OFF;
+  sm.meth = GLP_DUALP;  // the dual simplex is much faster here than the primal (deviation rows)
   sm.presolve = GLP_ON;
+  sm.tm_lim = static_cast<int>(std::min(opt.time_limit_s * 1000.0, 2.0e9));
   const int lp_ret = glp_simplex(m.lp, &sm);
+  if (lp_ret == GLP_ETMLIM) {
+    if (timed_out) *timed_out = true;
+    return GLP_UNDEF;
+  }
   if (lp_ret != 0 || glp_get_status(m.lp) != GLP_OPT) {
     // The presolver may report infeasibility without a basis: retry plainly to be sure.
     sm.presolve = GLP_OFF;
@@ -338,6 +344,42 @@ std::vector<Component> components(const IntervalProblem& pb, bool decompose) {
   return comps;
 }
 
+// Without any LP (when GLPK's relaxation does not finish in time): each curve at its cheapest
+// integer, curves tied by mapped faces with one-curve sides at the cheapest common integer,
+// then parity repair. Fails (false) on mapped sides of several curves.
+bool fallback(const IntervalProblem& pb, const Component& comp, std::vector<Index>& count) {
+  UnionFind uf(static_cast<Index>(pb.curves.size()));
+  for (Index f : comp.faces) {
+    const auto& fc = pb.faces[f];
+    if (!fc.mapped()) continue;
+    for (const auto& side : fc.sides) if (side.size() != 1) return false;
+    uf.unite(fc.sides[0][0], fc.sides[2][0]);
+    uf.unite(fc.sides[1][0], fc.sides[3][0]);
+  }
+  std::unordered_map<Index, std::vector<Index>> cls;
+  for (Index c : comp.curves) cls[uf.find(c)].push_back(c);
+  std::vector<double> lb(pb.curves.size(), 0.0), ub(pb.curves.size(), 1e9);
+  for (auto& [root, cs] : cls) {
+    double lo = 0.0, hi = 1e9, gmax = 1.0;
+    for (Index c : cs) {
+      const auto& cv = pb.curves[c];
+      lo = std::max<double>(lo, cv.fixed >= 0 ? cv.fixed : cv.min_count);
+      if (cv.fixed >= 0) hi = std::min<double>(hi, cv.fixed);
+      if (cv.max_count >= 0) hi = std::min<double>(hi, cv.max_count);
+      gmax = std::max(gmax, cv.goal);
+    }
+    if (lo > hi) return false;
+    double best = 1e300, arg = lo;
+    for (double n = lo; n <= std::min(hi, std::ceil(gmax) + 1.0); n += 1.0) {
+      double cost = 0.0;
+      for (Index c : cs) cost += weight(pb.curves[c]) * std::abs(n - pb.curves[c].goal);
+      if (cost < best) { best = cost; arg = n; }
+    }
+    for (Index c : cs) { count[c] = static_cast<Index>(arg); lb[c] = lo; ub[c] = hi; }
+  }
+  return parity_repair(pb, comp.faces, lb, ub, count);
+}
+
 }  // namespace
 
 Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, IntervalResult& out,
@@ -368,6 +410,12 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
     build(pb, comp, false, {}, m, ncol, unused);
     bool timed_out = false;
     const int st = solve(m, opt, &timed_out, [&](Model& mm) { make_start(pb, comp, ncol, mm); });
+    if (st != GLP_OPT && st != GLP_FEAS && timed_out && fallback(pb, comp, out.count)) {
+      out.optimal = false;
+      out.components++;
+      out.largest_component = std::max<Index>(out.largest_component, static_cast<Index>(comp.curves.size()));
+      continue;
+    }
     if (st != GLP_OPT && st != GLP_FEAS && timed_out) {
       status = Status::Failed("interval assignment: no solution within the time limit (component "
                               "of curve " + std::to_string(comp.curves.front()) + ", " +

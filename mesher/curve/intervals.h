@@ -42,7 +42,8 @@ struct IntervalProblem {
 
 struct IntervalOptions {
   // Per component (GLPK tm_lim); the best solution found is kept (a warning). Branch and cut
-  // starts from a rounded, parity-repaired incumbent (parity_repair.h).
+  // starts from a rounded, parity-repaired incumbent (parity_repair.h). When even the LP
+  // relaxation does not finish in time, the component gets the LP-free rounding + repair.
   double time_limit_s = 20.0;
   double mip_gap = 1e-6;         // relative MIP gap at which branch and cut stops
   bool decompose = true;         // one program per independent component

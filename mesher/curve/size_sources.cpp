@@ -185,7 +185,8 @@ void curve_sources(const CadQuery& cad, const SizeOptions& opt, double H, double
         next.tangent.push_back(pl.tangent[k]); next.h.push_back(pl.h[k]);
         if (k + 1 == pl.p.size()) break;
         const double seg = (pl.p[k + 1] - pl.p[k]).norm();
-        const double hs = std::min(pl.h[k], pl.h[k + 1]);
+        // Never denser than the floor: the field is clamped there anyway.
+        const double hs = std::max(std::min(pl.h[k], pl.h[k + 1]), H * opt.min_size_ratio);
         int m = hs < H ? static_cast<int>(std::ceil(seg / hs)) : 1;
         m = std::min(m, std::max(1, opt.max_curve_samples / static_cast<int>(pl.p.size())));
         for (int j = 1; j < m; ++j) {
