@@ -242,7 +242,6 @@ void make_start(const IntervalProblem& pb, const Component& comp, const std::vec
 
 int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
           const std::function<void(Model&)>& start = {}) {
-  if (std::getenv("GEODE_GLPK_DUMP")) { static int k = 0; glp_write_prob(m.lp, 0, (std::string(std::getenv("GEODE_GLPK_DUMP")) + std::to_string(k++) + ".lp").c_str()); }
   glp_smcp sm;
   glp_init_smcp(&sm);
   sm.msg_lev = GLP_MSG_OFF;
@@ -266,7 +265,7 @@ int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
   parm.cb_func = give_start;
   parm.cb_info = &m;
   parm.presolve = GLP_OFF;
-  parm.msg_lev = std::getenv("GEODE_GLPK_DUMP") ? GLP_MSG_ALL : GLP_MSG_OFF;
+  parm.msg_lev = GLP_MSG_OFF;
   parm.mip_gap = opt.mip_gap;
   parm.tm_lim = static_cast<int>(std::min(opt.time_limit_s * 1000.0, 2.0e9));
   parm.fp_heur = GLP_ON;
@@ -397,7 +396,7 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
     if (!std::isfinite(pb.curves[c].goal) || pb.curves[c].goal < 0.0)
       return Status::BadInput("interval assignment: curve " + std::to_string(c) + " has a bad goal");
   out.count.assign(nc, 0);
-  const int term = glp_term_out(std::getenv("GEODE_GLPK_DUMP") ? GLP_ON : GLP_OFF);
+  const int term = glp_term_out(GLP_OFF);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<Component> comps = components(pb, opt.decompose);
   Status status = Status::Ok();

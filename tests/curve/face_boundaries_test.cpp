@@ -133,3 +133,41 @@ TEST(FaceBoundaries, NoLoopsIsAFailure) {
 
 }  // namespace
 }  // namespace geode
+
+#include "mesher/curve/interval_problem.h"
+#include "mesher/curve/size_field.h"
+
+namespace geode {
+namespace {
+
+// The whole stage as the lead calls it: size field, interval program, curve mesh, boundaries.
+// Every face boundary is even once the degenerate (repeated pole) entries are dropped.
+TEST(FaceBoundaries, PipelineGivesEvenBoundariesOnEveryFace) {
+  for (const auto& cad : {test::make_box(1.0, 0.7, 0.3), test::make_cylinder(0.5, 1.3),
+                          test::make_cone(0.6, 0.9)}) {
+    SizeOptions so;
+    so.size = 0.17;
+    SizeField sf;
+    ASSERT_TRUE(build_size_field(cad, so, sf, {}).ok());
+    IntervalProblem pb;
+    ASSERT_TRUE(build_interval_problem(cad, sf.fn(), {}, pb, {}).ok());
+    IntervalResult r;
+    ASSERT_TRUE(assign_intervals(pb, {}, r, {}).ok());
+    Nodes nodes;
+    CurveMesh cm;
+    ASSERT_TRUE(mesh_curves(cad, sf.fn(), r.count, {}, nodes, cm, {}).ok());
+    std::vector<FaceBoundary> fbs;
+    ASSERT_TRUE(face_boundaries(cad, cm, nodes, fbs).ok());
+    for (const FaceBoundary& fb : fbs) {
+      std::size_t n = fb.loop_nodes.size();
+      for (std::size_t k = 0; k < fb.loop_nodes.size(); ++k)
+        if (fb.loop_nodes[k] == fb.loop_nodes[(k + 1) % fb.loop_nodes.size()]) --n;
+      EXPECT_EQ(n % 2, 0u) << "face " << fb.face;
+      EXPECT_GE(n, 2u);
+      expect_uv_on_nodes(cad, nodes, fb, 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace geode

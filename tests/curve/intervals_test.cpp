@@ -262,7 +262,11 @@ TEST(Intervals, ScaleHundredThousandCurves) {
 
 namespace geode {
 namespace {
+// Manual timing: R=70 C=70 MF=0.05 TL=5 GAP=1e-3 geode_curve_tests --gtest_also_run_disabled_tests
+//   --gtest_filter='*Bench*'
 TEST(IntervalsBench, DISABLED_Grid) {
+  for (const char* v : {"R", "C", "MF", "TL", "GAP"})
+    if (!std::getenv(v)) GTEST_SKIP() << "set R, C, MF, TL, GAP";
   const int R = std::atoi(std::getenv("R")), C = std::atoi(std::getenv("C"));
   const double mf = std::atof(std::getenv("MF"));
   const IntervalProblem pb = grid_problem(R, C, mf, 3);
