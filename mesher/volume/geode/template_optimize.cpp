@@ -82,7 +82,7 @@ bool better(const LocalScore& n, const LocalScore& o) {
     if (n.tangle > o.tangle) return false;
   }
   if (n.min > o.min + 1e-12) return true;
-  return n.min >= o.min - 1e-14 && n.soft > o.soft + 1e-12;
+  return n.min >= o.min && n.soft > o.soft + 1e-12;
 }
 
 // The trial directions of a node (empty when it may not move).
