@@ -6,7 +6,9 @@
 //
 // STATUS: this file defines the template's prescribed boundary (the interface it must meet) and a
 // checker for a candidate filling. The 26-hex connectivity itself has NOT been derived yet (see
-// docs in template.cpp for what the derivation established so far).
+// the notes in template.cpp for what the derivation established so far). The parts that do not
+// depend on it exist: placement and local optimization (template_instantiate.h,
+// template_optimize.h) and the necklace node merging (necklace.h).
 //
 // Canonical frame: the unit cube, VTK corners (hex_table.h); bottom z = 0 (side 4), top z = 1
 // (side 5). Diagonal 0 splits the top along corners 4-6, diagonal 1 along corners 5-7. The four
