@@ -132,6 +132,14 @@ class CadModel final : public CadQuery {
   std::vector<Index> faces_of_volume(Index volume) const override;
   std::vector<Index> faces_of_curve(Index curve) const override;
   std::array<Index, 2> vertices_of_curve(Index curve) const override;
+  // geometry/face_loops.cpp: the face's wires (outer first) walked with the face on the left
+  // about its outward normal, seams twice (seam_side 0 = FORWARD use, 1 = REVERSED use); (u, v)
+  // from the edge's pcurve on the face; vertex parameters and incident curves from the B-rep.
+  std::vector<FaceLoop> face_loops(Index face) const override;
+  std::array<double, 2> curve_uv_on_face(Index curve, double t, Index face,
+                                         int seam_side = 0) const override;
+  double vertex_parameter_on_curve(Index vertex, Index curve) const override;
+  std::vector<Index> curves_of_vertex(Index vertex) const override;
 
   struct Impl;  // OCCT side, defined in geometry/*.cpp only
 
