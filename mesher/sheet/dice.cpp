@@ -7,6 +7,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/owner_rule.h"
@@ -29,6 +33,24 @@ struct FaceEdgeTable {
   }
 };
 const FaceEdgeTable kFaceEdge;
+
+// Resizes an output array. A fresh large array is backed by transparent huge pages where the
+// kernel offers them on request (THP "madvise" mode): first-touch page faults on 4 KiB pages cost
+// more than writing the output itself on a virtual machine (measured in bench/dice).
+template <class T>
+void resize_output(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) {
+    std::vector<T>().swap(v);
+    v.reserve(n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const std::uintptr_t page = std::uintptr_t(1) << 21;
+    const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(v.data()) + page - 1) & ~(page - 1);
+    const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(v.data() + n)) & ~(page - 1);
+    if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#endif
+  }
+  v.resize(n);
+}
 
 template <class F>
 void parallel_range(Index n, Index grain, const Context& ctx, const F& f) {
@@ -87,17 +109,18 @@ Status make_plan(const Mesh& mesh, const DiceTopology& t, const DiceOptions& o, 
     chosen[s] = 1;
   }
   p.nodes0 = mesh.nodes.size();
-  p.edge_div.resize(ne);
-  p.edge_off.resize(ne + 1);
+  resize_output(p.edge_div, ne);
+  resize_output(p.edge_off, ne + 1);
   p.edge_off[0] = p.nodes0;
   for (Index e = 0; e < ne; ++e) {
     p.edge_div[e] = chosen[t.sheets.edge_sheet[e]] ? o.copies : 1;
     p.edge_off[e + 1] = p.edge_off[e] + p.edge_div[e] - 1;
   }
-  p.face_div.resize(nf);
-  p.face_off.resize(nf + 1);
+  resize_output(p.face_div, nf);
+  resize_output(p.face_off, nf + 1);
   p.face_off[0] = p.edge_off[ne];
-  p.boundary_edge.assign(ne, 0);
+  resize_output(p.boundary_edge, ne);
+  std::fill(p.boundary_edge.begin(), p.boundary_edge.end(), 0);
   for (Index f = 0; f < nf; ++f) {
     const Index h = t.faces.inc_hex[t.faces.offsets[f]];
     const int s = t.faces.inc_side[t.faces.offsets[f]];
@@ -108,12 +131,13 @@ Status make_plan(const Mesh& mesh, const DiceTopology& t, const DiceOptions& o, 
     if (t.faces.boundary(f))
       for (int e = 0; e < 4; ++e) p.boundary_edge[t.edges.hex_edge[b + kFaceEdge.edge[s][e]]] = 1;
   }
-  p.hex_div.resize(nh);
-  p.hex_off.resize(nh + 1);
-  p.child_off.resize(nh + 1);
+  resize_output(p.hex_div, nh);
+  resize_output(p.hex_off, nh + 1);
+  resize_output(p.child_off, nh + 1);
   p.hex_off[0] = p.face_off[nf];
   p.child_off[0] = 0;
-  p.volume_of_hex.assign(nh, kNone);
+  resize_output(p.volume_of_hex, nh);
+  std::fill(p.volume_of_hex.begin(), p.volume_of_hex.end(), kNone);
   for (Index h = 0; h < nh; ++h) {
     const Hex& c = mesh.hexes[h];
     for (int a = 0; a < 8; ++a)
@@ -410,7 +434,10 @@ Status dice(const Mesh& mesh, const DiceTopology& topo, const DiceOptions& optio
   Status s = make_plan(mesh, topo, options, p);
   if (!s.ok()) return s;
   const Index nn = p.hex_off.back();
-  out.nodes.resize(nn);
+  for (auto* a : {&out.nodes.x, &out.nodes.y, &out.nodes.z, &out.nodes.u, &out.nodes.v})
+    resize_output(*a, nn);
+  resize_output(out.nodes.owner_dim, nn);
+  resize_output(out.nodes.owner_id, nn);
   std::copy(mesh.nodes.x.begin(), mesh.nodes.x.end(), out.nodes.x.begin());
   std::copy(mesh.nodes.y.begin(), mesh.nodes.y.end(), out.nodes.y.begin());
   std::copy(mesh.nodes.z.begin(), mesh.nodes.z.end(), out.nodes.z.begin());
@@ -424,8 +451,8 @@ Status dice(const Mesh& mesh, const DiceTopology& topo, const DiceOptions& optio
   const Index volume = p.volume_of_hex.empty() ? kNone : p.volume_of_hex[0];
   place_edge_nodes(mesh, topo, p, pl, out, ctx, volume);
   place_face_nodes(mesh, topo, p, pl, out, ctx);
-  out.hexes.resize(p.child_off.back());
-  out.hex_block.resize(p.child_off.back());
+  resize_output(out.hexes, p.child_off.back());
+  resize_output(out.hex_block, p.child_off.back());
   const bool moved = cad && options.project && pl.projected > 0;
   write_hexes(mesh, topo, p, moved, out, ctx);
   out.blocks = mesh.blocks;
