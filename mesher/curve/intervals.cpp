@@ -52,6 +52,7 @@ struct Model {
   std::vector<double> start;            // an incumbent for branch and cut (1-based), or empty
   bool start_given = false;
   double lp_bound = 0.0;
+  int lp_ret = 0, lp_status = 0, mip_ret = 0;  // GLPK codes of the last solve, for messages
   ~Model() { glp_delete_prob(lp); }
   int col(int kind, int type, double lb, double ub, double cost) {
     const int j = glp_add_cols(lp, 1);
@@ -248,7 +249,8 @@ int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
   sm.meth = GLP_DUALP;  // the dual simplex is much faster here than the primal (deviation rows)
   sm.presolve = GLP_ON;
   sm.tm_lim = static_cast<int>(std::min(opt.time_limit_s * 1000.0, 2.0e9));
-  const int lp_ret = glp_simplex(m.lp, &sm);
+  const int lp_ret = m.lp_ret = glp_simplex(m.lp, &sm);
+  m.lp_status = glp_get_status(m.lp);
   if (lp_ret == GLP_ETMLIM) {
     if (timed_out) *timed_out = true;
     return GLP_UNDEF;
@@ -271,9 +273,11 @@ int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
   parm.fp_heur = GLP_ON;
   parm.flip = GLP_OFF;
   parm.pp_tech = GLP_PP_NONE;
-  const int ret = glp_intopt(m.lp, &parm);
+  const int ret = m.mip_ret = glp_intopt(m.lp, &parm);
   if (ret == GLP_ETMLIM && timed_out) *timed_out = true;
-  if (ret != 0 && ret != GLP_ETMLIM) return GLP_NOFEAS;
+  // GLP_EMIPGAP (gap tolerance reached) and GLP_ETMLIM keep the incumbent: read the status.
+  if (ret != 0 && ret != GLP_ETMLIM && ret != GLP_EMIPGAP) return GLP_NOFEAS;
+  if (ret == GLP_EMIPGAP && glp_mip_status(m.lp) == GLP_FEAS) return GLP_OPT;  // optimal within the gap
   return glp_mip_status(m.lp);
 }
 
@@ -424,7 +428,9 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
     if (st != GLP_OPT && st != GLP_FEAS) {
       status = Status::Failed("interval assignment infeasible (component of curve " +
                               std::to_string(comp.curves.front()) + ", " +
-                              std::to_string(comp.curves.size()) + " curves); conflicting: " +
+                              std::to_string(comp.curves.size()) + " curves; GLPK simplex " +
+                              std::to_string(m.lp_ret) + "/" + std::to_string(m.lp_status) +
+                              ", intopt " + std::to_string(m.mip_ret) + "); conflicting: " +
                               diagnose(pb, comp, opt));
       break;
     }
