@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   geode::cli::add_quality(app, run);
   geode::cli::add_mesh(app, run);
   geode::cli::add_debug(app, run);
+  geode::cli::add_sheets(app, run);
+  geode::cli::add_refine(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
