@@ -64,6 +64,8 @@ double time_dice(const geode::Mesh& m, const geode::DiceTopology& t, int n, int 
   o.copies = n;
   geode::Context ctx;
   ctx.threads = threads;
+  if (std::getenv("GEODE_BENCH_PHASES"))
+    ctx.log = [](std::string_view l) { std::fprintf(stderr, "%.*s\n", int(l.size()), l.data()); };
   double best = 1e30;
   for (int r = 0; r < reps; ++r) {
     if (fresh) out = geode::Mesh();

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <string>
 #include <cstdint>
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -203,6 +205,11 @@ void place_edge_nodes(const Mesh& mesh, const DiceTopology& t, const Plan& p, Pl
       const Vec3 a = mesh.nodes.point(ab[0]), b = mesh.nodes.point(ab[1]);
       for (int k = 1; k < n; ++k) {
         const double s = static_cast<double>(k) / n;
+        if (!p.boundary_edge[e]) {  // inside the volume: no owner to derive, nothing to project
+          out.nodes.set_point(p.edge_off[e] + k - 1, (1.0 - s) * a + s * b);
+          out.nodes.set_owner(p.edge_off[e] + k - 1, {OwnerDim::kVolume, volume, 0.0, 0.0});
+          continue;
+        }
         par[0] = owner_parent(mesh.nodes, ab[0], 1.0 - s);
         par[1] = owner_parent(mesh.nodes, ab[1], s);
         pl.place(out.nodes, p.edge_off[e] + k - 1, (1.0 - s) * a + s * b, par,
@@ -216,22 +223,39 @@ void place_face_nodes(const Mesh& mesh, const DiceTopology& t, const Plan& p, Pl
                       Mesh& out, const Context& ctx) {
   parallel_range(t.faces.num_faces(), 512, ctx, [&](Index f0, Index f1) {
     std::vector<OwnerParent> par(4);
+    std::vector<Vec3> B, T, L, R;  // the placed boundary lattice: bottom, top (in i), left, right (in j)
     for (Index f = f0; f < f1; ++f) {
       const int ns = p.face_div[f][0], nt = p.face_div[f][1];
       if (ns == 1 || nt == 1) continue;
       const Quad& q = t.faces.quads[f];
+      const bool boundary = t.faces.boundary(f);
       const Index vol = p.volume_of_hex[t.faces.inc_hex[t.faces.offsets[f]]];
-      auto X = [&](int i, int j) { return out.nodes.point(face_node(p, t, f, i, j)); };
-      const Vec3 c0 = X(0, 0), c1 = X(ns, 0), c2 = X(ns, nt), c3 = X(0, nt);
+      B.resize(ns + 1); T.resize(ns + 1); L.resize(nt + 1); R.resize(nt + 1);
+      for (int i = 0; i <= ns; ++i) {
+        B[i] = out.nodes.point(face_node(p, t, f, i, 0));
+        T[i] = out.nodes.point(face_node(p, t, f, i, nt));
+      }
+      for (int j = 0; j <= nt; ++j) {
+        L[j] = out.nodes.point(face_node(p, t, f, 0, j));
+        R[j] = out.nodes.point(face_node(p, t, f, ns, j));
+      }
+      const Vec3 c0 = B[0], c1 = B[ns], c2 = T[ns], c3 = T[0];
+      const Index base = p.face_off[f];
       for (int j = 1; j < nt; ++j)
         for (int i = 1; i < ns; ++i) {
           const double u = static_cast<double>(i) / ns, v = static_cast<double>(j) / nt;
           // Coons patch of the placed boundary lattice (bilinear when the edges are straight).
-          const Vec3 x = (1 - v) * X(i, 0) + v * X(i, nt) + (1 - u) * X(0, j) + u * X(ns, j) -
+          const Vec3 x = (1 - v) * B[i] + v * T[i] + (1 - u) * L[j] + u * R[j] -
                          ((1 - u) * (1 - v) * c0 + u * (1 - v) * c1 + u * v * c2 + (1 - u) * v * c3);
+          const Index id = base + (i - 1) + (ns - 1) * (j - 1);
+          if (!boundary) {  // inside the volume: no owner to derive, nothing to project
+            out.nodes.set_point(id, x);
+            out.nodes.set_owner(id, {OwnerDim::kVolume, vol, 0.0, 0.0});
+            continue;
+          }
           const double w[4] = {(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v};
           for (int c = 0; c < 4; ++c) par[c] = owner_parent(mesh.nodes, q[c], w[c]);
-          pl.place(out.nodes, face_node(p, t, f, i, j), x, par, t.faces.boundary(f), vol);
+          pl.place(out.nodes, id, x, par, true, vol);
         }
     }
   });
@@ -430,9 +454,18 @@ DiceTopology build_dice_topology(const Mesh& mesh, const Context& ctx) {
 Status dice(const Mesh& mesh, const DiceTopology& topo, const DiceOptions& options,
             const CadQuery* cad, Mesh& out, const Context& ctx, DiceReport* report) {
   if (options.copies < 1) return Status::BadInput("dice: the number of copies must be >= 1");
+  auto clock = std::chrono::steady_clock::now();
+  auto lap = [&](const char* what) {  // phase times on the log sink
+    if (!ctx.log) return;
+    const auto now = std::chrono::steady_clock::now();
+    ctx.info(std::string("dice: ") + what + " " +
+             std::to_string(std::chrono::duration<double>(now - clock).count()) + " s");
+    clock = now;
+  };
   Plan p;
   Status s = make_plan(mesh, topo, options, p);
   if (!s.ok()) return s;
+  lap("plan");
   const Index nn = p.hex_off.back();
   for (auto* a : {&out.nodes.x, &out.nodes.y, &out.nodes.z, &out.nodes.u, &out.nodes.v})
     resize_output(*a, nn);
@@ -445,16 +478,21 @@ Status dice(const Mesh& mesh, const DiceTopology& topo, const DiceOptions& optio
   std::copy(mesh.nodes.owner_id.begin(), mesh.nodes.owner_id.end(), out.nodes.owner_id.begin());
   std::copy(mesh.nodes.u.begin(), mesh.nodes.u.end(), out.nodes.u.begin());
   std::copy(mesh.nodes.v.begin(), mesh.nodes.v.end(), out.nodes.v.begin());
+  lap("node arrays");
   Placer pl{cad, options.project};
   // One volume id for edge nodes (edges do not know their hexes): that of the first hex, exact for
   // single-volume meshes; face and hex nodes use their own hex's volume.
   const Index volume = p.volume_of_hex.empty() ? kNone : p.volume_of_hex[0];
   place_edge_nodes(mesh, topo, p, pl, out, ctx, volume);
+  lap("edge nodes");
   place_face_nodes(mesh, topo, p, pl, out, ctx);
+  lap("face nodes");
   resize_output(out.hexes, p.child_off.back());
   resize_output(out.hex_block, p.child_off.back());
   const bool moved = cad && options.project && pl.projected > 0;
+  lap("hex arrays");
   write_hexes(mesh, topo, p, moved, out, ctx);
+  lap("hexes and interior nodes");
   out.blocks = mesh.blocks;
   dice_side_sets(mesh, p, out);
   dice_quads(mesh, topo, p, out);
