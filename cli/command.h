@@ -19,6 +19,7 @@ void add_mesh(CLI::App& app, Runner& run);
 void add_debug(CLI::App& app, Runner& run);
 void add_sheets(CLI::App& app, Runner& run);
 void add_refine(CLI::App& app, Runner& run);
+void add_surface(CLI::App& app, Runner& run);
 
 // Writes the JSON to `dest`: "-" is stdout (and nothing else goes to stdout), "" does nothing,
 // anything else is a file written atomically. Returns false (message on stderr) on failure.

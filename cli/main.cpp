@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   geode::cli::add_debug(app, run);
   geode::cli::add_sheets(app, run);
   geode::cli::add_refine(app, run);
+  geode::cli::add_surface(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

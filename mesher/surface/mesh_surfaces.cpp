@@ -1,0 +1,208 @@
+#include "mesher/surface/mesh_surfaces.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "mesher/curve/face_boundaries.h"
+
+namespace geode {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Counts for the trial curve mesh that map_sides() measures corner angles on: the goals rounded,
+// within the bounds, parity ignored.
+std::vector<Index> trial_counts(const IntervalProblem& pb) {
+  std::vector<Index> n(pb.curves.size(), 1);
+  for (std::size_t c = 0; c < pb.curves.size(); ++c) {
+    const IntervalProblem::Curve& k = pb.curves[c];
+    if (k.degenerate) { n[c] = 0; continue; }
+    if (k.fixed >= 0) { n[c] = std::max<Index>(k.fixed, 1); continue; }
+    Index v = std::max<Index>(std::lround(k.goal), std::max<Index>(k.min_count, 1));
+    if (k.max_count != kNone) v = std::min(v, k.max_count);
+    n[c] = std::max<Index>(v, 1);
+  }
+  return n;
+}
+
+// The curve uses of loop 0 of `face` split into the four sides between the corners map_sides()
+// found (positions in the boundary's loop_nodes, which walks the same uses in order). False when
+// a corner does not fall on a use start.
+bool sides_of(const std::vector<FaceLoop::Use>& uses, const CurveMesh& cm,
+              const surface::MapSides& ms, std::array<std::vector<Index>, 4>& sides) {
+  std::vector<Index> start(uses.size());
+  Index pos = 0;
+  for (std::size_t i = 0; i < uses.size(); ++i) {
+    start[i] = pos;
+    const Index c = uses[i].curve;
+    const Index entries = cm.end(c) - cm.begin(c);
+    pos += entries == 1 ? 1 : entries - 1;
+  }
+  for (int k = 0; k < 4; ++k) {
+    const Index a = ms.corners[k], b = ms.corners[(k + 1) % 4];
+    auto first = std::find(start.begin(), start.end(), a);
+    if (first == start.end()) return false;
+    sides[k].clear();
+    std::size_t i = first - start.begin();
+    do {
+      sides[k].push_back(uses[i].curve);
+      i = (i + 1) % uses.size();
+      if (sides[k].size() > uses.size()) return false;
+    } while (start[i] != b);
+  }
+  return true;
+}
+
+// Fills IntervalProblem::Face::sides for the faces map_sides() finds four-sided, measured on a
+// trial curve mesh with the rounded goals. Returns how many faces got sides.
+Index add_map_sides(const CadQuery& cad, const SizeFn& size, const SurfaceMeshOptions& opt,
+                    IntervalProblem& pb, const Context& ctx) {
+  Nodes nodes;
+  CurveMesh cm;
+  if (!mesh_curves(cad, size, trial_counts(pb), opt.curves, nodes, cm, ctx).ok()) return 0;
+  Mesh trial;
+  trial.nodes = std::move(nodes);
+  Index added = 0;
+  for (Index f = 0; f < cad.num_faces(); ++f) {
+    if (f >= static_cast<Index>(pb.faces.size()) || pb.faces[f].mapped()) continue;
+    FaceBoundary b;
+    if (!face_boundary(cad, cm, trial.nodes, f, b).ok()) continue;
+    const auto ms = surface::map_sides(cad, b, trial, opt.face.sides);
+    if (!ms) continue;
+    const std::vector<FaceLoop> loops = cad.face_loops(f);
+    std::array<std::vector<Index>, 4> sides;
+    if (loops.empty() || !sides_of(loops[0].uses, cm, *ms, sides)) continue;
+    pb.faces[f].sides = sides;
+    ++added;
+  }
+  return added;
+}
+
+Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMeshOptions& opt,
+                       SurfaceMeshReport& rep, std::vector<Index>& count, const Context& ctx) {
+  IntervalProblem pb;
+  Status s = build_interval_problem(cad, size, opt.interval_build, pb, ctx);
+  if (!s.ok()) return s;
+  IntervalProblem plain = pb;
+  if (opt.map_constraints) rep.mapped_constraints = add_map_sides(cad, size, opt, pb, ctx);
+  s = assign_intervals(pb, opt.intervals, rep.intervals, ctx);
+  if (!s.ok() && rep.mapped_constraints > 0) {
+    rep.map_constraints_dropped = true;
+    ctx.info("intervals: infeasible with mapping constraints (" + s.message + "); retrying without");
+    s = assign_intervals(plain, opt.intervals, rep.intervals, ctx);
+  }
+  if (!s.ok()) return s;
+  count = rep.intervals.count;
+  return s;
+}
+
+// One face meshed into a mesh of its own: the boundary nodes copied (local ids 0..k-1 in
+// loop_nodes' first-appearance order), so faces can run in parallel.
+struct LocalFace {
+  Status status;
+  std::vector<Index> boundary;  // local id -> global node id, for the first k local nodes
+  Mesh mesh;
+  FaceMeshReport report;
+};
+
+void mesh_local(const CadQuery& cad, const FaceBoundary& b, const Nodes& nodes, const SizeFn& size,
+                const FaceMeshOptions& opt, LocalFace& out) {
+  std::unordered_map<Index, Index> local;
+  FaceBoundary lb = b;
+  for (std::size_t i = 0; i < b.loop_nodes.size(); ++i) {
+    const Index g = b.loop_nodes[i];
+    auto it = local.find(g);
+    if (it == local.end()) {
+      it = local.emplace(g, static_cast<Index>(out.boundary.size())).first;
+      out.boundary.push_back(g);
+      out.mesh.nodes.add(nodes.point(g), nodes.owner(g));
+    }
+    lb.loop_nodes[i] = it->second;
+  }
+  Context fctx;  // single-threaded, silent: the pipeline reports per face
+  out.status = mesh_face(cad, lb, size, opt, out.mesh, fctx, &out.report);
+}
+
+// Appends the local faces in face-id order: new nodes after everything already in `mesh`.
+void assemble(std::vector<LocalFace>& faces, Mesh& mesh, SurfaceMeshReport& rep) {
+  for (Index f = 0; f < static_cast<Index>(faces.size()); ++f) {
+    LocalFace& lf = faces[f];
+    if (!lf.status.ok()) {
+      rep.failures.push_back({f, lf.status.message});
+      continue;
+    }
+    rep.faces[f] = lf.report;
+    const Index k = static_cast<Index>(lf.boundary.size());
+    std::vector<Index> map(lf.mesh.nodes.size());
+    for (Index i = 0; i < lf.mesh.nodes.size(); ++i) {
+      if (i < k) { map[i] = lf.boundary[i]; continue; }
+      map[i] = mesh.nodes.add(lf.mesh.nodes.point(i), lf.mesh.nodes.owner(i));
+    }
+    for (const Quad& q : lf.mesh.quads) {
+      mesh.quads.push_back({map[q[0]], map[q[1]], map[q[2]], map[q[3]]});
+      mesh.quad_face.push_back(f);
+    }
+    lf.mesh = Mesh{};
+  }
+}
+
+}  // namespace
+
+Status mesh_surfaces(const CadQuery& cad, const SurfaceMeshOptions& opt, Mesh& out,
+                     SurfaceMeshReport& rep, const Context& ctx) {
+  out = Mesh{};
+  rep = SurfaceMeshReport{};
+  auto t0 = Clock::now();
+  SizeField field;
+  Status s = build_size_field(cad, opt.size, field, ctx);
+  if (!s.ok()) return s;
+  rep.base_size = field.max_size();
+  rep.size_sources = field.num_sources();
+  const SizeFn size = field.fn();
+  rep.seconds_size = since(t0);
+
+  t0 = Clock::now();
+  std::vector<Index> count;
+  s = solve_intervals(cad, size, opt, rep, count, ctx);
+  rep.seconds_intervals = since(t0);
+  if (!s.ok()) return s;
+
+  t0 = Clock::now();
+  CurveMesh cm;
+  s = mesh_curves(cad, size, count, opt.curves, out.nodes, cm, ctx);
+  if (!s.ok()) return s;
+  std::vector<FaceBoundary> bounds(cad.num_faces());  // built per face below, in parallel
+  rep.seconds_curves = since(t0);
+
+  t0 = Clock::now();
+  const Index nf = cad.num_faces();
+  std::vector<LocalFace> local(nf);
+  tbb::task_arena arena(std::max(1, ctx.threads));
+  arena.execute([&] {
+    tbb::parallel_for(Index(0), nf, [&](Index f) {
+      if (ctx.stop()) { local[f].status = Status::Failed("cancelled"); return; }
+      Status bs = face_boundary(cad, cm, out.nodes, f, bounds[f]);
+      if (!bs.ok()) { local[f].status = bs; return; }
+      mesh_local(cad, bounds[f], out.nodes, size, opt.face, local[f]);
+    });
+  });
+  rep.faces.assign(nf, FaceMeshReport{});
+  assemble(local, out, rep);
+  rep.seconds_faces = since(t0);
+  if (!rep.failures.empty())
+    return Status::Failed(std::to_string(rep.failures.size()) + " of " + std::to_string(nf) +
+                          " faces failed; first: face " + std::to_string(rep.failures[0].face) +
+                          ": " + rep.failures[0].message);
+  return Status::Ok();
+}
+
+}  // namespace geode

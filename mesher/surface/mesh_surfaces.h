@@ -1,0 +1,55 @@
+// The surface pipeline of a whole model (DESIGN.md, "The pipeline"): size field -> one interval
+// program over the model -> curves meshed once -> face boundaries -> every face meshed (mapping or
+// paving, mesh_face.h) -> one conformal quad mesh whose shared curve and vertex nodes are single.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "mesher/core/cad_query.h"
+#include "mesher/core/context.h"
+#include "mesher/core/mesh.h"
+#include "mesher/core/status.h"
+#include "mesher/curve/curve_mesh.h"
+#include "mesher/curve/interval_problem.h"
+#include "mesher/curve/intervals.h"
+#include "mesher/curve/size_field.h"
+#include "mesher/surface/mesh_face.h"
+
+namespace geode {
+
+struct SurfaceMeshOptions {
+  SizeOptions size;               // --size H or --hexes N (+ the CAD volume); see size_field.h
+  IntervalBuildOptions interval_build;
+  IntervalOptions intervals;
+  CurveMeshOptions curves;
+  FaceMeshOptions face;
+  // Faces that map_sides() finds four-sided get equal opposite sides in the interval program
+  // (Mitchell 1997). If the program is then infeasible it is solved again without them.
+  bool map_constraints = true;
+};
+
+struct FaceFailure {
+  Index face = kNone;
+  std::string message;            // what failed (boundary, meshing)
+};
+
+struct SurfaceMeshReport {
+  double base_size = 0.0;         // H (model units)
+  Index size_sources = 0;
+  IntervalResult intervals;
+  Index mapped_constraints = 0;   // faces given equal-opposite-side constraints
+  bool map_constraints_dropped = false;
+  std::vector<FaceMeshReport> faces;  // per face id (scheme empty for a failed face)
+  std::vector<FaceFailure> failures;  // ascending face id
+  double seconds_size = 0, seconds_intervals = 0, seconds_curves = 0, seconds_faces = 0;
+};
+
+// Meshes every face of `cad` into `out` (nodes: vertices, curve nodes, then each face's interior
+// nodes in face-id order; quads with quad_face). Faces are meshed in parallel (ctx.threads, TBB)
+// and assembled in face-id order, so the result does not depend on the thread count. A failing
+// face is left out of `out`, listed in report.failures, and the status is kFailed naming the
+// first; an interval program or curve meshing failure is returned as is (out then empty).
+Status mesh_surfaces(const CadQuery& cad, const SurfaceMeshOptions& opt, Mesh& out,
+                     SurfaceMeshReport& report, const Context& ctx);
+
+}  // namespace geode
