@@ -1,0 +1,401 @@
+// geode_template_search: complete-by-shelling search for the 26-hex Geode transition template
+// (issue 4). Method after Verhetsel, Pellerin and Remacle, "Finding hexahedrizations for small
+// quadrangulations of the sphere" (ACM TOG 38(4), 2019): the state is the boundary quad surface
+// of the part of the cube still to be filled (a closed, oriented quad mesh of a sphere); a move
+// glues one hex onto a surface quad, inward: the hex's faces that are surface quads are removed,
+// its other faces are added (reversed). The search expands, at every state, the surface quad with
+// the fewest valid moves (so each filling is met along one canonical order), prunes by the hex
+// budget (26), the new-vertex budget (16) through an exact feasibility table over move types, by
+// manifoldness (every edge in two quads, every vertex link one cycle, valence >= 3, sphere), and
+// by no repeated edge / face, and memoizes failed surfaces by a canonical code.
+// Caveat (as in the paper): a state is declared dead when some surface quad has no valid move,
+// which assumes the hex behind that quad can be removed without leaving a non-sphere; fillings
+// that are not shellable in that sense are missed.
+//
+// Usage: geode_template_search [pattern 0|1 (0 top-fan, 1 bottom-fan)] [max seconds]
+//        [all moves 1 (default) | 0 fewest-move quad only]
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "mesher/volume/geode/template.h"
+
+namespace {
+
+using Q = std::array<int, 4>;
+using Hex = std::array<int, 8>;
+constexpr int kHexBudget = 26, kNewBudget = 16, kBoundaryNodes = 32;
+// Outward faces of a VTK hex.
+constexpr int kF[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                          {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+long long ekey(int a, int b) { return a < b ? (long long)a * 4096 + b : (long long)b * 4096 + a; }
+long long hkey(int a, int b) { return (long long)a * 4096 + b; }
+Q canon_cycle(Q q) {  // rotation with smallest first vertex (orientation kept)
+  int m = int(std::min_element(q.begin(), q.end()) - q.begin());
+  std::rotate(q.begin(), q.begin() + m, q.end());
+  return q;
+}
+std::array<int, 4> sorted4(Q q) { std::sort(q.begin(), q.end()); return q; }
+
+struct State {
+  std::vector<Q> surf;
+  int hexes = 0, next_vertex = kBoundaryNodes;
+};
+
+// Feasibility of finishing with R hexes, F surface quads and V new vertices, by move type
+// (dF, dV): 1 face (+4, 4), 2 adjacent (+2, 2), 3 at a corner (0, 1), 3 in a U (0, 0),
+// 4 (-2, 0), 5 (-4, 0), 6 (-6, 0).
+std::map<std::array<int, 3>, bool> feas_memo;
+bool feasible(int R, int F, int V) {
+  if (F == 0) return R == 0 && V == 0;
+  if (R <= 0 || V < 0 || F < 6 || F > 200) return false;
+  auto k = std::array<int, 3>{R, F, V};
+  auto it = feas_memo.find(k);
+  if (it != feas_memo.end()) return it->second;
+  static const int mv[7][2] = {{4, 4}, {2, 2}, {0, 1}, {0, 0}, {-2, 0}, {-4, 0}, {-6, 0}};
+  bool ok = false;
+  for (auto& m : mv) {
+    int nf = F + m[0];
+    if (nf != 0 && nf < 6) continue;
+    if (m[0] == -6 && F != 6) continue;
+    if (feasible(R - 1, nf, V - m[1])) { ok = true; break; }
+  }
+  return feas_memo[k] = ok;
+}
+
+// Validity of a surface: closed oriented 2-manifold sphere, valence >= 3, no two quads on the
+// same four vertices. Also fills the half-edge map.
+int g_vfail_dbg = 0;
+int g_all_moves = 1;
+int g_plane[32];  // bit mask of the cube planes x0 x1 y0 y1 z0 z1 through each boundary node
+bool vfail(int c) { if (g_vfail_dbg) std::fprintf(stderr, "  vfail %d\n", c); return false; }
+bool valid_surface(const std::vector<Q>& s) {
+  std::unordered_set<long long> he;
+  std::map<int, int> deg;
+  std::set<std::array<int, 4>> vs;
+  for (auto& q : s) {
+    for (int i = 0; i < 4; ++i) {
+      if (!he.insert(hkey(q[i], q[(i + 1) % 4])).second) return vfail(1);
+      ++deg[q[i]];
+    }
+    if (!vs.insert(sorted4(q)).second) return vfail(2);
+  }
+  for (auto& q : s)
+    for (int i = 0; i < 4; ++i)
+      if (!he.count(hkey(q[(i + 1) % 4], q[i]))) return vfail(3);
+  if (s.empty()) return true;
+  if (deg.size() != s.size() + 2) return vfail(4);  // V - E + F = 2 with E = 2F
+  // Vertex links single cycles: walk around each vertex. out[(v)] -> list of (next around).
+  std::map<long long, int> prev_of;  // half-edge u->v in quad: the previous vertex w (w->u)
+  for (auto& q : s)
+    for (int i = 0; i < 4; ++i) prev_of[hkey(q[i], q[(i + 1) % 4])] = q[(i + 3) % 4];
+  for (auto& [v, d] : deg) {
+    if (d < 3) return vfail(5);
+    // start from some outgoing half-edge v->x
+    int x = -1;
+    for (auto& q : s) {
+      for (int i = 0; i < 4; ++i) if (q[i] == v) { x = q[(i + 1) % 4]; break; }
+      if (x >= 0) break;
+    }
+    int count = 0, cur = x;
+    do {  // rotate: half-edge v->cur lies in quad whose previous vertex w has w->v; next out v->w
+      cur = prev_of[hkey(v, cur)];
+      ++count;
+      if (count > d) return vfail(6);
+    } while (cur != x);
+    if (count != d) return vfail(7);
+  }
+  // connectivity
+  std::map<int, std::vector<int>> adj;
+  for (auto& q : s) for (int i = 0; i < 4; ++i) adj[q[i]].push_back(q[(i + 1) % 4]);
+  std::set<int> seen{s[0][0]};
+  std::vector<int> st{s[0][0]};
+  while (!st.empty()) {
+    int u = st.back(); st.pop_back();
+    for (int w : adj[u]) if (seen.insert(w).second) st.push_back(w);
+  }
+  return seen.size() == deg.size();
+}
+
+struct Move {
+  Hex hex;
+  std::vector<Q> surf;
+  int new_vertices;
+};
+
+struct Search {
+  std::vector<Hex> placed;
+  std::set<long long> all_edges;          // every edge of placed hexes and of the boundary
+  std::set<std::array<int, 4>> all_faces;  // vertex sets of every face met so far
+  std::unordered_set<std::string> dead;
+  long long nodes = 0;
+  int debug_quad = -1;
+  int best_depth = 0;
+  double max_seconds = 1e9;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  bool found = false, timeout = false;
+
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  // Moves gluing a hex on quad qi of the surface.
+  std::vector<Move> moves(const State& st, int qi) {
+    const auto& s = st.surf;
+    std::map<long long, int> he;  // half-edge -> quad index
+    for (int k = 0; k < int(s.size()); ++k)
+      for (int i = 0; i < 4; ++i) he[hkey(s[k][i], s[k][(i + 1) % 4])] = k;
+    std::set<std::array<int, 4>> surf_sorted;
+    std::map<std::array<int, 4>, Q> by_sorted;
+    for (auto& q : s) { surf_sorted.insert(sorted4(q)); by_sorted[sorted4(q)] = q; }
+    const Q q = s[qi];
+    std::vector<Move> out;
+    const bool dbg = debug_quad == qi;
+    for (int mask = 0; mask < 16; ++mask) {
+      std::array<int, 4> top{-1, -1, -1, -1};  // top of q[i]
+      bool ok = true;
+      for (int i = 0; i < 4 && ok; ++i) {
+        if (!(mask >> i & 1)) continue;
+        auto it = he.find(hkey(q[(i + 1) % 4], q[i]));
+        const Q& n = s[it->second];
+        int p = 0;
+        while (n[p] != q[(i + 1) % 4]) ++p;
+        const int pt = n[(p + 2) % 4], rt = n[(p + 3) % 4];  // top of q[i], top of q[i+1]
+        const int a = i, b = (i + 1) % 4;
+        if (top[a] >= 0 && top[a] != pt) ok = false;
+        if (top[b] >= 0 && top[b] != rt) ok = false;
+        top[a] = pt; top[b] = rt;
+      }
+      if (!ok) { if (dbg) std::fprintf(stderr, "mask %d inconsistent\n", mask); continue; }
+      int nv = st.next_vertex, created = 0;
+      for (int i = 0; i < 4; ++i) if (top[i] < 0) { top[i] = nv++; ++created; }
+      // hex: bottom outward (b0,b3,b2,b1) = q  =>  b = (q0,q3,q2,q1)
+      Hex h{q[0], q[3], q[2], q[1], top[0], top[3], top[2], top[1]};
+      {
+        std::set<int> d(h.begin(), h.end());
+        if (d.size() != 8) continue;
+      }
+      {  // a corner whose three edges all lie in one cube plane has det J = 0
+        static const int nb[8][3] = {{1, 3, 4}, {0, 2, 5}, {1, 3, 6}, {0, 2, 7},
+                                     {0, 5, 7}, {1, 4, 6}, {2, 5, 7}, {3, 4, 6}};
+        bool flat = false;
+        for (int c = 0; c < 8 && !flat; ++c) {
+          if (h[c] >= kBoundaryNodes) continue;
+          int m = g_plane[h[c]];
+          for (int j = 0; j < 3; ++j) m &= h[nb[c][j]] < kBoundaryNodes ? g_plane[h[nb[c][j]]] : 0;
+          flat = m != 0;
+        }
+        if (flat) continue;
+      }
+      // faces: removed when in surface with same orientation, else added reversed
+      std::vector<Q> ns;
+      std::set<std::array<int, 4>> removed;
+      int side_on = 0;
+      bool bad = false;
+      std::vector<Q> added;
+      for (int f = 0; f < 6 && !bad; ++f) {
+        Q hf{h[kF[f][0]], h[kF[f][1]], h[kF[f][2]], h[kF[f][3]]};
+        auto so = sorted4(hf);
+        if (surf_sorted.count(so)) {
+          if (canon_cycle(by_sorted[so]) != canon_cycle(hf)) { bad = true; break; }
+          removed.insert(so);
+          if (f >= 2) side_on |= 1;
+        } else {
+          if (all_faces.count(so)) { bad = true; break; }
+          added.push_back({hf[0], hf[3], hf[2], hf[1]});
+        }
+      }
+      if (bad) { if (dbg) std::fprintf(stderr, "mask %d bad face\n", mask); continue; }
+      // the mask must be exactly the set of side faces on the surface (one move, one mask)
+      int real_mask = 0;
+      {
+        const int side_of_edge[4][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+        for (int i = 0; i < 4; ++i) {
+          int a = side_of_edge[i][0], b = side_of_edge[i][1];
+          Q sf{q[b], q[a], top[a], top[b]};
+          if (removed.count(sorted4(sf))) real_mask |= 1 << i;
+        }
+      }
+      if (real_mask != mask) { if (dbg) std::fprintf(stderr, "mask %d real %d\n", mask, real_mask); continue; }
+      // new edges must not repeat an edge already in the mesh but off the surface
+      std::set<long long> surf_edges;
+      for (auto& x : s) for (int i = 0; i < 4; ++i) surf_edges.insert(ekey(x[i], x[(i + 1) % 4]));
+      for (int e = 0; e < 12 && !bad; ++e) {
+        static const int E[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                     {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+        long long k = ekey(h[E[e][0]], h[E[e][1]]);
+        if (all_edges.count(k) && !surf_edges.count(k)) bad = true;
+      }
+      if (bad) continue;
+      for (auto& x : s) if (!removed.count(sorted4(x))) ns.push_back(x);
+      for (auto& x : added) ns.push_back(x);
+      if (!valid_surface(ns)) { if (dbg) std::fprintf(stderr, "mask %d invalid surface\n", mask); continue; }
+      out.push_back({h, ns, created});
+    }
+    return out;
+  }
+
+  std::string code(const State& st) {
+    const auto& s = st.surf;
+    std::map<long long, std::pair<int, int>> he;  // half-edge -> (quad, position)
+    for (int k = 0; k < int(s.size()); ++k)
+      for (int i = 0; i < 4; ++i) he[hkey(s[k][i], s[k][(i + 1) % 4])] = {k, i};
+    int vmin = 1 << 30;
+    for (auto& q : s) for (int v : q) if (v < kBoundaryNodes) vmin = std::min(vmin, v);
+    std::string best;
+    for (int k0 = 0; k0 < int(s.size()); ++k0)
+      for (int i0 = 0; i0 < 4; ++i0) {
+        if (vmin < kBoundaryNodes ? s[k0][i0] != vmin : false) continue;
+        std::vector<int> label(4096, -1);
+        int nextl = 0;
+        std::vector<char> vis(s.size(), 0);
+        std::vector<std::pair<int, int>> qu{{k0, i0}};
+        vis[k0] = 1;
+        std::string c;
+        for (size_t h = 0; h < qu.size(); ++h) {
+          auto [k, r] = qu[h];
+          for (int j = 0; j < 4; ++j) {
+            int v = s[k][(r + j) % 4];
+            int l = v < kBoundaryNodes ? v : (label[v] < 0 ? (label[v] = kBoundaryNodes + nextl++) : label[v]);
+            c.push_back(char(l));
+          }
+          for (int j = 0; j < 4; ++j) {
+            int a = s[k][(r + j) % 4], b = s[k][(r + j + 1) % 4];
+            auto [k2, i2] = he[hkey(b, a)];
+            if (!vis[k2]) { vis[k2] = 1; qu.push_back({k2, i2}); }
+          }
+        }
+        if (best.empty() || c < best) best = c;
+      }
+    best.push_back(char(st.hexes));
+    best.push_back(char(st.next_vertex));
+    return best;
+  }
+
+  void dfs(const State& st) {
+    ++nodes;
+    if (found || timeout) return;
+    if ((nodes & 1023) == 0) {
+      if (elapsed() > max_seconds) { timeout = true; return; }
+      if ((nodes & 65535) == 0)
+        std::fprintf(stderr, "  %lld nodes, %.0f s, best depth %d, dead %zu\n", nodes, elapsed(),
+                     best_depth, dead.size());
+    }
+    if (st.surf.empty()) { found = true; return; }
+    if (std::getenv("TS_DEBUG")) {
+      std::fprintf(stderr, "depth %d F %zu nv %d:", st.hexes, st.surf.size(), st.next_vertex);
+      for (int qi = 0; qi < int(st.surf.size()); ++qi) std::fprintf(stderr, " %zu", moves(st, qi).size());
+      std::fprintf(stderr, "\n");
+    }
+    const int R = kHexBudget - st.hexes, V = kNewBudget - (st.next_vertex - kBoundaryNodes);
+    if (!feasible(R, int(st.surf.size()), V)) return;
+    std::string key = code(st);
+    if (dead.count(key)) return;
+    best_depth = std::max(best_depth, st.hexes);
+    // Expansion: with g_all_moves (default) every move on every quad, deduplicated by the set of
+    // surface quads it consumes (complete over shelling orders: the memo of dead surfaces keeps
+    // orders of the same hexes from being re-explored); else only the moves on the quad with the
+    // fewest (fast, but incomplete when the hex behind that quad cannot be shelled yet).
+    std::vector<Move> bestm;
+    int bestq = -1;
+    std::set<std::vector<std::array<int, 4>>> seen_moves;
+    for (int qi = 0; qi < int(st.surf.size()); ++qi) {
+      auto m = moves(st, qi);
+      std::vector<Move> f;
+      for (auto& x : m) {
+        const int nvused = st.next_vertex - kBoundaryNodes + x.new_vertices;
+        if (x.surf.empty() ? (st.hexes + 1 == kHexBudget && nvused == kNewBudget)
+                           : feasible(R - 1, int(x.surf.size()), kNewBudget - nvused))
+          f.push_back(std::move(x));
+      }
+      if (g_all_moves) {
+        if (f.empty()) { bestm.clear(); break; }  // the hex behind this quad is never placeable
+        std::set<std::array<int, 4>> now;
+        for (auto& x : st.surf) now.insert(sorted4(x));
+        for (auto& x : f) {
+          std::set<std::array<int, 4>> left;
+          for (auto& y : x.surf) left.insert(sorted4(y));
+          std::vector<std::array<int, 4>> gone;
+          for (auto& y : now) if (!left.count(y)) gone.push_back(y);
+          if (seen_moves.insert(gone).second) bestm.push_back(std::move(x));
+        }
+        continue;
+      }
+      if (bestq < 0 || f.size() < bestm.size()) { bestm = std::move(f); bestq = qi; }
+      if (bestm.empty()) break;
+    }
+    std::stable_sort(bestm.begin(), bestm.end(), [](const Move& a, const Move& b) {
+      return a.surf.size() < b.surf.size();
+    });
+    for (auto& m : bestm) {
+      std::vector<long long> added_e;
+      std::vector<std::array<int, 4>> added_f;
+      static const int E[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+      for (auto& e : E) {
+        long long k = ekey(m.hex[e[0]], m.hex[e[1]]);
+        if (all_edges.insert(k).second) added_e.push_back(k);
+      }
+      for (auto& f : kF) {
+        auto so = sorted4({m.hex[f[0]], m.hex[f[1]], m.hex[f[2]], m.hex[f[3]]});
+        if (all_faces.insert(so).second) added_f.push_back(so);
+      }
+      placed.push_back(m.hex);
+      State ns{m.surf, st.hexes + 1, st.next_vertex + m.new_vertices};
+      dfs(ns);
+      if (found || timeout) return;
+      placed.pop_back();
+      for (auto k : added_e) all_edges.erase(k);
+      for (auto& f : added_f) all_faces.erase(f);
+    }
+    dead.insert(key);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int pat = argc > 1 ? std::atoi(argv[1]) : 0;
+  const double secs = argc > 2 ? std::atof(argv[2]) : 600;
+  const auto b = geode::transition_template_boundary(
+      0, pat == 0 ? geode::SidePattern::kTopFan : geode::SidePattern::kBottomFan);
+  for (size_t i = 0; i < b.nodes.size(); ++i) {
+    int m = 0;
+    for (int d = 0; d < 3; ++d) {
+      if (std::abs(b.nodes[i][d]) < 1e-9) m |= 1 << (2 * d);
+      if (std::abs(b.nodes[i][d] - 1) < 1e-9) m |= 2 << (2 * d);
+    }
+    g_plane[i] = m;
+  }
+  if (argc > 3) g_all_moves = std::atoi(argv[3]);
+  Search S;
+  S.max_seconds = secs;
+  State st;
+  for (auto& q : b.quads) st.surf.push_back({q[0], q[1], q[2], q[3]});
+  for (auto& q : st.surf) {
+    for (int i = 0; i < 4; ++i) S.all_edges.insert(ekey(q[i], q[(i + 1) % 4]));
+    S.all_faces.insert(sorted4(q));
+  }
+  std::printf("pattern %s: %zu boundary nodes, %zu quads, surface valid %d\n",
+              geode::to_string(pat == 0 ? geode::SidePattern::kTopFan
+                                        : geode::SidePattern::kBottomFan),
+              b.nodes.size(), st.surf.size(), int(valid_surface(st.surf)));
+  if (std::getenv("TS_QUAD")) { S.debug_quad = std::atoi(std::getenv("TS_QUAD")); g_vfail_dbg = 1; for (int v : st.surf[S.debug_quad]) std::fprintf(stderr, "q %d\n", v); S.moves(st, S.debug_quad); return 0; }
+  S.dfs(st);
+  std::printf("%s after %lld nodes, %.1f s, deepest %d hexes, %zu dead surfaces\n",
+              S.found ? "FOUND" : (S.timeout ? "TIMEOUT" : "EXHAUSTED (no shelling filling)"),
+              S.nodes, S.elapsed(), S.best_depth, S.dead.size());
+  if (S.found)
+    for (auto& h : S.placed)
+      std::printf("{%d,%d,%d,%d,%d,%d,%d,%d},\n", h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7]);
+  return S.found ? 0 : 1;
+}
