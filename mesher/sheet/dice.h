@@ -44,7 +44,8 @@ struct DiceReport {
   Index projection_failures = 0;  // kept at their interpolated position
 };
 
-// Dices `mesh` into `out` (which is overwritten). `cad` may be null: new nodes then keep an owner
+// Dices `mesh` into `out` (overwritten; must not be `mesh`; its arrays are reused when large
+// enough). `cad` may be null: new nodes then keep an owner
 // entity only where all their parents have that same curve or face as owner, with the weighted
 // mean of the parents' parameters (exact on linearly parameterised entities only; pass the CAD
 // for curved ones). Blocks, side sets and quads (boundary faces of the hexes) are subdivided with
