@@ -29,14 +29,14 @@ void expect_constraints(const IntervalProblem& pb, const std::vector<Index>& n) 
     const auto& cv = pb.curves[c];
     if (cv.degenerate) { EXPECT_EQ(n[c], 0); continue; }
     EXPECT_GE(n[c], cv.min_count) << "curve " << c;
-    if (cv.max_count >= 0) EXPECT_LE(n[c], cv.max_count) << "curve " << c;
-    if (cv.fixed >= 0) EXPECT_EQ(n[c], cv.fixed) << "curve " << c;
+    if (cv.max_count >= 0) { EXPECT_LE(n[c], cv.max_count) << "curve " << c; }
+    if (cv.fixed >= 0) { EXPECT_EQ(n[c], cv.fixed) << "curve " << c; }
   }
   for (std::size_t f = 0; f < pb.faces.size(); ++f) {
     const auto& fc = pb.faces[f];
     Index sum = 0;
     for (Index c : fc.uses) sum += n[c];
-    if (fc.even) EXPECT_EQ(sum % 2, 0) << "face " << f;
+    if (fc.even) { EXPECT_EQ(sum % 2, 0) << "face " << f; }
     if (!fc.mapped()) continue;
     for (int s = 0; s < 2; ++s) {
       Index a = 0, b = 0;

@@ -125,7 +125,7 @@ TEST(SizeField, SliverDoesNotBlowUp) {
   for (Index n : r.count) total += n;
   EXPECT_LE(total, 8 * 1 / (0.5 / 20) + 4 * 2);  // 8 long edges at the floor size at most
   for (Index c = 0; c < plate.num_curves(); ++c)
-    if (std::abs(plate.curves[c].dir.z()) > 0.5) EXPECT_EQ(r.count[c], 1);
+    if (std::abs(plate.curves[c].dir.z()) > 0.5) { EXPECT_EQ(r.count[c], 1); }
 }
 
 }  // namespace

@@ -58,7 +58,9 @@ TEST(TemplateInstantiate, SideProjectorIsHonoured) {
   const InstantiateResult r = instantiate_template(unit_cube(), dicing2(), opt);
   for (int i = 18; i < 27; ++i)
     if (i != 18 && i != 20 && i != 24 && i != 26 && i % 3 == 1 && (i / 3) % 3 == 1)
+    {
       EXPECT_NEAR(r.points[i].z(), 1.0 + 0.05 * r.points[i].x(), 1e-12);  // top-centre node
+    }
 }
 
 TEST(TemplateInstantiate, RandomHostsNeverGetWorse) {
