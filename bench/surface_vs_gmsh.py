@@ -1,0 +1,126 @@
+#!/usr/bin/python3
+"""surface_vs_gmsh.py -- geode surface against Gmsh's quad surface mesher, model by model.
+
+USAGE
+  /usr/bin/python3 bench/surface_vs_gmsh.py GEODE [--models a,b,...] [--models-dir DIR] [--out DIR]
+                                           [--timeout S] [--threads N]
+
+For each model: `geode surface MODEL -o geode.vtu --json ...` (default size), then Gmsh 2D with
+Mesh.Algorithm = 6 (Frontal-Delaunay) and Mesh.RecombineAll = 1 at a comparable quad count (the
+element size starts at geode's base size H and is rescaled once by sqrt(gmsh/geode quads)). Both
+outputs are measured by /work/shared/tools/hexq.py (the independent checker). Prints min and mean
+quad scaled Jacobian, quad and leftover-triangle counts, wall times and the time ratio
+geode/gmsh. Gmsh's time is the 2D generation only (the model already loaded); geode's is the whole
+command (read, imprint, size, intervals, curves, faces, checks, write).
+"""
+import argparse, glob, json, os, subprocess, sys, time
+
+HEXQ = ["/usr/bin/python3", "/work/shared/tools/hexq.py"]
+DEFAULT_MODELS = "/work/shared/models"
+
+
+def model_file(d, name):
+    for f in sorted(glob.glob(os.path.join(d, name + ".*"))):
+        if not f.endswith(".md"):
+            return f
+    return None
+
+
+def hexq(path):
+    p = subprocess.run(HEXQ + [path, "--no-lattice"], capture_output=True, text=True)
+    try:
+        return json.loads(p.stdout).get("quads", {})
+    except Exception:
+        return {}
+
+
+GMSH_SCRIPT = r"""
+import sys, time, gmsh
+path, out, h = sys.argv[1], sys.argv[2], float(sys.argv[3])
+gmsh.initialize(); gmsh.option.setNumber("General.Terminal", 0)
+gmsh.model.occ.importShapes(path); gmsh.model.occ.synchronize()
+gmsh.option.setNumber("Mesh.Algorithm", 6); gmsh.option.setNumber("Mesh.RecombineAll", 1)
+gmsh.option.setNumber("Mesh.MeshSizeMax", h); gmsh.option.setNumber("Mesh.MeshSizeMin", 0.05 * h)
+gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", 14)
+t0 = time.time(); gmsh.model.mesh.generate(2); t = time.time() - t0
+gmsh.write(out); print(t); gmsh.finalize()
+"""
+
+
+def run_gmsh(path, out, h, timeout):
+    p = subprocess.run(["/usr/bin/python3", "-c", GMSH_SCRIPT, path, out, str(h)],
+                       capture_output=True, text=True, timeout=timeout)
+    if p.returncode != 0:
+        return None
+    return float(p.stdout.strip().splitlines()[-1])
+
+
+def bench_model(a, name):
+    f = model_file(a.models_dir, name)
+    if not f:
+        return None
+    go, gj = os.path.join(a.out, name + "_geode.vtu"), os.path.join(a.out, name + "_geode.json")
+    t0 = time.time()
+    try:
+        rc = subprocess.run([a.geode, "surface", f, "-o", go, "--json", gj, "--threads",
+                             str(a.threads)], capture_output=True, timeout=a.timeout).returncode
+    except subprocess.TimeoutExpired:
+        rc = "timeout"
+    tg = time.time() - t0
+    row = {"model": name, "geode_rc": rc, "geode_s": tg}
+    if rc != 0:
+        return row
+    j = json.load(open(gj))
+    row["geode"] = hexq(go)
+    h = j["surface"]["base_size"]
+    mo = os.path.join(a.out, name + "_gmsh.msh")
+    try:
+        tm = run_gmsh(f, mo, h, a.timeout)
+        if tm is not None:
+            q = hexq(mo)
+            if q.get("n"):  # one rescale towards geode's quad count
+                h *= (q["n"] / max(row["geode"].get("n", 1), 1)) ** 0.5
+                tm = run_gmsh(f, mo, h, a.timeout)
+    except subprocess.TimeoutExpired:
+        tm = None
+    if tm is not None:
+        row["gmsh"], row["gmsh_s"] = hexq(mo), tm
+    return row
+
+
+def fmt(v, k=".3f"):
+    return "" if v is None else format(v, k)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("geode")
+    ap.add_argument("--models", default="")
+    ap.add_argument("--models-dir", default=DEFAULT_MODELS)
+    ap.add_argument("--out", default="/tmp/surface_vs_gmsh")
+    ap.add_argument("--timeout", type=int, default=300)
+    ap.add_argument("--threads", type=int, default=1)
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    names = a.models.split(",") if a.models else sorted(
+        os.path.splitext(os.path.basename(p))[0] for p in glob.glob(os.path.join(a.models_dir, "*"))
+        if not p.endswith(".md"))
+    print("| model | geode quads | geode min SJ | geode mean SJ | geode s | gmsh quads | gmsh tris "
+          "| gmsh min SJ | gmsh mean SJ | gmsh s | time geode/gmsh |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for m in names:
+        r = bench_model(a, m)
+        if r is None:
+            print(f"| {m} | missing |"); continue
+        g, s = r.get("geode", {}), r.get("gmsh", {})
+        ratio = r["geode_s"] / r["gmsh_s"] if r.get("gmsh_s") else None
+        rc = "" if r["geode_rc"] == 0 else f"rc {r['geode_rc']}"
+        print(f"| {m} | {g.get('n', rc)} | {fmt(g.get('min'))} | {fmt(g.get('mean'))} | "
+              f"{r['geode_s']:.2f} | {s.get('n', '')} | {s.get('triangles_in_file', '')} | "
+              f"{fmt(s.get('min'))} | {fmt(s.get('mean'))} | {fmt(r.get('gmsh_s'), '.2f')} | "
+              f"{fmt(ratio, '.2f')} |")
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
