@@ -23,6 +23,7 @@ struct SurfaceArgs {
   std::string input, output, json, overlap = "error";
   double size = 0.0;
   long hexes = 0;
+  double face_time_limit = 60.0;
   int threads = 1;
   bool allow_invalid = false;
 };
@@ -82,12 +83,13 @@ nlohmann::json cad_distance_json(const CadModel& cad, const Mesh& mesh, const Co
           {"max_owner_error_rel", d.max_owner_error}};
 }
 
-nlohmann::json pipeline_json(const SurfaceMeshReport& r) {
+nlohmann::json pipeline_json(const CadModel& cad, const SurfaceMeshReport& r) {
   std::map<std::string, std::size_t> schemes;
   for (const FaceMeshReport& f : r.faces)
     if (!f.scheme.empty()) ++schemes[f.scheme];
   nlohmann::json fails = nlohmann::json::array();
-  for (const FaceFailure& f : r.failures) fails.push_back({{"face", f.face}, {"message", f.message}});
+  for (const FaceFailure& f : r.failures) fails.push_back({{"face", f.face}, {"surface", to_string(cad.faces()[f.face].type)},
+                     {"message", f.message}});
   return {{"base_size", r.base_size}, {"size_sources", r.size_sources},
           {"intervals", {{"objective", r.intervals.objective},
                          {"lower_bound", r.intervals.lower_bound},
@@ -125,6 +127,7 @@ int run_surface(const SurfaceArgs& a) {
   // Neither given: the size of a 20000-hex mesh of the CAD volume (kDefaultHexes).
   opt.size.target_hexes = static_cast<double>(a.size > 0 || a.hexes > 0 ? a.hexes : kDefaultHexes);
   for (const CadVolume& v : cad.volumes()) opt.size.volume += v.volume;
+  opt.face_time_limit_s = a.face_time_limit;
   Mesh mesh;
   SurfaceMeshReport rep;
   const Status ms = mesh_surfaces(cad, opt, mesh, rep, ctx);
@@ -135,7 +138,7 @@ int run_surface(const SurfaceArgs& a) {
   clock.start("quality");
   const QuadQuality qq = quad_quality(mesh, ctx);
   nlohmann::json j = mesh_summary(a.input, mesh, nullptr, &qq);
-  j["surface"] = pipeline_json(rep);
+  j["surface"] = pipeline_json(cad, rep);
   j["valence"] = valence_json(mesh);
   bool tight = true;
   j["watertight"] = watertight_json(cad, mesh, tight);
@@ -179,6 +182,9 @@ void add_surface(CLI::App& app, Runner& run) {
                 "pairs), subtract, keep")->check(CLI::IsMember({"error", "subtract", "keep"}));
   c->add_option("--threads", a->threads, "Worker threads (output is identical for any count)")
       ->check(CLI::PositiveNumber);
+  c->add_option("--face-time-limit", a->face_time_limit, "Seconds per face before its mesher "
+                "is stopped and the face reported failed (default 60; 0 = none)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->add_flag("--allow-invalid", a->allow_invalid, "Write the mesh even if a face failed or a "
               "quad is inverted (still exits 3)");

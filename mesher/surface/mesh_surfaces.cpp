@@ -115,7 +115,7 @@ struct LocalFace {
 };
 
 void mesh_local(const CadQuery& cad, const FaceBoundary& b, const Nodes& nodes, const SizeFn& size,
-                const FaceMeshOptions& opt, LocalFace& out) {
+                const SurfaceMeshOptions& opt, const Context& ctx, LocalFace& out) {
   std::unordered_map<Index, Index> local;
   FaceBoundary lb = b;
   for (std::size_t i = 0; i < b.loop_nodes.size(); ++i) {
@@ -128,8 +128,21 @@ void mesh_local(const CadQuery& cad, const FaceBoundary& b, const Nodes& nodes, 
     }
     lb.loop_nodes[i] = it->second;
   }
-  Context fctx;  // single-threaded, silent: the pipeline reports per face
-  out.status = mesh_face(cad, lb, size, opt, out.mesh, fctx, &out.report);
+  // Single-threaded and silent (the pipeline reports per face), stopped by the outer cancel flag
+  // or the per-face time limit.
+  Context fctx;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(opt.face_time_limit_s));
+  bool timed_out = false;
+  fctx.cancelled = [&] {
+    if (ctx.stop()) return true;
+    if (opt.face_time_limit_s > 0 && Clock::now() > deadline) timed_out = true;
+    return timed_out;
+  };
+  out.status = mesh_face(cad, lb, size, opt.face, out.mesh, fctx, &out.report);
+  if (!out.status.ok() && timed_out)
+    out.status = Status::Failed("time limit of " + std::to_string(opt.face_time_limit_s) +
+                                " s exceeded (" + out.status.message + ")");
 }
 
 // Appends the local faces in face-id order: new nodes after everything already in `mesh`.
@@ -192,7 +205,7 @@ Status mesh_surfaces(const CadQuery& cad, const SurfaceMeshOptions& opt, Mesh& o
       if (ctx.stop()) { local[f].status = Status::Failed("cancelled"); return; }
       Status bs = face_boundary(cad, cm, out.nodes, f, bounds[f]);
       if (!bs.ok()) { local[f].status = bs; return; }
-      mesh_local(cad, bounds[f], out.nodes, size, opt.face, local[f]);
+      mesh_local(cad, bounds[f], out.nodes, size, opt, ctx, local[f]);
     });
   });
   rep.faces.assign(nf, FaceMeshReport{});

@@ -26,6 +26,9 @@ struct SurfaceMeshOptions {
   // Faces that map_sides() finds four-sided get equal opposite sides in the interval program
   // (Mitchell 1997). If the program is then infeasible it is solved again without them.
   bool map_constraints = true;
+  // Wall-clock limit per face (seconds), polled by the face mesher between its steps through the
+  // face's Context::cancelled; the face then fails with a message saying so. 0 = none.
+  double face_time_limit_s = 60.0;
 };
 
 struct FaceFailure {
