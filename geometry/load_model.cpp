@@ -26,9 +26,14 @@
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
+#include <iostream>
 
 #include "geometry/cad_model_impl.h"
 #include "geometry/shape_utils.h"
@@ -201,10 +206,38 @@ Status check_file(const std::string& path) {
   return Status::Ok();
 }
 
+// OCCT's readers also print straight to stdout (BRepTools: "File was not written with this version
+// of the topology", the STEP parser's "ERR StepFile" lines), past the messenger: stdout must carry
+// only our JSON, so it points at /dev/null while a reader runs. Loading is single-threaded.
+class MuteStdout {
+ public:
+  MuteStdout() {
+    std::fflush(stdout);
+    std::cout.flush();
+    saved_ = ::dup(1);
+    int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, 1);
+    if (null >= 0) ::close(null);
+  }
+  ~MuteStdout() {
+    std::fflush(stdout);
+    std::cout.flush();
+    if (saved_ >= 0) { ::dup2(saved_, 1); ::close(saved_); }
+  }
+  MuteStdout(const MuteStdout&) = delete;
+  MuteStdout& operator=(const MuteStdout&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
 Status load_impl(const std::string& path, CadModel::Impl& m, const LoadOptions& opt) {
   if (Status s = check_file(path); !s.ok()) return s;
   TopoDS_Shape raw;
-  if (Status s = read_by_extension(path, raw, m.names); !s.ok()) return s;
+  {
+    MuteStdout mute;
+    if (Status s = read_by_extension(path, raw, m.names); !s.ok()) return s;
+  }
   if (raw.IsNull()) return Status::BadInput(path + ": the reader gave an empty shape");
   BRep_Builder b;
   TopoDS_Compound solids;
