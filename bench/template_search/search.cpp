@@ -13,7 +13,7 @@
 // that are not shellable in that sense are missed.
 //
 // Usage: geode_template_search [pattern 0|1 (0 top-fan, 1 bottom-fan)] [max seconds]
-//        [all moves 1 (default) | 0 fewest-move quad only]
+//        [all moves 1 (default) | 0 fewest-move quad only] [symmetric pairs 0 (default) | 1]
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -49,7 +49,11 @@ std::array<int, 4> sorted4(Q q) { std::sort(q.begin(), q.end()); return q; }
 struct State {
   std::vector<Q> surf;
   int hexes = 0, next_vertex = kBoundaryNodes;
+  std::array<int, 64> mir{};  // mirror image of each vertex (symmetric mode), -1 unknown
 };
+int g_sym = 0;  // symmetric mode: place each hex together with its mirror image
+constexpr int kE[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                           {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
 
 // Feasibility of finishing with R hexes, F surface quads and V new vertices, by move type
 // (dF, dV): 1 face (+4, 4), 2 adjacent (+2, 2), 3 at a corner (0, 1), 3 in a U (0, 0),
@@ -76,54 +80,63 @@ bool feasible(int R, int F, int V) {
 // same four vertices. Also fills the half-edge map.
 int g_vfail_dbg = 0;
 int g_all_moves = 1;
+int g_mirror[32];  // the diagonal reflection on the boundary nodes
 int g_plane[32];  // bit mask of the cube planes x0 x1 y0 y1 z0 z1 through each boundary node
 bool vfail(int c) { if (g_vfail_dbg) std::fprintf(stderr, "  vfail %d\n", c); return false; }
+constexpr int kMaxV = 64;
 bool valid_surface(const std::vector<Q>& s) {
-  std::unordered_set<long long> he;
-  std::map<int, int> deg;
-  std::set<std::array<int, 4>> vs;
-  for (auto& q : s) {
-    for (int i = 0; i < 4; ++i) {
-      if (!he.insert(hkey(q[i], q[(i + 1) % 4])).second) return vfail(1);
-      ++deg[q[i]];
-    }
-    if (!vs.insert(sorted4(q)).second) return vfail(2);
-  }
-  for (auto& q : s)
-    for (int i = 0; i < 4; ++i)
-      if (!he.count(hkey(q[(i + 1) % 4], q[i]))) return vfail(3);
   if (s.empty()) return true;
-  if (deg.size() != s.size() + 2) return vfail(4);  // V - E + F = 2 with E = 2F
-  // Vertex links single cycles: walk around each vertex. out[(v)] -> list of (next around).
-  std::map<long long, int> prev_of;  // half-edge u->v in quad: the previous vertex w (w->u)
+  static int prev_of[kMaxV][kMaxV];  // half-edge u->v: previous vertex w of its quad (-1: none)
+  static int deg[kMaxV], first_out[kMaxV];
+  std::vector<int> verts;
   for (auto& q : s)
-    for (int i = 0; i < 4; ++i) prev_of[hkey(q[i], q[(i + 1) % 4])] = q[(i + 3) % 4];
-  for (auto& [v, d] : deg) {
-    if (d < 3) return vfail(5);
-    // start from some outgoing half-edge v->x
-    int x = -1;
-    for (auto& q : s) {
-      for (int i = 0; i < 4; ++i) if (q[i] == v) { x = q[(i + 1) % 4]; break; }
-      if (x >= 0) break;
+    for (int v : q)
+      if (deg[v] == 0 && first_out[v] == 0) { verts.push_back(v); first_out[v] = -1; }
+  bool ok = true;
+  std::vector<std::array<int, 4>> vs;
+  for (auto& q : s) {
+    for (int i = 0; i < 4 && ok; ++i) {
+      int& p = prev_of[q[i]][q[(i + 1) % 4]];
+      if (p != 0) ok = false;  // stored as w + 1
+      p = q[(i + 3) % 4] + 1;
+      ++deg[q[i]];
+      first_out[q[i]] = q[(i + 1) % 4];
     }
-    int count = 0, cur = x;
-    do {  // rotate: half-edge v->cur lies in quad whose previous vertex w has w->v; next out v->w
-      cur = prev_of[hkey(v, cur)];
-      ++count;
-      if (count > d) return vfail(6);
-    } while (cur != x);
-    if (count != d) return vfail(7);
+    vs.push_back(sorted4(q));
   }
-  // connectivity
-  std::map<int, std::vector<int>> adj;
-  for (auto& q : s) for (int i = 0; i < 4; ++i) adj[q[i]].push_back(q[(i + 1) % 4]);
-  std::set<int> seen{s[0][0]};
-  std::vector<int> st{s[0][0]};
-  while (!st.empty()) {
-    int u = st.back(); st.pop_back();
-    for (int w : adj[u]) if (seen.insert(w).second) st.push_back(w);
+  if (ok) {
+    std::sort(vs.begin(), vs.end());
+    ok = std::adjacent_find(vs.begin(), vs.end()) == vs.end();
   }
-  return seen.size() == deg.size();
+  for (size_t k = 0; k < s.size() && ok; ++k)
+    for (int i = 0; i < 4 && ok; ++i) ok = prev_of[s[k][(i + 1) % 4]][s[k][i]] != 0;
+  if (ok) ok = verts.size() == s.size() + 2;  // V - E + F = 2 with E = 2F
+  for (size_t i = 0; i < verts.size() && ok; ++i) {
+    const int v = verts[i], d = deg[v];
+    if (d < 3) { ok = false; break; }
+    int count = 0, cur = first_out[v];
+    do {
+      cur = prev_of[v][cur] - 1;
+      if (++count > d || cur < 0) break;
+    } while (cur != first_out[v]);
+    ok = count == d && cur == first_out[v];
+  }
+  if (ok) {  // connectivity
+    std::vector<char> seen(kMaxV, 0);
+    std::vector<int> st{s[0][0]};
+    seen[s[0][0]] = 1;
+    size_t n = 1;
+    while (!st.empty()) {
+      int u = st.back(); st.pop_back();
+      for (int w : verts)
+        if (!seen[w] && prev_of[u][w]) { seen[w] = 1; ++n; st.push_back(w); }
+    }
+    ok = n == verts.size();
+  }
+  for (auto& q : s)
+    for (int i = 0; i < 4; ++i) prev_of[q[i]][q[(i + 1) % 4]] = 0;
+  for (int v : verts) { deg[v] = 0; first_out[v] = 0; }
+  return ok;
 }
 
 struct Move {
@@ -134,7 +147,8 @@ struct Move {
 
 struct Search {
   std::vector<Hex> placed;
-  std::set<long long> all_edges;          // every edge of placed hexes and of the boundary
+  std::set<long long> all_edges;
+  std::set<long long> boundary_edges;          // every edge of placed hexes and of the boundary
   std::set<std::array<int, 4>> all_faces;  // vertex sets of every face met so far
   std::unordered_set<std::string> dead;
   long long nodes = 0;
@@ -149,14 +163,30 @@ struct Search {
   }
 
   // Moves gluing a hex on quad qi of the surface.
-  std::vector<Move> moves(const State& st, int qi) {
-    const auto& s = st.surf;
+  struct Ctx {
     std::map<long long, int> he;  // half-edge -> quad index
-    for (int k = 0; k < int(s.size()); ++k)
-      for (int i = 0; i < 4; ++i) he[hkey(s[k][i], s[k][(i + 1) % 4])] = k;
     std::set<std::array<int, 4>> surf_sorted;
     std::map<std::array<int, 4>, Q> by_sorted;
-    for (auto& q : s) { surf_sorted.insert(sorted4(q)); by_sorted[sorted4(q)] = q; }
+    std::set<long long> surf_edges;
+  };
+  Ctx ctx_of(const State& st) {
+    Ctx c;
+    const auto& s = st.surf;
+    for (int k = 0; k < int(s.size()); ++k)
+      for (int i = 0; i < 4; ++i) {
+        c.he[hkey(s[k][i], s[k][(i + 1) % 4])] = k;
+        c.surf_edges.insert(ekey(s[k][i], s[k][(i + 1) % 4]));
+      }
+    for (auto& q : s) { c.surf_sorted.insert(sorted4(q)); c.by_sorted[sorted4(q)] = q; }
+    return c;
+  }
+  std::vector<Move> moves(const State& st, int qi) { return moves(st, qi, ctx_of(st)); }
+  std::vector<Move> moves(const State& st, int qi, const Ctx& c) {
+    const auto& s = st.surf;
+    const auto& he = c.he;
+    const auto& surf_sorted = c.surf_sorted;
+    const auto& by_sorted = c.by_sorted;
+    const auto& surf_edges = c.surf_edges;
     const Q q = s[qi];
     std::vector<Move> out;
     const bool dbg = debug_quad == qi;
@@ -206,7 +236,7 @@ struct Search {
         Q hf{h[kF[f][0]], h[kF[f][1]], h[kF[f][2]], h[kF[f][3]]};
         auto so = sorted4(hf);
         if (surf_sorted.count(so)) {
-          if (canon_cycle(by_sorted[so]) != canon_cycle(hf)) { bad = true; break; }
+          if (canon_cycle(by_sorted.at(so)) != canon_cycle(hf)) { bad = true; break; }
           removed.insert(so);
           if (f >= 2) side_on |= 1;
         } else {
@@ -227,13 +257,17 @@ struct Search {
       }
       if (real_mask != mask) { if (dbg) std::fprintf(stderr, "mask %d real %d\n", mask, real_mask); continue; }
       // new edges must not repeat an edge already in the mesh but off the surface
-      std::set<long long> surf_edges;
-      for (auto& x : s) for (int i = 0; i < 4; ++i) surf_edges.insert(ekey(x[i], x[(i + 1) % 4]));
       for (int e = 0; e < 12 && !bad; ++e) {
         static const int E[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                                      {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
         long long k = ekey(h[E[e][0]], h[E[e][1]]);
         if (all_edges.count(k) && !surf_edges.count(k)) bad = true;
+        // a straight edge between two boundary nodes of one cube plane lies in that plane, so it
+        // must be a boundary edge
+        const int u = h[E[e][0]], w = h[E[e][1]];
+        if (!bad && u < kBoundaryNodes && w < kBoundaryNodes && (g_plane[u] & g_plane[w]) &&
+            !boundary_edges.count(k))
+          bad = true;
       }
       if (bad) continue;
       for (auto& x : s) if (!removed.count(sorted4(x))) ns.push_back(x);
@@ -244,8 +278,128 @@ struct Search {
     return out;
   }
 
+  struct Step {
+    std::vector<Hex> hexes;
+    State next;
+  };
+  struct Undo {
+    std::vector<long long> e;
+    std::vector<std::array<int, 4>> f;
+  };
+  void add_hex(const Hex& h, Undo& u) {
+    for (auto& e : kE) {
+      long long k = ekey(h[e[0]], h[e[1]]);
+      if (all_edges.insert(k).second) u.e.push_back(k);
+    }
+    for (auto& f : kF) {
+      auto so = sorted4({h[f[0]], h[f[1]], h[f[2]], h[f[3]]});
+      if (all_faces.insert(so).second) u.f.push_back(so);
+    }
+    placed.push_back(h);
+  }
+  void undo(const Undo& u, size_t n) {
+    for (size_t i = 0; i < n; ++i) placed.pop_back();
+    for (auto k : u.e) all_edges.erase(k);
+    for (auto& f : u.f) all_faces.erase(f);
+  }
+  // Existing (index < limit) hex neighbours of corner c, as a sorted list.
+  static std::vector<int> old_nbrs(const Hex& h, int c, int limit) {
+    std::vector<int> r;
+    for (auto& e : kE) {
+      if (e[0] == c && h[e[1]] < limit) r.push_back(h[e[1]]);
+      if (e[1] == c && h[e[0]] < limit) r.push_back(h[e[0]]);
+    }
+    std::sort(r.begin(), r.end());
+    return r;
+  }
+  // Symmetric mode: move m together with its mirror image (or alone when it is its own image).
+  void sym_steps(const State& st, const Move& m, std::vector<Step>& out) {
+    const int lim = st.next_vertex;
+    std::set<int> old_h, mapped;
+    for (int v : m.hex)
+      if (v < lim) { old_h.insert(v); if (st.mir[v] < 0) return; mapped.insert(st.mir[v]); }
+    auto mapped_nbrs = [&](int c) {
+      std::vector<int> r;
+      for (int v : old_nbrs(m.hex, c, lim)) r.push_back(st.mir[v]);
+      std::sort(r.begin(), r.end());
+      return r;
+    };
+    if (mapped == old_h) {  // its own image: pair up its fresh corners
+      State ns{m.surf, st.hexes + 1, st.next_vertex + m.new_vertices, st.mir};
+      for (int c = 0; c < 8; ++c) {
+        if (m.hex[c] < lim) continue;
+        int g = -1;
+        for (int d = 0; d < 8; ++d)
+          if (m.hex[d] >= lim && old_nbrs(m.hex, d, lim) == mapped_nbrs(c)) {
+            if (g >= 0) return;
+            g = m.hex[d];
+          }
+        if (g < 0) return;
+        ns.mir[m.hex[c]] = g;
+      }
+      for (int c = 0; c < 8; ++c)
+        if (m.hex[c] >= lim && ns.mir[ns.mir[m.hex[c]]] != m.hex[c]) return;
+      out.push_back({{m.hex}, std::move(ns)});
+      return;
+    }
+    State s1{m.surf, st.hexes + 1, st.next_vertex + m.new_vertices, st.mir};
+    Undo u;
+    add_hex(m.hex, u);
+    std::vector<Move> all;
+    const Ctx ctx = ctx_of(s1);
+    std::set<std::array<int, 8>> seen;
+    for (int qi = 0; qi < int(s1.surf.size()); ++qi)
+      for (auto& m2 : moves(s1, qi, ctx)) {
+        std::set<int> v2(m2.hex.begin(), m2.hex.end());
+        bool ok = std::includes(v2.begin(), v2.end(), mapped.begin(), mapped.end());
+        for (int v : v2) ok = ok && (mapped.count(v) || v >= lim);
+        if (!ok) continue;
+        std::array<int, 8> key;
+        std::copy(m2.hex.begin(), m2.hex.end(), key.begin());
+        std::sort(key.begin(), key.end());
+        if (!seen.insert(key).second) continue;
+        State ns{m2.surf, s1.hexes + 1, s1.next_vertex + m2.new_vertices, st.mir};
+        bool good = true;
+        for (int c = 0; c < 8 && good; ++c) {
+          if (m.hex[c] < lim) continue;
+          int g = -1;
+          for (int d = 0; d < 8; ++d)
+            if (m2.hex[d] >= lim && !mapped.count(m2.hex[d]) &&
+                old_nbrs(m2.hex, d, lim) == mapped_nbrs(c)) {
+              if (g >= 0) good = false;
+              g = m2.hex[d];
+            }
+          if (g < 0) good = false;
+          if (good) { ns.mir[m.hex[c]] = g; ns.mir[g] = m.hex[c]; }
+        }
+        for (int c = 0; c < 8 && good; ++c)
+          if (m2.hex[c] >= lim && ns.mir[m2.hex[c]] < 0) good = false;
+        for (int v = lim; v < ns.next_vertex && good; ++v)
+          good = ns.mir[v] >= 0 && ns.mir[ns.mir[v]] == v;
+        if (good) out.push_back({{m.hex, m2.hex}, std::move(ns)});
+      }
+    undo(u, 1);
+  }
+
+  // Canonical code of the surface, the smaller of the surface's and its mirror image's (the
+  // reflection through the vertical plane of the top diagonal, a symmetry of the boundary).
   std::string code(const State& st) {
-    const auto& s = st.surf;
+    std::vector<Q> m;
+    for (auto& q : st.surf) {
+      Q r;
+      for (int i = 0; i < 4; ++i) {
+        const int v = q[3 - i];
+        r[i] = v < kBoundaryNodes ? g_mirror[v] : v;
+      }
+      m.push_back(r);
+    }
+    std::string a = code_of(st.surf), b = code_of(m);
+    std::string c = std::min(a, b);
+    c.push_back(char(st.hexes));
+    c.push_back(char(st.next_vertex));
+    return c;
+  }
+  std::string code_of(const std::vector<Q>& s) {
     std::map<long long, std::pair<int, int>> he;  // half-edge -> (quad, position)
     for (int k = 0; k < int(s.size()); ++k)
       for (int i = 0; i < 4; ++i) he[hkey(s[k][i], s[k][(i + 1) % 4])] = {k, i};
@@ -276,8 +430,6 @@ struct Search {
         }
         if (best.empty() || c < best) best = c;
       }
-    best.push_back(char(st.hexes));
-    best.push_back(char(st.next_vertex));
     return best;
   }
 
@@ -308,8 +460,9 @@ struct Search {
     std::vector<Move> bestm;
     int bestq = -1;
     std::set<std::vector<std::array<int, 4>>> seen_moves;
+    const Ctx ctx = ctx_of(st);
     for (int qi = 0; qi < int(st.surf.size()); ++qi) {
-      auto m = moves(st, qi);
+      auto m = moves(st, qi, ctx);
       std::vector<Move> f;
       for (auto& x : m) {
         const int nvused = st.next_vertex - kBoundaryNodes + x.new_vertices;
@@ -318,7 +471,8 @@ struct Search {
           f.push_back(std::move(x));
       }
       if (g_all_moves) {
-        if (f.empty()) { bestm.clear(); break; }  // the hex behind this quad is never placeable
+        // (no "dead when a quad has no move": its hex may become placeable once its neighbours
+        // are gone)
         std::set<std::array<int, 4>> now;
         for (auto& x : st.surf) now.insert(sorted4(x));
         for (auto& x : f) {
@@ -336,26 +490,21 @@ struct Search {
     std::stable_sort(bestm.begin(), bestm.end(), [](const Move& a, const Move& b) {
       return a.surf.size() < b.surf.size();
     });
-    for (auto& m : bestm) {
-      std::vector<long long> added_e;
-      std::vector<std::array<int, 4>> added_f;
-      static const int E[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-      for (auto& e : E) {
-        long long k = ekey(m.hex[e[0]], m.hex[e[1]]);
-        if (all_edges.insert(k).second) added_e.push_back(k);
+    std::vector<Step> steps;
+    if (g_sym) {
+      for (auto& m : bestm) sym_steps(st, m, steps);
+    } else {
+      for (auto& m : bestm) {
+        State ns{m.surf, st.hexes + 1, st.next_vertex + m.new_vertices, st.mir};
+        steps.push_back({{m.hex}, std::move(ns)});
       }
-      for (auto& f : kF) {
-        auto so = sorted4({m.hex[f[0]], m.hex[f[1]], m.hex[f[2]], m.hex[f[3]]});
-        if (all_faces.insert(so).second) added_f.push_back(so);
-      }
-      placed.push_back(m.hex);
-      State ns{m.surf, st.hexes + 1, st.next_vertex + m.new_vertices};
-      dfs(ns);
+    }
+    for (auto& stp : steps) {
+      Undo u;
+      for (auto& h : stp.hexes) add_hex(h, u);
+      dfs(stp.next);
       if (found || timeout) return;
-      placed.pop_back();
-      for (auto k : added_e) all_edges.erase(k);
-      for (auto& f : added_f) all_faces.erase(f);
+      undo(u, stp.hexes.size());
     }
     dead.insert(key);
   }
@@ -376,14 +525,26 @@ int main(int argc, char** argv) {
     }
     g_plane[i] = m;
   }
+  for (size_t i = 0; i < b.nodes.size(); ++i) {
+    // diagonal 0 runs from (0,0,1) to (1,1,1): the reflection swaps x and y
+    const geode::Vec3 p(b.nodes[i].y(), b.nodes[i].x(), b.nodes[i].z());
+    g_mirror[i] = -1;
+    for (size_t j = 0; j < b.nodes.size(); ++j)
+      if ((b.nodes[j] - p).norm() < 1e-9) g_mirror[i] = int(j);
+    if (g_mirror[i] < 0) { std::printf("boundary not mirror symmetric\n"); return 2; }
+  }
   if (argc > 3) g_all_moves = std::atoi(argv[3]);
+  if (argc > 4) g_sym = std::atoi(argv[4]);
   Search S;
   S.max_seconds = secs;
   State st;
+  st.mir.fill(-1);
+  for (int i = 0; i < kBoundaryNodes; ++i) st.mir[i] = g_mirror[i];
   for (auto& q : b.quads) st.surf.push_back({q[0], q[1], q[2], q[3]});
   for (auto& q : st.surf) {
     for (int i = 0; i < 4; ++i) S.all_edges.insert(ekey(q[i], q[(i + 1) % 4]));
     S.all_faces.insert(sorted4(q));
+    for (int i = 0; i < 4; ++i) S.boundary_edges.insert(ekey(q[i], q[(i + 1) % 4]));
   }
   std::printf("pattern %s: %zu boundary nodes, %zu quads, surface valid %d\n",
               geode::to_string(pat == 0 ? geode::SidePattern::kTopFan
