@@ -348,7 +348,23 @@ struct Search {
     std::vector<Move> all;
     const Ctx ctx = ctx_of(s1);
     std::set<std::array<int, 8>> seen;
+    // The image must consume the image of a quad m consumed: expand only there.
+    std::set<std::array<int, 4>> left;
+    for (auto& y : m.surf) left.insert(sorted4(y));
+    int target = -1;
+    for (auto& y : st.surf) {
+      if (left.count(sorted4(y))) continue;
+      std::array<int, 4> im;
+      bool known = true;
+      for (int i = 0; i < 4; ++i) { im[i] = st.mir[y[i]]; known = known && im[i] >= 0; }
+      if (!known) continue;
+      auto ims = sorted4(im);
+      for (int qi = 0; qi < int(s1.surf.size()) && target < 0; ++qi)
+        if (sorted4(s1.surf[qi]) == ims) target = qi;
+      if (target >= 0) break;
+    }
     for (int qi = 0; qi < int(s1.surf.size()); ++qi)
+      if (target < 0 || qi == target)
       for (auto& m2 : moves(s1, qi, ctx)) {
         std::set<int> v2(m2.hex.begin(), m2.hex.end());
         bool ok = std::includes(v2.begin(), v2.end(), mapped.begin(), mapped.end());
