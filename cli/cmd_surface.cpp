@@ -4,7 +4,9 @@
 // failed or a quad is inverted (the mesh is then not written unless --allow-invalid).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <algorithm>
 #include <map>
+#include <thread>
 
 #include "cli/command.h"
 #include "cli/summary.h"
@@ -24,7 +26,7 @@ struct SurfaceArgs {
   double size = 0.0;
   long hexes = 0;
   double face_time_limit = 60.0;
-  int threads = 1;
+  int threads = 0;  // 0: every hardware thread
   bool allow_invalid = false;
 };
 
@@ -108,7 +110,8 @@ int run_surface(const SurfaceArgs& a) {
     return 1;
   }
   Context ctx;
-  ctx.threads = a.threads;
+  ctx.threads = a.threads > 0 ? a.threads
+                              : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   clock.start("read_cad");
   CadModel cad;
   Status s = CadModel::load(a.input, cad);
@@ -180,8 +183,9 @@ void add_surface(CLI::App& app, Runner& run) {
       ->check(CLI::PositiveNumber)->excludes(size);
   c->add_option("--overlap", a->overlap, "Overlapping solids: error (default, exit 2 naming the "
                 "pairs), subtract, keep")->check(CLI::IsMember({"error", "subtract", "keep"}));
-  c->add_option("--threads", a->threads, "Worker threads (output is identical for any count)")
-      ->check(CLI::PositiveNumber);
+  c->add_option("--threads", a->threads,
+                "Worker threads (default: all; output is identical for any count)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--face-time-limit", a->face_time_limit, "Seconds per face before its mesher "
                 "is stopped and the face reported failed (default 60; 0 = none)")
       ->check(CLI::NonNegativeNumber);
