@@ -32,7 +32,7 @@ namespace {
 
 using Q = std::array<int, 4>;
 using Hex = std::array<int, 8>;
-constexpr int kHexBudget = 26, kNewBudget = 16, kBoundaryNodes = 32;
+int kHexBudget = 26, kNewBudget = 16, kBoundaryNodes = 32;  // set in main
 // Outward faces of a VTK hex.
 constexpr int kF[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
                           {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
@@ -80,8 +80,8 @@ bool feasible(int R, int F, int V) {
 // same four vertices. Also fills the half-edge map.
 int g_vfail_dbg = 0;
 int g_all_moves = 1;
-int g_mirror[32];  // the diagonal reflection on the boundary nodes
-int g_plane[32];  // bit mask of the cube planes x0 x1 y0 y1 z0 z1 through each boundary node
+int g_mirror[64];  // the diagonal reflection on the boundary nodes
+int g_plane[64];  // bit mask of the cube planes x0 x1 y0 y1 z0 z1 through each boundary node
 bool vfail(int c) { if (g_vfail_dbg) std::fprintf(stderr, "  vfail %d\n", c); return false; }
 constexpr int kMaxV = 64;
 bool valid_surface(const std::vector<Q>& s) {
@@ -526,13 +526,45 @@ struct Search {
   }
 };
 
+// The boundary of the 2x2x2 grid on the unit cube, quads counter-clockwise from outside.
+geode::TemplateBoundary grid_boundary() {
+  geode::TemplateBoundary b;
+  std::map<std::array<int, 3>, int> id;
+  auto node = [&](std::array<int, 3> g) {
+    auto it = id.find(g);
+    if (it != id.end()) return it->second;
+    b.nodes.push_back(geode::Vec3(g[0] / 2.0, g[1] / 2.0, g[2] / 2.0));
+    return id[g] = int(b.nodes.size() - 1);
+  };
+  for (int ax = 0; ax < 3; ++ax)
+    for (int side = 0; side < 2; ++side)
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+          const int u = (ax + 1) % 3, w = (ax + 2) % 3;
+          std::array<std::array<int, 3>, 4> c;
+          const int du[4] = {0, 1, 1, 0}, dw[4] = {0, 0, 1, 1};
+          for (int k = 0; k < 4; ++k) {
+            c[k][ax] = 2 * side;
+            c[k][u] = i + du[k];
+            c[k][w] = j + dw[k];
+          }
+          // (u, w, ax) is right-handed: counter-clockwise in (u, w) faces +ax
+          if (side == 0) std::swap(c[1], c[3]);
+          b.quads.push_back({node(c[0]), node(c[1]), node(c[2]), node(c[3])});
+        }
+  return b;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const int pat = argc > 1 ? std::atoi(argv[1]) : 0;
   const double secs = argc > 2 ? std::atof(argv[2]) : 600;
-  const auto b = geode::transition_template_boundary(
+  // pattern 2: self-test on the boundary of a 2x2x2 grid (8 hexes, 1 interior node)
+  const auto b = pat == 2 ? grid_boundary() : geode::transition_template_boundary(
       0, pat == 0 ? geode::SidePattern::kTopFan : geode::SidePattern::kBottomFan);
+  kBoundaryNodes = int(b.nodes.size());
+  if (pat == 2) { kHexBudget = 8; kNewBudget = 1; }
   for (size_t i = 0; i < b.nodes.size(); ++i) {
     int m = 0;
     for (int d = 0; d < 3; ++d) {
@@ -563,8 +595,8 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 4; ++i) S.boundary_edges.insert(ekey(q[i], q[(i + 1) % 4]));
   }
   std::printf("pattern %s: %zu boundary nodes, %zu quads, surface valid %d\n",
-              geode::to_string(pat == 0 ? geode::SidePattern::kTopFan
-                                        : geode::SidePattern::kBottomFan),
+              pat == 2 ? "grid-2x2x2" : geode::to_string(pat == 0 ? geode::SidePattern::kTopFan
+                                                                    : geode::SidePattern::kBottomFan),
               b.nodes.size(), st.surf.size(), int(valid_surface(st.surf)));
   if (std::getenv("TS_QUAD")) { S.debug_quad = std::atoi(std::getenv("TS_QUAD")); g_vfail_dbg = 1; for (int v : st.surf[S.debug_quad]) std::fprintf(stderr, "q %d\n", v); S.moves(st, S.debug_quad); return 0; }
   S.dfs(st);
