@@ -141,3 +141,34 @@ TEST(FaceLoops, ConeAndCubeCircles) {
 
 }  // namespace
 }  // namespace geode
+
+namespace geode {
+namespace {
+
+// Consecutive uses meet in (u, v) too (the pcurves chain), also on a doubly periodic torus.
+void check_uv_chain(const CadModel& m) {
+  for (Index f = 0; f < m.num_faces(); ++f)
+    for (const FaceLoop& loop : m.face_loops(f)) {
+      const std::size_t n = loop.uses.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const FaceLoop::Use& a = loop.uses[i];
+        const FaceLoop::Use& b = loop.uses[(i + 1) % n];
+        const ParamRange ra = m.curve_range(a.curve), rb = m.curve_range(b.curve);
+        const auto pa = m.curve_uv_on_face(a.curve, a.reversed ? ra.lo : ra.hi, f, a.seam_side);
+        const auto pb = m.curve_uv_on_face(b.curve, b.reversed ? rb.hi : rb.lo, f, b.seam_side);
+        EXPECT_NEAR(pa[0], pb[0], 1e-7) << "face " << f << " use " << i;
+        EXPECT_NEAR(pa[1], pb[1], 1e-7) << "face " << f << " use " << i;
+      }
+    }
+}
+
+TEST(FaceLoops, PcurvesChainInUv) {
+  for (const char* name : {"cylinder.step", "box_hole.step", "cone.step"})
+    check_uv_chain(test::load_ok(test::sample(name)));
+  const std::string torus = test::shared("torus.brep");
+  GEODE_REQUIRE_FILE(torus);
+  check_uv_chain(test::load_ok(torus));
+}
+
+}  // namespace
+}  // namespace geode
