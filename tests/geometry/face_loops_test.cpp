@@ -57,8 +57,9 @@ void check_model(const CadModel& m) {
       const std::size_t n = loop.uses.size();
       for (std::size_t i = 0; i < n; ++i) {
         const auto a = use_ends(m, loop.uses[i]), b = use_ends(m, loop.uses[(i + 1) % n]);
-        if (a[1] != kNone && b[0] != kNone)
+        if (a[1] != kNone && b[0] != kNone) {
           EXPECT_EQ(a[1], b[0]) << "face " << f << " use " << i << " does not chain";
+        }
         // The pcurve evaluates to the 3D curve point.
         const FaceLoop::Use& u = loop.uses[i];
         if (m.curves()[u.curve].degenerate) continue;

@@ -94,7 +94,7 @@ TEST(Dice, OwnersOnTheBoxBoundary) {
       const OwnerDim d = out.nodes.owner_dim[i];
       if (ext == 1) { ++boundary; EXPECT_EQ(d, OwnerDim::kSurface) << i; }
       if (ext == 2) { ++curve; EXPECT_EQ(d, OwnerDim::kCurve) << i; }
-      if (ext == 0) EXPECT_EQ(d, OwnerDim::kVolume) << i;
+      if (ext == 0) { EXPECT_EQ(d, OwnerDim::kVolume) << i; }
     }
     EXPECT_GT(boundary, 0);
     EXPECT_GT(curve, 0);
