@@ -21,6 +21,12 @@
 //   the diagonal symmetry, with candidate corners restricted to void neighbours and inner nodes,
 //   found no completion; either a choice made there (no inner edge at the side midpoints and top
 //   corners, the fans at the top and bottom centres) is wrong or the restriction was too strong.
+// - Shelling search (bench/template_search, geode_template_search; after Verhetsel, Pellerin and
+//   Remacle, ACM TOG 38(4) 2019): glues hexes onto the not-yet-filled region's boundary surface,
+//   kept a closed sphere, with exact budgets (26 hexes, 16 new nodes), a flat-corner and an
+//   in-plane-edge prune, and a mirror-canonical memo of dead surfaces. It finds the 2x2x2 grid from
+//   its boundary. On the template it has NOT found a filling yet (2026-12-13, one core): see the
+//   run figures in the tool's header comment; neither pattern was exhausted.
 #include "mesher/volume/geode/template.h"
 
 #include <Eigen/Geometry>
