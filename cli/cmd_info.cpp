@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/load.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 
@@ -20,11 +21,6 @@ struct InfoArgs {
   bool no_imprint = false;
 };
 
-OverlapPolicy policy_of(const std::string& s) {
-  return s == "subtract" ? OverlapPolicy::kSubtract
-       : s == "keep"     ? OverlapPolicy::kKeep
-                         : OverlapPolicy::kError;
-}
 
 nlohmann::json box_json(const BoundingBox& b) {
   return {{"min", {b.lo.x(), b.lo.y(), b.lo.z()}},
@@ -98,7 +94,7 @@ int run_info(const InfoArgs& a) {
   if (!a.no_imprint) {
     clock.start("imprint");
     ImprintOptions io;
-    io.overlap = policy_of(a.overlap);
+    io.overlap = overlap_policy(a.overlap);
     s = cad.imprint_merge(io, report);
     // Under the error policy an overlap gives kBadInput with the model merged: info reports it.
     const bool overlap_only = s.code == StatusCode::kBadInput && !report.overlaps.empty();

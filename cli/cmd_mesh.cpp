@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/command.h"
+#include "cli/load.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
@@ -28,19 +29,10 @@ int run_mesh(const MeshArgs& a) {
     error_line(a.output + ": unknown output format (use .exo, .e, .vtu, .msh or .inp)");
     return 1;
   }
-  clock.start("read_cad");
   CadModel cad;
-  Status s = CadModel::load(a.input, cad);
-  if (!s.ok()) { error_line(s.message); return exit_code(s); }
-  clock.start("imprint");
-  ImprintOptions io;
-  io.overlap = a.overlap == "subtract" ? OverlapPolicy::kSubtract
-             : a.overlap == "keep"     ? OverlapPolicy::kKeep
-                                       : OverlapPolicy::kError;
   ImprintReport report;
-  s = cad.imprint_merge(io, report);
+  Status s = load_cad(a.input, a.overlap, cad, report, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
-  clock.stop();
   error_line(a.input + ": volume meshing (scheme '" + a.scheme +
              "') is not implemented yet; no mesh written");
   return 3;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command.h"
+#include "cli/load.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
@@ -23,17 +24,9 @@ struct QualityArgs {
 // adds `cad_distance` and `volume` to the summary.
 Status add_cad_figures(const QualityArgs& a, const Mesh& mesh, const HexQuality* hq,
                        nlohmann::json& j, StageClock& clock, const Context& ctx) {
-  clock.start("read_cad");
   CadModel cad;
-  Status s = CadModel::load(a.cad, cad);
-  if (!s.ok()) return s;
-  clock.start("imprint");
-  ImprintOptions io;
-  io.overlap = a.overlap == "subtract" ? OverlapPolicy::kSubtract
-             : a.overlap == "error"    ? OverlapPolicy::kError
-                                       : OverlapPolicy::kKeep;
   ImprintReport report;
-  s = cad.imprint_merge(io, report);
+  Status s = load_cad(a.cad, a.overlap, cad, report, clock);
   if (!s.ok()) return s;
   clock.start("cad_distance");
   CadCheckOptions co;
@@ -60,9 +53,8 @@ int run_quality(const QualityArgs& a) {
   StageClock clock;
   Context ctx;
   ctx.threads = a.threads;
-  clock.start("read");
   Mesh mesh;
-  Status s = read_mesh(a.mesh, mesh);
+  Status s = load_mesh(a.mesh, false, mesh, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
   clock.start("quality");
   HexQuality hq;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command.h"
+#include "cli/load.h"
 #include "cli/summary.h"
 #include "io/mesh_io.h"
 #include "mesher/core/quality.h"
@@ -24,11 +25,9 @@ int run_refine(const RefineArgs& a) {
   StageClock clock;
   Context ctx;
   ctx.threads = a.threads;
-  clock.start("read");
   Mesh mesh;
-  Status s = read_mesh(a.mesh, mesh);
+  Status s = load_mesh(a.mesh, true, mesh, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
-  if (mesh.num_hexes() == 0) { error_line(a.mesh + ": the mesh has no hexes"); return 2; }
   clock.start("topology");
   const DiceTopology topo = build_dice_topology(mesh, ctx);
   clock.start("dice");

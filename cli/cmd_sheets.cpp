@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command.h"
+#include "cli/load.h"
 #include "cli/summary.h"
 #include "io/mesh_io.h"
 #include "mesher/core/topology.h"
@@ -45,11 +46,9 @@ int run_sheets(const SheetsArgs& a) {
   StageClock clock;
   Context ctx;
   ctx.threads = a.threads;
-  clock.start("read");
   Mesh mesh;
-  Status s = read_mesh(a.mesh, mesh);
+  Status s = load_mesh(a.mesh, true, mesh, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
-  if (mesh.num_hexes() == 0) { error_line(a.mesh + ": the mesh has no hexes"); return 2; }
   clock.start("topology");
   const EdgeTopology edges = build_edges(mesh.hexes, ctx);
   const FaceTopology faces = build_faces(mesh.hexes, ctx);
