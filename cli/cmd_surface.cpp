@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "cli/command.h"
+#include "cli/load.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
@@ -112,17 +113,9 @@ int run_surface(const SurfaceArgs& a) {
   Context ctx;
   ctx.threads = a.threads > 0 ? a.threads
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  clock.start("read_cad");
   CadModel cad;
-  Status s = CadModel::load(a.input, cad);
-  if (!s.ok()) { error_line(s.message); return exit_code(s); }
-  clock.start("imprint");
-  ImprintOptions io;
-  io.overlap = a.overlap == "subtract" ? OverlapPolicy::kSubtract
-             : a.overlap == "keep"     ? OverlapPolicy::kKeep
-                                       : OverlapPolicy::kError;
   ImprintReport ir;
-  s = cad.imprint_merge(io, ir);
+  Status s = load_cad(a.input, a.overlap, cad, ir, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
   clock.start("surface");
   SurfaceMeshOptions opt;
