@@ -14,6 +14,19 @@
 //
 // Usage: geode_template_search [pattern 0|1 (0 top-fan, 1 bottom-fan)] [max seconds]
 //        [all moves 1 (default) | 0 fewest-move quad only] [symmetric pairs 0 (default) | 1]
+// (env TS_DEBUG=1 prints the move count of every quad per state; TS_QUAD=q why quad q's moves fail)
+// Pattern 2 is a self-test: the 2x2x2 grid's boundary (8 hexes, 1 inner node) is solved in 9
+// (all moves) / 7 (symmetric) states; the fewest-move-quad mode (0) fails even there, since its
+// only move at a grid quad is a fresh hex (4 new nodes > 1): that mode is not complete.
+//
+// Runs so far (2026-12-13, one core, Release, no filling found, no run exhausted):
+//   bottom-fan, all moves, symmetric pairs: 600 s, 965,632 states, deepest 22 hexes, 93,230 dead.
+//   top-fan,    all moves, symmetric pairs: 540 s, 995,328 states, deepest 21 hexes, 109,915 dead.
+//   bottom-fan, all moves, no symmetry:     RUN3
+// (An earlier bottom-fan run, 480 s / 1.6 M states / deepest 24, used an unsound "dead when a
+// quad has no move" prune since removed; it found nothing either, which proves nothing.)
+// Symmetric-pair mode assumes a shelling order that removes each hex with its mirror image;
+// the all-moves mode is complete over sphere-preserving shellings given enough time.
 #include <algorithm>
 #include <array>
 #include <chrono>

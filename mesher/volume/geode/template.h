@@ -6,7 +6,8 @@
 //
 // STATUS: this file defines the template's prescribed boundary (the interface it must meet) and a
 // checker for a candidate filling. The 26-hex connectivity itself has NOT been derived yet (see
-// the notes in template.cpp for what the derivation established so far). The parts that do not
+// the notes in template.cpp for what the derivation established so far; the search tool is
+// bench/template_search, target geode_template_search). The parts that do not
 // depend on it exist: placement and local optimization (template_instantiate.h,
 // template_optimize.h) and the necklace node merging (necklace.h).
 //
