@@ -9,5 +9,7 @@ cmake --build build -j"$(nproc)"
 sample=build/models/assembly3.step
 echo "== geode info $sample" >&2
 build/cli/geode info "$sample"
-# Volume meshing lands with issues 5 and 6; until then the quick start shows the model as geode
-# sees it after imprint and merge.
+# Volume meshing lands with issues 5 and 6; until then the quick start shows the model after imprint
+# and merge, and its conformal boundary quad mesh with the quality summary.
+echo "== geode surface $sample -o build/assembly3_surface.vtu" >&2
+build/cli/geode surface "$sample" -o build/assembly3_surface.vtu
