@@ -31,6 +31,9 @@ inline constexpr std::array<int, 12> kHexEdgeDirection = {0, 1, 0, 1, 0, 1, 0, 1
 // Faces, outward, Exodus side order: y=0, x=1, y=1, x=0, z=0, z=1.
 inline constexpr std::array<std::array<int, 4>, 6> kHexFaces = {{
     {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {0, 4, 7, 3}, {0, 3, 2, 1}, {4, 5, 6, 7}}};
+// The hex edge of quad edge e of side s (joining corners e and (e+1)%4 of kHexFaces[s]).
+inline constexpr std::array<std::array<int, 4>, 6> kHexFaceEdges = {{
+    {0, 9, 4, 8}, {1, 10, 5, 9}, {2, 11, 6, 10}, {8, 7, 11, 3}, {3, 2, 1, 0}, {4, 5, 6, 7}}};
 inline constexpr std::array<int, 6> kHexOppositeFace = {2, 3, 0, 1, 5, 4};
 // The reference axis normal to each face (0 x, 1 y, 2 z).
 inline constexpr std::array<int, 6> kHexFaceAxis = {1, 0, 1, 0, 2, 2};

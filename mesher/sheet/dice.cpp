@@ -20,22 +20,6 @@
 namespace geode {
 namespace {
 
-// Quad edge e of hex side s (corners e, e+1 of kHexFaces[s]) as a hex edge index.
-struct FaceEdgeTable {
-  std::array<std::array<int, 4>, 6> edge{};
-  FaceEdgeTable() {
-    for (int s = 0; s < 6; ++s)
-      for (int e = 0; e < 4; ++e) {
-        const int a = kHexFaces[s][e], b = kHexFaces[s][(e + 1) % 4];
-        for (int k = 0; k < 12; ++k)
-          if ((kHexEdges[k][0] == a && kHexEdges[k][1] == b) ||
-              (kHexEdges[k][0] == b && kHexEdges[k][1] == a))
-            edge[s][e] = k;
-      }
-  }
-};
-const FaceEdgeTable kFaceEdge;
-
 // Resizes an output array. A fresh large array is backed by transparent huge pages where the
 // kernel offers them on request (THP "madvise" mode): first-touch page faults on 4 KiB pages cost
 // more than writing the output itself on a virtual machine (measured in bench/dice).
@@ -93,7 +77,7 @@ inline Index face_node(const Plan& p, const DiceTopology& t, Index f, int i, int
   const int ns = p.face_div[f][0], nt = p.face_div[f][1];
   const Index h = t.faces.inc_hex[t.faces.offsets[f]];
   const int s = t.faces.inc_side[t.faces.offsets[f]];
-  auto edge = [&](int e) { return t.edges.hex_edge[12 * static_cast<std::size_t>(h) + kFaceEdge.edge[s][e]]; };
+  auto edge = [&](int e) { return t.edges.hex_edge[12 * static_cast<std::size_t>(h) + kHexFaceEdges[s][e]]; };
   if (j == 0) return edge_node(p, t.edges, edge(0), q[0], i);
   if (j == nt) return edge_node(p, t.edges, edge(2), q[3], i);
   if (i == 0) return edge_node(p, t.edges, edge(3), q[0], j);
@@ -127,11 +111,11 @@ Status make_plan(const Mesh& mesh, const DiceTopology& t, const DiceOptions& o, 
     const Index h = t.faces.inc_hex[t.faces.offsets[f]];
     const int s = t.faces.inc_side[t.faces.offsets[f]];
     const std::size_t b = 12 * static_cast<std::size_t>(h);
-    p.face_div[f] = {p.edge_div[t.edges.hex_edge[b + kFaceEdge.edge[s][0]]],
-                     p.edge_div[t.edges.hex_edge[b + kFaceEdge.edge[s][3]]]};
+    p.face_div[f] = {p.edge_div[t.edges.hex_edge[b + kHexFaceEdges[s][0]]],
+                     p.edge_div[t.edges.hex_edge[b + kHexFaceEdges[s][3]]]};
     p.face_off[f + 1] = p.face_off[f] + (p.face_div[f][0] - 1) * (p.face_div[f][1] - 1);
     if (t.faces.boundary(f))
-      for (int e = 0; e < 4; ++e) p.boundary_edge[t.edges.hex_edge[b + kFaceEdge.edge[s][e]]] = 1;
+      for (int e = 0; e < 4; ++e) p.boundary_edge[t.edges.hex_edge[b + kHexFaceEdges[s][e]]] = 1;
   }
   resize_output(p.hex_div, nh);
   resize_output(p.hex_off, nh + 1);

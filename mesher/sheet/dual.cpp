@@ -51,22 +51,6 @@ void number_sets(DisjointSets& ds, std::vector<Index>& set_of, std::vector<Index
   for (Index i = 0; i < n; ++i) elements[fill[set_of[i]]++] = i;  // ascending within each set
 }
 
-// For each hex side and each of its 4 quad edges (corners e, e+1 of kHexFaces), the hex edge.
-struct FaceEdgeTable {
-  std::array<std::array<int, 4>, 6> edge{};
-  FaceEdgeTable() {
-    for (int s = 0; s < 6; ++s)
-      for (int e = 0; e < 4; ++e) {
-        const int a = kHexFaces[s][e], b = kHexFaces[s][(e + 1) % 4];
-        for (int k = 0; k < 12; ++k)
-          if ((kHexEdges[k][0] == a && kHexEdges[k][1] == b) ||
-              (kHexEdges[k][0] == b && kHexEdges[k][1] == a))
-            edge[s][e] = k;
-      }
-  }
-};
-const FaceEdgeTable kFaceEdge;
-
 }  // namespace
 
 std::vector<Index> SheetSet::hexes(Index s) const {
@@ -149,7 +133,7 @@ ChordSet extract_boundary_chords(const Mesh& mesh, const FaceTopology& faces,
     const Index h = out.boundary.hex[q];
     const int s = out.boundary.side[q];
     for (int e = 0; e < 4; ++e) {
-      const Index id = edges.hex_edge[12 * static_cast<std::size_t>(h) + kFaceEdge.edge[s][e]];
+      const Index id = edges.hex_edge[12 * static_cast<std::size_t>(h) + kHexFaceEdges[s][e]];
       const Index el = 2 * q + (e % 2);
       if (first[id] == kNone) first[id] = el;
       else ds.unite(first[id], el);

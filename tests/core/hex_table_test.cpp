@@ -64,5 +64,16 @@ TEST(HexTable, CornerNeighboursArePositiveEdgeTriples) {
   }
 }
 
+TEST(HexTable, FaceEdgesJoinTheFaceCorners) {
+  for (int s = 0; s < 6; ++s) {
+    for (int e = 0; e < 4; ++e) {
+      const int a = kHexFaces[s][e], b = kHexFaces[s][(e + 1) % 4];
+      const auto& edge = kHexEdges[kHexFaceEdges[s][e]];
+      EXPECT_TRUE((edge[0] == a && edge[1] == b) || (edge[0] == b && edge[1] == a))
+          << "side " << s << " edge " << e;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace geode
