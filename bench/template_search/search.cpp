@@ -22,7 +22,9 @@
 // Runs so far (2026-12-13, one core, Release, no filling found, no run exhausted):
 //   bottom-fan, all moves, symmetric pairs: 600 s, 965,632 states, deepest 22 hexes, 93,230 dead.
 //   top-fan,    all moves, symmetric pairs: 540 s, 995,328 states, deepest 21 hexes, 109,915 dead.
-//   bottom-fan, all moves, no symmetry:     RUN3
+//   bottom-fan, all moves, no symmetry: "found" in 41 states / 0.1 s a filling with all the
+//     counts (26/48/114/93/30) that is not a cell complex (25 hex pairs share 3 or > 4 nodes);
+//     hence the prune that every hex meets each placed one in a face, edge, vertex or nothing.
 // (An earlier bottom-fan run, 480 s / 1.6 M states / deepest 24, used an unsound "dead when a
 // quad has no move" prune since removed; it found nothing either, which proves nothing.)
 // Symmetric-pair mode assumes a shelling order that removes each hex with its mirror image;
@@ -176,6 +178,31 @@ struct Search {
   }
 
   // Moves gluing a hex on quad qi of the surface.
+  bool clashes(const Hex& h) const {
+    for (const Hex& p : placed) {
+      std::set<int> sh;
+      for (int v : h)
+        if (std::count(p.begin(), p.end(), v)) sh.insert(v);
+      const size_t n = sh.size();
+      if (n == 3 || n > 4) return true;
+      if (n != 2 && n != 4) continue;
+      auto is_cell = [&](const Hex& x) {
+        if (n == 2) {
+          for (auto& e : kE)
+            if (sh.count(x[e[0]]) && sh.count(x[e[1]])) return true;
+          return false;
+        }
+        for (auto& f : kF) {
+          int c = 0;
+          for (int k = 0; k < 4; ++k) c += sh.count(x[f[k]]) ? 1 : 0;
+          if (c == 4) return true;
+        }
+        return false;
+      };
+      if (!is_cell(h) || !is_cell(p)) return true;
+    }
+    return false;
+  }
   struct Ctx {
     std::map<long long, int> he;  // half-edge -> quad index
     std::set<std::array<int, 4>> surf_sorted;
@@ -227,6 +254,7 @@ struct Search {
         std::set<int> d(h.begin(), h.end());
         if (d.size() != 8) continue;
       }
+      if (clashes(h)) continue;  // a hex meets each placed hex in a face, edge, vertex or nothing
       {  // a corner whose three edges all lie in one cube plane has det J = 0
         static const int nb[8][3] = {{1, 3, 4}, {0, 2, 5}, {1, 3, 6}, {0, 2, 7},
                                      {0, 5, 7}, {1, 4, 6}, {2, 5, 7}, {3, 4, 6}};
