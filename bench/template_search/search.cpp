@@ -97,7 +97,6 @@ int g_vfail_dbg = 0;
 int g_all_moves = 1;
 int g_mirror[64];  // the diagonal reflection on the boundary nodes
 int g_plane[64];  // bit mask of the cube planes x0 x1 y0 y1 z0 z1 through each boundary node
-bool vfail(int c) { if (g_vfail_dbg) std::fprintf(stderr, "  vfail %d\n", c); return false; }
 constexpr int kMaxV = 64;
 bool valid_surface(const std::vector<Q>& s) {
   if (s.empty()) return true;
