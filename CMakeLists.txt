@@ -21,6 +21,9 @@ add_compile_options(-Wall -Wextra)
 if(GEODE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # OCCT's static allocations live to exit: suppress its leaks when running our programs.
+  set(GEODE_RUN_ENV ${CMAKE_COMMAND} -E env
+      LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/scripts/lsan.supp)
 endif()
 
 # --- dependencies (Debian 12 packages; see scripts/setup.sh and ../shared/TOOLCHAIN.md) ---

@@ -7,7 +7,7 @@ set(GEODE_SAMPLE_FILES box_hole.step cylinder.step l_bracket.step cube_circles.s
     cone.step assembly3.step)
 list(TRANSFORM GEODE_SAMPLE_FILES PREPEND ${GEODE_SAMPLE_DIR}/ OUTPUT_VARIABLE GEODE_SAMPLE_PATHS)
 add_custom_command(OUTPUT ${GEODE_SAMPLE_PATHS}
-  COMMAND geode_make_models ${GEODE_SAMPLE_DIR}
+  COMMAND ${GEODE_RUN_ENV} $<TARGET_FILE:geode_make_models> ${GEODE_SAMPLE_DIR}
   DEPENDS geode_make_models
   COMMENT "Writing sample STEP models into ${GEODE_SAMPLE_DIR}")
 add_custom_target(sample_models ALL DEPENDS ${GEODE_SAMPLE_PATHS})

@@ -16,7 +16,12 @@ function(geode_test_dir dir)
     GEODE_EXE="$<TARGET_FILE:geode>"
     GEODE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/${dir}/data"
     GEODE_HEXQ="${GEODE_TOOLS_DIR}/hexq.py")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(GEODE_SANITIZE)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/scripts/lsan.supp")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 geode_test_dir(core geode_mesher)
