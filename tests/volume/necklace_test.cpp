@@ -13,24 +13,10 @@
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
+#include "tests/volume/dicing_template.h"
 
 namespace geode {
 namespace {
-
-CanonicalTemplate dicing2() {
-  CanonicalTemplate t;
-  for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i) t.points.emplace_back(0.5 * i, 0.5 * j, 0.5 * k);
-  auto id = [](int i, int j, int k) { return i + 3 * j + 9 * k; };
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 2; ++i)
-        t.hexes.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
-                           id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
-                           id(i, j + 1, k + 1)});
-  return t;
-}
 
 // The shell around the void [1,2]^3 out to [0,3]^3, m x m quads per box face; the necklace hex of
 // each void quad has its top (side 5) on the void.
