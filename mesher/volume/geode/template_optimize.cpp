@@ -1,13 +1,17 @@
 // See template_optimize.h for the method and its sources.
 #include "mesher/volume/geode/template_optimize.h"
 
-#include <Eigen/Geometry>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "mesher/core/hex_table.h"
+#include "mesher/core/owner_rule.h"
 #include "mesher/core/quality.h"
 
 namespace geode {
@@ -27,55 +31,96 @@ NodeMove NodeMove::line(const Vec3& d) {
   return m;
 }
 
+namespace {
+
+// An orthonormal basis of the plane normal to n.
+std::array<Vec3, 2> tangent_basis(const Vec3& n) {
+  const Vec3 t = std::abs(n.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  const Vec3 a = (t - t.dot(n) * n).normalized();
+  return {a, n.cross(a)};
+}
+
+// The slide point of a CAD curve or face at parameters uv, p being the projected point.
+SlidePoint slide_point(const CadQuery& cad, const Owner& o, const Vec3& p) {
+  SlidePoint s;
+  s.p = p;
+  s.uv = {o.u, o.v};
+  if (o.dim == OwnerDim::kCurve) {
+    const Vec3 d = cad.eval_curve(o.id, o.u).d1;
+    s.a = d.norm() > 0.0 ? Vec3(d.normalized()) : Vec3::Zero();
+    return s;
+  }
+  const FaceEval ev = cad.eval_face(o.id, o.u, o.v);
+  Vec3 n = ev.du.cross(ev.dv);
+  if (!(n.norm() > 1e-300)) n = ev.normal;  // at a pole the derivatives degenerate
+  const std::array<Vec3, 2> t = tangent_basis(n.normalized());
+  s.a = t[0];
+  s.b = t[1];
+  return s;
+}
+
+}  // namespace
+
 NodeMove cad_face_move(const CadQuery& cad, Index face, const Vec3& start) {
   NodeMove m;
   m.kind = NodeMove::Kind::kProjected;
   const Projection pr = cad.project_to_face(face, start);
   const FaceEval ev = cad.eval_face(face, pr.u, pr.v);
-  Vec3 n = ev.normal.normalized();
-  Vec3 t = std::abs(n.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  m.a = (t - t.dot(n) * n).normalized();
-  m.b = n.cross(m.a);
+  const std::array<Vec3, 2> t = tangent_basis(ev.normal.normalized());
+  m.a = t[0];
+  m.b = t[1];
   m.project = [&cad, face](const Vec3& p) { return cad.project_to_face(face, p).p; };
+  return m;
+}
+
+NodeMove cad_slide(const CadQuery& cad, const Owner& owner) {
+  NodeMove m;
+  if (owner.dim != OwnerDim::kCurve && owner.dim != OwnerDim::kSurface) return NodeMove::fixed();
+  m.kind = NodeMove::Kind::kSlide;
+  m.uv = {owner.u, owner.v};
+  m.slide = [&cad, owner](const Vec3& q, const std::array<double, 2>& uv) {
+    Owner o = owner;
+    o.u = uv[0];
+    o.v = uv[1];
+    const ProjectedNode r = project_new_node(o, q, cad);
+    return slide_point(cad, r.owner, r.point);
+  };
   return m;
 }
 
 namespace {
 
-std::array<Vec3, 8> corners(const std::vector<Vec3>& pts, const std::array<int, 8>& h) {
-  std::array<Vec3, 8> p;
+using Hex8 = std::array<Vec3, 8>;
+
+Hex8 corners(const std::vector<Vec3>& pts, const Hex& h) {
+  Hex8 p;
   for (int k = 0; k < 8; ++k) p[k] = pts[h[k]];
   return p;
 }
 
+// Knupp's untangling measure of one hex on its Bernstein coefficients: 0 when the exact test
+// proves it valid, else sum max(0, delta - b / scale3) (> 0, since some b <= 0).
+double hex_tangle(const Hex8& p, double scale3, double delta) {
+  const std::array<double, 27> c = hex_jacobian_bernstein(p);
+  if (*std::min_element(c.begin(), c.end()) > 0.0) return 0.0;
+  if (hex_valid_exact(p)) return 0.0;
+  double t = 0.0;
+  for (double b : c) t += std::max(0.0, delta - b / scale3);
+  return t;
+}
+
+bool hex_valid_fast(const Hex8& p) {
+  const std::array<double, 27> c = hex_jacobian_bernstein(p);
+  if (*std::min_element(c.begin(), c.end()) > 0.0) return true;
+  return hex_valid_exact(p);
+}
+
 struct LocalScore {
-  double tangle = 0.0;  // Knupp's untangling measure: sum of the negative corner Jacobians
+  double tangle = 0.0;  // Knupp's measure over the star (0: every hex proven valid)
   double min = 0.0, soft = 0.0;
 };
 
-LocalScore local_score(const std::vector<Vec3>& pts, const std::vector<std::array<int, 8>>& hexes,
-                       const std::vector<int>& around, double beta) {
-  double mn = std::numeric_limits<double>::infinity(), tangle = 0.0;
-  std::vector<double> s(around.size());
-  for (std::size_t i = 0; i < around.size(); ++i) {
-    const std::array<Vec3, 8> p = corners(pts, hexes[around[i]]);
-    s[i] = hex_scaled_jacobian(p);
-    mn = std::min(mn, s[i]);
-    if (s[i] <= 0.0) {
-      for (int c = 0; c < 8; ++c) {
-        const auto& nb = kHexCornerNeighbours[c];
-        const double det = (p[nb[0]] - p[c]).dot((p[nb[1]] - p[c]).cross(p[nb[2]] - p[c]));
-        tangle += std::max(0.0, -det);
-      }
-    }
-  }
-  double sum = 0.0;  // log-sum-exp shifted by the minimum for stability
-  for (double v : s) sum += std::exp(-beta * (v - mn));
-  return {tangle, mn, mn - std::log(sum) / beta};
-}
-
-// Untangle first (Knupp, "Hexahedral and tetrahedral mesh untangling", 2001), then raise the
-// minimum, then the soft-min.
+// Untangle first, then raise the minimum, then the soft-min.
 bool better(const LocalScore& n, const LocalScore& o) {
   if (o.tangle > 0.0 || n.tangle > 0.0) {
     if (n.tangle < o.tangle * (1 - 1e-9)) return true;
@@ -85,16 +130,214 @@ bool better(const LocalScore& n, const LocalScore& o) {
   return n.min >= o.min && n.soft > o.soft + 1e-12;
 }
 
-// The trial directions of a node (empty when it may not move).
-std::vector<Vec3> directions(const NodeMove& m) {
-  switch (m.kind) {
-    case NodeMove::Kind::kFixed: return {};
-    case NodeMove::Kind::kFree: return {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
-    case NodeMove::Kind::kLine: return {m.a};
-    case NodeMove::Kind::kPlane:
-    case NodeMove::Kind::kProjected: return {m.a, m.b};
+struct NodeState {
+  double step = 0.0, floor = 0.0, max_step = 0.0, scale3 = 1.0;
+  std::array<double, 2> uv{{0.0, 0.0}};
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();  // kSlide: tangent basis at the current point
+};
+
+// Everything a visit reads; one per optimize_nodes call, shared read-only by the workers.
+struct Problem {
+  std::vector<Vec3>& pts;
+  const std::vector<Hex>& hexes;
+  const NodeHexes& star;
+  const std::vector<Index>& nodes;
+  const std::vector<NodeMove>& moves;
+  const MinSjOptions& opt;
+};
+
+class Visitor {
+ public:
+  Visitor(const Problem& pb, Index k, NodeState& st)
+      : pb_(pb), node_(pb.nodes[k]), move_(pb.moves[k]), st_(st),
+        begin_(pb.star.hexes.data() + pb.star.offsets[node_]),
+        end_(pb.star.hexes.data() + pb.star.offsets[node_ + 1]) {
+    sj_.resize(end_ - begin_);
   }
-  return {};
+
+  // One pattern-search visit; returns the distance the node moved.
+  double run() {
+    Vec3& x = pb_.pts[node_];
+    const Vec3 start = x;
+    cur_ = score(true);
+    if (cur_.tangle == 0.0 && cur_.min >= pb_.opt.good_enough) { st_.step = 0.0; return 0.0; }
+    bool improved = try_point(laplacian());
+    for (const Vec3& d : directions()) {
+      if (d.squaredNorm() == 0.0) continue;
+      for (double sgn : {1.0, -1.0})
+        if (try_point(x + sgn * st_.step * d)) { improved = true; break; }
+    }
+    st_.step = improved ? std::min(1.5 * st_.step, st_.max_step) : 0.5 * st_.step;
+    return (x - start).norm();
+  }
+
+ private:
+  LocalScore score(bool with_tangle) {
+    LocalScore s;
+    double mn = std::numeric_limits<double>::infinity();
+    for (const Index* h = begin_; h != end_; ++h) {
+      const Hex8 p = corners(pb_.pts, pb_.hexes[*h]);
+      const double v = hex_scaled_jacobian(p);
+      sj_[h - begin_] = v;
+      mn = std::min(mn, v);
+      if (with_tangle) s.tangle += hex_tangle(p, st_.scale3, pb_.opt.tangle_delta);
+    }
+    double sum = 0.0;  // log-sum-exp shifted by the minimum for stability
+    for (double v : sj_) sum += std::exp(-pb_.opt.softmin_beta * (v - mn));
+    s.min = mn;
+    s.soft = mn - std::log(sum) / pb_.opt.softmin_beta;
+    return s;
+  }
+
+  bool star_valid() const {
+    for (const Index* h = begin_; h != end_; ++h)
+      if (!hex_valid_fast(corners(pb_.pts, pb_.hexes[*h]))) return false;
+    return true;
+  }
+
+  // The mean of the node's edge neighbours over its hexes.
+  Vec3 laplacian() const {
+    Vec3 sum = Vec3::Zero();
+    int n = 0;
+    for (const Index* h = begin_; h != end_; ++h) {
+      const Hex& hx = pb_.hexes[*h];
+      const int c = static_cast<int>(std::find(hx.begin(), hx.end(), node_) - hx.begin());
+      for (int nb : kHexCornerNeighbours[c]) { sum += pb_.pts[hx[nb]]; ++n; }
+    }
+    return n ? Vec3(sum / n) : pb_.pts[node_];
+  }
+
+  std::array<Vec3, 3> directions() const {
+    switch (move_.kind) {
+      case NodeMove::Kind::kFree: return {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+      case NodeMove::Kind::kLine: return {move_.a, Vec3::Zero(), Vec3::Zero()};
+      case NodeMove::Kind::kPlane:
+      case NodeMove::Kind::kProjected: return {move_.a, move_.b, Vec3::Zero()};
+      case NodeMove::Kind::kSlide: return {st_.a, st_.b, Vec3::Zero()};
+      case NodeMove::Kind::kFixed: break;
+    }
+    return {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  }
+
+  // The trial point q put on the node's entity.
+  Vec3 place(const Vec3& q, SlidePoint& sp) const {
+    const Vec3& x = pb_.pts[node_];
+    switch (move_.kind) {
+      case NodeMove::Kind::kLine: return x + move_.a.dot(q - x) * move_.a;
+      case NodeMove::Kind::kPlane: return x + move_.a.dot(q - x) * move_.a + move_.b.dot(q - x) * move_.b;
+      case NodeMove::Kind::kProjected: return move_.project(q);
+      case NodeMove::Kind::kSlide: sp = move_.slide(q, st_.uv); return sp.p;
+      case NodeMove::Kind::kFixed: return x;
+      case NodeMove::Kind::kFree: break;
+    }
+    return q;
+  }
+
+  bool try_point(const Vec3& q) {
+    Vec3& x = pb_.pts[node_];
+    SlidePoint sp;
+    const Vec3 t = place(q, sp);
+    const Vec3 old = x;
+    if (t == old || !t.allFinite()) return false;
+    x = t;
+    bool ok;
+    LocalScore s;
+    if (cur_.tangle > 0.0) {
+      s = score(true);
+      ok = better(s, cur_);
+    } else {  // the star is valid: cheap quality check first, the exact test only to accept
+      s = score(false);
+      ok = better(s, cur_) && star_valid();
+    }
+    if (!ok) { x = old; return false; }
+    cur_ = s;
+    if (move_.kind == NodeMove::Kind::kSlide) { st_.uv = sp.uv; st_.a = sp.a; st_.b = sp.b; }
+    return true;
+  }
+
+  const Problem& pb_;
+  const Index node_;
+  const NodeMove& move_;
+  NodeState& st_;
+  const Index* begin_;
+  const Index* end_;
+  std::vector<double> sj_;
+  LocalScore cur_;
+};
+
+// Greedy colouring in index order: colour[k] is the smallest colour not used by a neighbour
+// before k. nbr: CSR of the movable neighbours (sharing a hex) of each movable node.
+std::vector<int> greedy_colours(const std::vector<Index>& off, const std::vector<Index>& nbr) {
+  const Index n = static_cast<Index>(off.size()) - 1;
+  std::vector<int> colour(n, -1);
+  std::vector<char> used;
+  for (Index k = 0; k < n; ++k) {
+    used.assign(used.size(), 0);
+    for (Index j = off[k]; j < off[k + 1]; ++j) {
+      const int c = colour[nbr[j]];
+      if (c < 0) continue;
+      if (c >= static_cast<int>(used.size())) used.resize(c + 1, 0);
+      used[c] = 1;
+    }
+    int c = 0;
+    while (c < static_cast<int>(used.size()) && used[c]) ++c;
+    colour[k] = c;
+  }
+  return colour;
+}
+
+// The movable neighbours (local indices) of each movable node, CSR.
+void movable_neighbours(const Problem& pb, std::vector<Index>& off, std::vector<Index>& nbr) {
+  const Index n = static_cast<Index>(pb.nodes.size());
+  std::vector<Index> local(pb.pts.size(), kNone);
+  for (Index k = 0; k < n; ++k) local[pb.nodes[k]] = k;
+  off.assign(1, 0);
+  std::vector<Index> buf;
+  for (Index k = 0; k < n; ++k) {
+    buf.clear();
+    const Index node = pb.nodes[k];
+    for (Index j = pb.star.offsets[node]; j < pb.star.offsets[node + 1]; ++j)
+      for (Index m : pb.hexes[pb.star.hexes[j]])
+        if (m != node && local[m] != kNone) buf.push_back(local[m]);
+    std::sort(buf.begin(), buf.end());
+    buf.erase(std::unique(buf.begin(), buf.end()), buf.end());
+    nbr.insert(nbr.end(), buf.begin(), buf.end());
+    off.push_back(static_cast<Index>(nbr.size()));
+  }
+}
+
+// Initial step sizes, from the mean edge length about each node.
+std::vector<NodeState> initial_states(const Problem& pb, const std::vector<char>& active) {
+  std::vector<NodeState> st(pb.nodes.size());
+  for (std::size_t k = 0; k < pb.nodes.size(); ++k) {
+    const Index node = pb.nodes[k];
+    double len = 0.0;
+    int cnt = 0;
+    for (Index j = pb.star.offsets[node]; j < pb.star.offsets[node + 1]; ++j) {
+      const Hex& h = pb.hexes[pb.star.hexes[j]];
+      for (const auto& e : kHexEdges) {
+        if (h[e[0]] != node && h[e[1]] != node) continue;
+        len += (pb.pts[h[e[0]]] - pb.pts[h[e[1]]]).norm();
+        ++cnt;
+      }
+    }
+    NodeState& s = st[k];
+    const double mean = cnt ? len / cnt : 0.0;
+    s.max_step = pb.opt.start_step * mean;
+    s.floor = pb.opt.min_step * mean;
+    s.step = active[k] ? s.max_step : 0.0;
+    s.scale3 = mean > 0.0 ? mean * mean * mean : 1.0;
+    const NodeMove& m = pb.moves[k];
+    s.uv = m.uv;
+    if (m.kind == NodeMove::Kind::kSlide) {
+      const SlidePoint sp = m.slide(pb.pts[node], m.uv);
+      s.a = sp.a;
+      s.b = sp.b;
+      s.uv = sp.uv;
+      pb.pts[node] = sp.p;  // on the entity from the start
+    }
+  }
+  return st;
 }
 
 }  // namespace
@@ -106,54 +349,76 @@ double min_scaled_jacobian(const std::vector<Vec3>& points,
   return mn;
 }
 
+OptimizeNodesResult optimize_nodes(std::vector<Vec3>& points, const std::vector<Hex>& hexes,
+                                   const NodeHexes& star, const std::vector<Index>& nodes,
+                                   const std::vector<NodeMove>& moves,
+                                   const std::vector<char>& active, const MinSjOptions& opt,
+                                   int threads) {
+  const Problem pb{points, hexes, star, nodes, moves, opt};
+  OptimizeNodesResult res;
+  const Index n = static_cast<Index>(nodes.size());
+  std::vector<Index> off, nbr;
+  movable_neighbours(pb, off, nbr);
+  const std::vector<int> colour = greedy_colours(off, nbr);
+  const int ncol = n ? *std::max_element(colour.begin(), colour.end()) + 1 : 0;
+  std::vector<NodeState> st = initial_states(pb, active);
+  std::vector<double> moved(n, 0.0);
+  tbb::task_arena arena(std::max(1, threads));
+  std::vector<std::vector<Index>> lists(ncol);
+  for (res.sweeps = 0; res.sweeps < opt.max_sweeps; ++res.sweeps) {
+    for (auto& l : lists) l.clear();
+    bool any = false;
+    for (Index k = 0; k < n; ++k)
+      if (st[k].step >= st[k].floor && st[k].step > 0.0) { lists[colour[k]].push_back(k); any = true; }
+    if (!any) break;
+    for (const std::vector<Index>& list : lists) {
+      auto body = [&](Index i) { moved[list[i]] = Visitor(pb, list[i], st[list[i]]).run(); };
+      const Index m = static_cast<Index>(list.size());
+      if (threads <= 1 || m < 64) {
+        for (Index i = 0; i < m; ++i) body(i);
+      } else {
+        arena.execute([&] {
+          tbb::parallel_for(tbb::blocked_range<Index>(0, m, 16), [&](const tbb::blocked_range<Index>& r) {
+            for (Index i = r.begin(); i != r.end(); ++i) body(i);
+          });
+        });
+      }
+      res.visits += m;
+      // Wake the neighbours of the nodes that moved (max is order-independent).
+      for (Index k : list) {
+        if (moved[k] <= 0.0) continue;
+        for (Index j = off[k]; j < off[k + 1]; ++j) {
+          NodeState& s = st[nbr[j]];
+          s.step = std::max(s.step, std::min(moved[k], s.max_step));
+        }
+      }
+    }
+  }
+  res.uv.resize(n);
+  for (Index k = 0; k < n; ++k) res.uv[k] = st[k].uv;
+  return res;
+}
+
 MinSjResult maximize_min_scaled_jacobian(std::vector<Vec3>& points,
                                          const std::vector<std::array<int, 8>>& hexes,
                                          const std::vector<NodeMove>& moves,
                                          const MinSjOptions& opt) {
-  const int n = static_cast<int>(points.size());
-  std::vector<std::vector<int>> around(n);
-  std::vector<double> scale(n, 0.0);
-  std::vector<int> nedges(n, 0);
-  for (std::size_t h = 0; h < hexes.size(); ++h) {
-    for (int k = 0; k < 8; ++k) around[hexes[h][k]].push_back(static_cast<int>(h));
-    for (const auto& e : kHexEdges) {
-      const double l = (points[hexes[h][e[0]]] - points[hexes[h][e[1]]]).norm();
-      for (int c : {e[0], e[1]}) { scale[hexes[h][c]] += l; ++nedges[hexes[h][c]]; }
-    }
-  }
-  std::vector<double> step(n, 0.0);
-  for (int i = 0; i < n; ++i)
-    if (nedges[i] > 0) step[i] = opt.start_step * scale[i] / nedges[i];
   MinSjResult res;
   res.before = min_scaled_jacobian(points, hexes);
-  for (res.sweeps = 0; res.sweeps < opt.max_sweeps; ++res.sweeps) {
-    bool moved = false, active = false;
-    for (int i = 0; i < n; ++i) {
-      const std::vector<Vec3> dirs = directions(moves[i]);
-      if (dirs.empty() || around[i].empty()) continue;
-      const double floor = opt.min_step * scale[i] / std::max(1, nedges[i]);
-      if (step[i] < floor) continue;
-      active = true;
-      LocalScore cur = local_score(points, hexes, around[i], opt.softmin_beta);
-      bool improved = false;
-      for (const Vec3& d : dirs) {
-        for (double sgn : {1.0, -1.0}) {
-          const Vec3 old = points[i];
-          Vec3 trial = old + sgn * step[i] * d;
-          if (moves[i].kind == NodeMove::Kind::kProjected) trial = moves[i].project(trial);
-          points[i] = trial;
-          const LocalScore s = local_score(points, hexes, around[i], opt.softmin_beta);
-          if (better(s, cur)) { cur = s; improved = true; break; }
-          points[i] = old;
-        }
-      }
-      step[i] = improved ? std::min(1.5 * step[i], opt.start_step * scale[i] / nedges[i])
-                         : 0.5 * step[i];
-      moved = moved || improved;
-    }
-    if (!active) break;
-    (void)moved;
+  const NodeHexes star = node_to_hex(hexes, static_cast<Index>(points.size()));
+  std::vector<Index> nodes;
+  std::vector<NodeMove> mv;
+  for (Index i = 0; i < static_cast<Index>(points.size()); ++i) {
+    if (moves[i].kind == NodeMove::Kind::kFixed || star.offsets[i] == star.offsets[i + 1]) continue;
+    nodes.push_back(i);
+    mv.push_back(moves[i]);
   }
+  const std::vector<char> active(nodes.size(), 1);
+  const OptimizeNodesResult r = optimize_nodes(points, hexes, star, nodes, mv, active, opt, 1);
+  res.sweeps = r.sweeps;
+  res.uv.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) res.uv[i] = moves[i].uv;
+  for (std::size_t k = 0; k < nodes.size(); ++k) res.uv[nodes[k]] = r.uv[k];
   res.after = min_scaled_jacobian(points, hexes);
   return res;
 }
