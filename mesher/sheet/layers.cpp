@@ -1,0 +1,336 @@
+// Boundary layers by sheet insertion; see layers.h.
+#include "mesher/sheet/layers.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mesher/core/hex_table.h"
+#include "mesher/core/topology.h"
+#include "mesher/sheet/associate.h"
+
+namespace geode {
+namespace {
+
+Vec3 unit_normal(const Nodes& n, const Quad& q) {  // outward for a boundary quad
+  const Vec3 a = (n.point(q[2]) - n.point(q[0])).cross(n.point(q[3]) - n.point(q[1]));
+  return a.norm() > 0 ? Vec3(a.normalized()) : Vec3::Zero();
+}
+
+// Incidence node -> quads (CSR) for the quads with `take[i]`.
+struct NodeQuads {
+  std::vector<Index> offsets, quads;
+  void build(Index nodes, const std::vector<Quad>& q, const std::vector<char>& take) {
+    offsets.assign(nodes + 1, 0);
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (take[i]) for (Index v : q[i]) ++offsets[v + 1];
+    for (Index v = 0; v < nodes; ++v) offsets[v + 1] += offsets[v];
+    quads.resize(offsets[nodes]);
+    std::vector<Index> at(offsets.begin(), offsets.end() - 1);
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (take[i]) for (Index v : q[i]) quads[at[v]++] = static_cast<Index>(i);
+  }
+};
+
+// Distinct normals at a node: one per known CAD face, others clustered within 20 degrees.
+struct Cluster {
+  Index face = kNone;
+  Vec3 sum = Vec3::Zero();  // outward
+};
+void add_normal(std::vector<Cluster>& cs, Index face, const Vec3& n) {
+  for (Cluster& c : cs) {
+    if (face != kNone && c.face == face) { c.sum += n; return; }
+    if (face == kNone && c.face == kNone && c.sum.normalized().dot(n) > std::cos(20.0 * M_PI / 180)) {
+      c.sum += n;
+      return;
+    }
+  }
+  cs.push_back({face, n});
+}
+
+// The CAD outward normal of `face` at x, oriented like the mesh normal `mesh_n`.
+Vec3 cad_normal(const CadQuery& cad, Index face, const Vec3& x, const Vec3& mesh_n) {
+  const Projection p = cad.project_to_face(face, x);
+  if (!p.ok) return mesh_n;
+  Vec3 n = cad.eval_face(face, p.u, p.v).normal;
+  if (n.dot(mesh_n) < 0) n = -n;
+  return n.norm() > 0 ? Vec3(n.normalized()) : mesh_n;
+}
+
+// Minimum-norm o with n_i . o = 1 for the inward unit normals n_i.
+Vec3 offset_direction(const std::vector<Vec3>& inward, double cap) {
+  Eigen::MatrixXd N(inward.size(), 3);
+  for (std::size_t i = 0; i < inward.size(); ++i) N.row(i) = inward[i].transpose();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(N, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  svd.setThreshold(1e-3);
+  Vec3 o = svd.solve(Eigen::VectorXd::Ones(inward.size()));
+  if (o.norm() > cap) o *= cap / o.norm();
+  return o;
+}
+
+struct CopyGeom {
+  Vec3 o = Vec3::Zero();                 // offset per unit depth
+  double height = 0;                     // H at the node
+  std::vector<Index> border_faces;       // CAD faces of its unchosen quads (known ones)
+  std::vector<Vec3> border_normals;      // their clustered normals (outward)
+  std::vector<Cluster> chosen;           // clustered normals of its chosen quads (outward)
+  bool border = false;
+};
+
+// Keeps a copy on the mesh boundary where the chosen region ends.
+bool to_border(const CadQuery* cad, const CopyGeom& g, const Vec3& x0, Vec3& x, Owner& owner) {
+  if (cad && !g.border_faces.empty()) {
+    const auto& U = g.border_faces;
+    if (U.size() >= 2) {
+      double bd = std::numeric_limits<double>::max();
+      Projection best;
+      for (std::size_t a = 0; a < U.size(); ++a)
+        for (std::size_t b = a + 1; b < U.size(); ++b) {
+          auto ca = cad->curves_of_face(U[a]), cb = cad->curves_of_face(U[b]);
+          std::sort(ca.begin(), ca.end());
+          std::sort(cb.begin(), cb.end());
+          std::vector<Index> common;
+          std::set_intersection(ca.begin(), ca.end(), cb.begin(), cb.end(), std::back_inserter(common));
+          for (Index c : common) {
+            const Projection p = cad->project_to_curve(c, x);
+            if (p.ok && p.distance < bd) { bd = p.distance; best = p; best.entity = c; }
+          }
+        }
+      if (best.ok) { x = best.p; owner = {OwnerDim::kCurve, best.entity, best.u, 0}; return true; }
+    }
+    const Projection p = U.size() == 1 ? cad->project_to_face(U[0], x) : cad->project_to_faces(U, x);
+    if (!p.ok) return false;
+    x = p.p;
+    owner = {OwnerDim::kSurface, U.size() == 1 ? U[0] : p.entity, p.u, p.v};
+    return true;
+  }
+  const auto& n = g.border_normals;
+  if (n.size() == 1) x -= (x - x0).dot(n[0]) * n[0];
+  else if (n.size() >= 2) {
+    const Vec3 t = n[0].cross(n[1]);
+    if (t.norm() > 1e-6) x = x0 + (x - x0).dot(t.normalized()) * t.normalized();
+    else x -= (x - x0).dot(n[0]) * n[0];
+  }
+  owner = {OwnerDim::kNone, kNone, 0, 0};
+  return true;
+}
+
+// Depth of level k (1..N) for first height h.
+double depth(const LayerOptions& o, double h, int k) {
+  if (std::abs(o.ratio - 1.0) < 1e-12) return k * h;
+  return h * (std::pow(o.ratio, k) - 1.0) / (o.ratio - 1.0);
+}
+
+// Shortest hex edge at v leaving the pillow surface (any hex edge at v if none leaves it).
+double local_length(const Mesh& m, const NodeHexes& nh, const std::vector<char>& on_surface, Index v) {
+  double best = std::numeric_limits<double>::max(), any = best;
+  for (Index i = nh.offsets[v]; i < nh.offsets[v + 1]; ++i) {
+    const Hex& h = m.hexes[nh.hexes[i]];
+    for (const auto& e : kHexEdges) {
+      Index w = kNone;
+      if (h[e[0]] == v) w = h[e[1]];
+      if (h[e[1]] == v) w = h[e[0]];
+      if (w == kNone) continue;
+      const double l = (m.nodes.point(w) - m.nodes.point(v)).norm();
+      any = std::min(any, l);
+      if (!on_surface[w]) best = std::min(best, l);
+    }
+  }
+  return best < std::numeric_limits<double>::max() ? best : any;
+}
+
+}  // namespace
+
+std::vector<HexSide> boundary_sides_on_faces(const Mesh& mesh, const std::vector<Index>& faces) {
+  const BoundaryFaces bf = boundary_faces(build_faces(mesh.hexes));
+  const std::vector<Index> qf = boundary_cad_faces(mesh, bf.quads);
+  std::vector<HexSide> out;
+  for (std::size_t i = 0; i < bf.quads.size(); ++i)
+    if (faces.empty() || std::find(faces.begin(), faces.end(), qf[i]) != faces.end())
+      out.push_back({bf.hex[i], bf.side[i]});
+  return out;
+}
+
+Status insert_layers(const Mesh& mesh, const std::vector<HexSide>& sides, const LayerOptions& o,
+                     const CadQuery* cad, Mesh& out, LayerReport* report, const Context& ctx) {
+  if (o.count < 1) return Status::BadInput("layers: the layer count must be >= 1");
+  if (!(o.ratio > 0)) return Status::BadInput("layers: the growth ratio must be > 0");
+  if (o.first_height < 0 || (o.first_height == 0 && !(o.relative_height > 0)))
+    return Status::BadInput("layers: the first height must be > 0");
+  if (sides.empty()) return Status::BadInput("layers: no boundary side chosen");
+  const Index nn = mesh.nodes.size(), nh0 = mesh.num_hexes(), N = o.count;
+  const BoundaryFaces bf = boundary_faces(build_faces(mesh.hexes, ctx));
+  const std::vector<Index> qface = boundary_cad_faces(mesh, bf.quads);
+  std::vector<Index> bface_of_side(6 * static_cast<std::size_t>(nh0), kNone);
+  for (std::size_t i = 0; i < bf.quads.size(); ++i) bface_of_side[6 * bf.hex[i] + bf.side[i]] = static_cast<Index>(i);
+  std::vector<char> chosen(bf.quads.size(), 0), unchosen(bf.quads.size(), 1);
+  for (const HexSide& s : sides) {
+    const Index f = (s.first >= 0 && s.first < nh0 && s.second >= 0 && s.second < 6)
+                        ? bface_of_side[6 * s.first + s.second] : kNone;
+    if (f == kNone)
+      return Status::BadInput("layers: side " + std::to_string(s.second) + " of hex " +
+                              std::to_string(s.first) + " is not on the mesh boundary");
+    chosen[f] = 1;
+    unchosen[f] = 0;
+  }
+  NodeQuads nq, nu;
+  nq.build(nn, bf.quads, chosen);
+  nu.build(nn, bf.quads, unchosen);
+  // Copied nodes and their geometry.
+  std::vector<Index> copy_of(nn, kNone), copied;
+  for (Index v = 0; v < nn; ++v)
+    if (nq.offsets[v + 1] > nq.offsets[v]) { copy_of[v] = static_cast<Index>(copied.size()); copied.push_back(v); }
+  const Index nc = static_cast<Index>(copied.size());
+  std::vector<char> on_surface(nn, 0);
+  for (Index v : copied) on_surface[v] = 1;
+  const NodeHexes nhx = node_to_hex(mesh.hexes, nn);
+  std::vector<CopyGeom> geom(nc);
+  double hsum = 0;
+  for (Index c = 0; c < nc; ++c) {
+    const Index v = copied[c];
+    const Vec3 x0 = mesh.nodes.point(v);
+    CopyGeom& g = geom[c];
+    for (Index i = nq.offsets[v]; i < nq.offsets[v + 1]; ++i) {
+      const Index q = nq.quads[i];
+      add_normal(g.chosen, cad ? qface[q] : kNone, unit_normal(mesh.nodes, bf.quads[q]));
+    }
+    std::vector<Vec3> inward;
+    for (Cluster& cl : g.chosen) {
+      Vec3 n = cl.sum.normalized();
+      if (cad && cl.face != kNone) n = cad_normal(*cad, cl.face, x0, n);
+      cl.sum = n;
+      inward.push_back(-n);
+    }
+    g.o = offset_direction(inward, o.max_offset_factor);
+    std::vector<Cluster> un;
+    for (Index i = nu.offsets[v]; i < nu.offsets[v + 1]; ++i) {
+      const Index q = nu.quads[i];
+      g.border = true;
+      if (qface[q] != kNone &&
+          std::find(g.border_faces.begin(), g.border_faces.end(), qface[q]) == g.border_faces.end())
+        g.border_faces.push_back(qface[q]);
+      add_normal(un, kNone, unit_normal(mesh.nodes, bf.quads[q]));
+    }
+    for (const Cluster& cl : un) g.border_normals.push_back(cl.sum.normalized());
+    if (!cad) g.border_faces.clear();
+    else for (Index i = nu.offsets[v]; i < nu.offsets[v + 1]; ++i)
+      if (qface[nu.quads[i]] == kNone) g.border_faces.clear();  // unknown face: planes instead
+    std::sort(g.border_faces.begin(), g.border_faces.end());
+    g.height = o.first_height > 0 ? o.first_height
+                                  : o.relative_height * local_length(mesh, nhx, on_surface, v);
+    hsum += g.height;
+  }
+  // Nodes: originals, then level 1 .. N copies.
+  out = Mesh();
+  out.nodes = mesh.nodes;
+  out.nodes.resize(nn + static_cast<std::size_t>(N) * nc);
+  LayerReport r;
+  r.pillow_quads = 0;
+  for (char c : chosen) r.pillow_quads += c;
+  r.new_hexes = N * r.pillow_quads;
+  r.new_nodes = N * nc;
+  r.requested_first = nc ? hsum / nc : 0;
+  const Index vol = !mesh.blocks.empty() ? mesh.blocks[0].volume : kNone;
+  auto level = [&](Index c, int k) { return k == 0 ? copied[c] : nn + (k - 1) * nc + c; };
+  for (Index c = 0; c < nc; ++c) {
+    const CopyGeom& g = geom[c];
+    const Vec3 x0 = mesh.nodes.point(copied[c]);
+    if (g.border) ++r.border_nodes;
+    r.total_max = std::max(r.total_max, depth(o, g.height, N) * g.o.norm());
+    for (int k = 1; k <= N; ++k) {
+      Vec3 x = x0 - depth(o, g.height, k) * g.o;
+      Owner ow{OwnerDim::kVolume, vol, 0, 0};
+      if (g.border && !to_border(cad, g, x0, x, ow)) ++r.projection_failures;
+      out.nodes.set_point(level(c, k), x);
+      out.nodes.set_owner(level(c, k), ow);
+    }
+  }
+  // Hexes: every old hex takes the deepest copies; N hexes per chosen quad, outermost first.
+  out.hexes = mesh.hexes;
+  out.hex_block = mesh.hex_block;
+  out.hex_block.resize(nh0, 0);
+  for (Hex& h : out.hexes)
+    for (Index& v : h)
+      if (copy_of[v] != kNone) v = level(copy_of[v], N);
+  std::vector<Index> outer_hex(bf.quads.size(), kNone);
+  for (std::size_t i = 0; i < bf.quads.size(); ++i) {
+    if (!chosen[i]) continue;
+    const Quad& q = bf.quads[i];
+    outer_hex[i] = out.num_hexes();
+    for (int k = 1; k <= N; ++k) {
+      Hex h;
+      for (int a = 0; a < 4; ++a) {
+        h[a] = level(copy_of[q[a]], k);
+        h[a + 4] = level(copy_of[q[a]], k - 1);
+      }
+      out.hexes.push_back(h);
+      out.hex_block.push_back(mesh.hex_block.size() > std::size_t(bf.hex[i]) ? mesh.hex_block[bf.hex[i]] : 0);
+    }
+  }
+  out.blocks = mesh.blocks;
+  out.node_sets = mesh.node_sets;
+  out.side_sets = mesh.side_sets;
+  for (SideSet& ss : out.side_sets)
+    for (std::size_t i = 0; i < ss.hex.size(); ++i) {
+      const Index f = bface_of_side[6 * static_cast<std::size_t>(ss.hex[i]) + ss.side[i]];
+      if (f != kNone && chosen[f]) { ss.hex[i] = outer_hex[f]; ss.side[i] = 5; }
+    }
+  // Quads: the boundary faces of the result with the CAD face of the original they come from
+  // (a new side quad: the unchosen quad across its border edge).
+  std::vector<Index> orig(out.nodes.size());
+  for (Index v = 0; v < nn; ++v) orig[v] = v;
+  for (int k = 1; k <= N; ++k)
+    for (Index c = 0; c < nc; ++c) orig[level(c, k)] = copied[c];
+  auto qkey = [](Quad q) { std::sort(q.begin(), q.end()); return q; };
+  std::vector<std::pair<Quad, Index>> by_nodes;
+  std::vector<std::pair<std::array<Index, 2>, Index>> by_edge;
+  for (std::size_t i = 0; i < bf.quads.size(); ++i) {
+    by_nodes.push_back({qkey(bf.quads[i]), qface[i]});
+    if (!chosen[i])
+      for (int e = 0; e < 4; ++e) {
+        Index a = bf.quads[i][e], b = bf.quads[i][(e + 1) % 4];
+        by_edge.push_back({{std::min(a, b), std::max(a, b)}, qface[i]});
+      }
+  }
+  std::sort(by_nodes.begin(), by_nodes.end());
+  std::sort(by_edge.begin(), by_edge.end());
+  const BoundaryFaces ob = boundary_faces(build_faces(out.hexes, ctx));
+  out.quads = ob.quads;
+  out.quad_face.assign(ob.quads.size(), kNone);
+  for (std::size_t i = 0; i < ob.quads.size(); ++i) {
+    Quad m;
+    for (int a = 0; a < 4; ++a) m[a] = orig[ob.quads[i][a]];
+    const Quad k = qkey(m);
+    auto it = std::lower_bound(by_nodes.begin(), by_nodes.end(), std::make_pair(k, Index(-2)));
+    if (it != by_nodes.end() && it->first == k) { out.quad_face[i] = it->second; continue; }
+    std::array<Index, 2> e{k[0], k[3]};  // a side quad maps to (a, a, b, b)
+    if (k[0] == k[1] && k[2] == k[3]) e = {k[0], k[2]};
+    auto jt = std::lower_bound(by_edge.begin(), by_edge.end(), std::make_pair(e, Index(-2)));
+    if (jt != by_edge.end() && jt->first == e) out.quad_face[i] = jt->second;
+  }
+  // First-layer thickness: distance of the first copies to the pillowed faces.
+  double sum = 0;
+  r.first_min = std::numeric_limits<double>::max();
+  for (Index c = 0; c < nc; ++c) {
+    const Vec3 x1 = out.nodes.point(level(c, 1)), x0 = mesh.nodes.point(copied[c]);
+    double d = std::numeric_limits<double>::max();
+    for (const Cluster& cl : geom[c].chosen) {
+      double dc = (x0 - x1).dot(cl.sum);  // the plane through the node
+      if (cad && cl.face != kNone) {
+        const Projection p = cad->project_to_face(cl.face, x1);
+        if (p.ok) dc = p.distance;
+      }
+      d = std::min(d, dc);
+    }
+    r.first_min = std::min(r.first_min, d);
+    r.first_max = std::max(r.first_max, d);
+    sum += d;
+  }
+  if (nc == 0) r.first_min = 0;
+  r.first_mean = nc ? sum / nc : 0;
+  if (report) *report = r;
+  return Status::Ok();
+}
+
+}  // namespace geode
