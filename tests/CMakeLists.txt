@@ -31,6 +31,8 @@ geode_test_dir(volume geode_mesher)
 geode_test_dir(io geode_io geode_mesher)
 geode_test_dir(geometry geode_geometry geode_mesher)
 geode_test_dir(sheet geode_mesher)
+geode_test_dir(volume_map geode_geometry geode_io geode_mesher)
+geode_test_dir(volume_sweep geode_geometry geode_io geode_mesher)
 geode_test_dir(cli geode_io geode_geometry geode_mesher nlohmann_json::nlohmann_json)
 # The CLI tests run the executable and the sample models.
 if(TARGET geode_cli_tests)

@@ -1,0 +1,47 @@
+#include "mesher/volume/map/check_hexes.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include "mesher/core/quality.h"
+
+namespace geode::volume {
+
+HexCheck check_hexes(const Mesh& mesh, Index first, const Context& ctx) {
+  HexCheck r;
+  const Index n = mesh.num_hexes() - first;
+  if (n <= 0) return r;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (Index h = first; h < mesh.num_hexes(); ++h)
+    for (Index v : mesh.hexes[h]) { lo = lo.cwiseMin(mesh.nodes.point(v)); hi = hi.cwiseMax(mesh.nodes.point(v)); }
+  const double eps = 1e-14 * (hi - lo).norm();
+  std::vector<double> sj(n);
+  std::vector<char> ok(n);
+  tbb::task_arena arena(std::max(1, ctx.threads));
+  arena.execute([&] {
+    tbb::parallel_for(Index(0), n, [&](Index i) {
+      const auto p = mesh.hex_points(first + i);
+      sj[i] = hex_scaled_jacobian(p, eps);
+      ok[i] = hex_valid_exact(p) ? 1 : 0;
+    });
+  });
+  r.hexes = n;
+  r.min_sj = sj[0];
+  double sum = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    r.min_sj = std::min(r.min_sj, sj[i]);
+    sum += sj[i];
+    if (!ok[i]) {
+      if (r.first_invalid == kNone) r.first_invalid = first + i;
+      ++r.invalid;
+    }
+  }
+  r.mean_sj = sum / n;
+  return r;
+}
+
+}  // namespace geode::volume

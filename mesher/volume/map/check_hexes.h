@@ -1,0 +1,20 @@
+// Validity and quality of a range of hexes, shared by the map and sweep schemes: every hex by the
+// exact test (quality.h hex_valid_exact, Johnen, Weill and Remacle, IMR 2017) and Verdict's scaled
+// Jacobian (SAND2007-1751) with hexq.py's degenerate-edge tolerance (1e-14 of the bbox diagonal).
+#pragma once
+#include "mesher/core/context.h"
+#include "mesher/core/mesh.h"
+
+namespace geode::volume {
+
+struct HexCheck {
+  Index hexes = 0;
+  Index invalid = 0;
+  Index first_invalid = kNone;   // index in mesh.hexes
+  double min_sj = 0.0, mean_sj = 0.0;
+};
+
+// Hexes [first, mesh.num_hexes()), on ctx.threads workers; the result does not depend on them.
+HexCheck check_hexes(const Mesh& mesh, Index first, const Context& ctx = {});
+
+}  // namespace geode::volume

@@ -1,0 +1,148 @@
+#include "mesher/volume/route/classify_volume.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace geode {
+
+const char* to_string(VolumeScheme s) {
+  switch (s) {
+    case VolumeScheme::kMap: return "map";
+    case VolumeScheme::kSweep: return "sweep";
+    case VolumeScheme::kGeode: return "geode";
+  }
+  return "?";
+}
+
+namespace {
+
+std::set<Index> curves_of_uses(const route::FaceCorners& fc) {
+  std::set<Index> out;
+  for (const FaceLoop& l : fc.loops)
+    for (const FaceLoop::Use& u : l.uses) out.insert(u.curve);
+  return out;
+}
+
+std::vector<Index> side_curves(const route::FaceCorners& fc, int s) {
+  std::vector<Index> out;
+  for (Index i : fc.side_uses(s)) out.push_back(fc.loops[0].uses[i].curve);
+  return out;
+}
+
+}  // namespace
+
+bool sweepable(const CadQuery& cad, Index volume, Index source, Index target,
+               const std::vector<route::FaceCorners>& corners, VolumeRoute& r) {
+  (void)cad;
+  (void)volume;
+  std::map<Index, const route::FaceCorners*> side;
+  for (const route::FaceCorners& fc : corners)
+    if (fc.face != source && fc.face != target) side[fc.face] = &fc;
+  const route::FaceCorners *S = nullptr, *T = nullptr;
+  for (const route::FaceCorners& fc : corners) {
+    if (fc.face == source) S = &fc;
+    if (fc.face == target) T = &fc;
+  }
+  if (!S || !T) { r.reason = "source or target not a face of the volume"; return false; }
+  for (const auto& [f, fc] : side)
+    if (!fc->four_sided()) {
+      r.reason = "face " + std::to_string(f) + " is not four-sided";
+      return false;
+    }
+  std::set<Index> cross = curves_of_uses(*S), along;
+  const std::set<Index> tcurves = curves_of_uses(*T);
+  for (Index c : tcurves)
+    if (cross.count(c)) { r.reason = "source and target share a curve"; return false; }
+  std::set<Index> done;
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (const auto& [f, fc] : side) {
+      if (done.count(f)) continue;
+      int s0 = -1;
+      for (int s = 0; s < 4 && s0 < 0; ++s)
+        for (Index c : side_curves(*fc, s))
+          if (cross.count(c)) { s0 = s; break; }
+      if (s0 < 0) continue;
+      for (int s = 0; s < 4; ++s) {
+        const bool is_cross = (s - s0) % 2 == 0;
+        for (Index c : side_curves(*fc, s)) {
+          if (is_cross ? along.count(c) : cross.count(c)) {
+            r.reason = "curve " + std::to_string(c) + " runs both across and along (face " +
+                       std::to_string(f) + ")";
+            return false;
+          }
+          (is_cross ? cross : along).insert(c);
+        }
+      }
+      done.insert(f);
+      changed = true;
+    }
+  }
+  if (done.size() != side.size()) {
+    r.reason = std::to_string(side.size() - done.size()) + " side faces not reached from the source";
+    return false;
+  }
+  for (Index c : tcurves)
+    if (!cross.count(c)) { r.reason = "target curve " + std::to_string(c) + " is not a section"; return false; }
+  r.source = source;
+  r.target = target;
+  r.side_faces.clear();
+  for (const auto& [f, fc] : side) r.side_faces.push_back(f);
+  r.cross_curves.assign(cross.begin(), cross.end());
+  r.along_curves.assign(along.begin(), along.end());
+  return true;
+}
+
+VolumeRoute classify_volume(const CadQuery& cad, Index volume, const RouteOptions& opt) {
+  VolumeRoute r;
+  std::vector<Index> faces = cad.faces_of_volume(volume);
+  std::sort(faces.begin(), faces.end());
+  std::vector<route::FaceCorners> corners;
+  for (Index f : faces) corners.push_back(route::face_corners(cad, f, opt.corners));
+  std::string why_not_map;
+  if (opt.allow_map) {
+    auto bad = std::find_if(corners.begin(), corners.end(),
+                            [](const route::FaceCorners& fc) { return !fc.submappable(); });
+    if (bad == corners.end()) {
+      r.scheme = VolumeScheme::kMap;
+      r.reason = "every face submaps (" + std::to_string(faces.size()) + " faces)";
+      return r;
+    }
+    why_not_map = "face " + std::to_string(bad->face) + " does not submap";
+  }
+  if (opt.allow_sweep) {
+    // Faces that are not four-sided can only be the source or the target.
+    std::vector<Index> caps;
+    for (const route::FaceCorners& fc : corners)
+      if (!fc.four_sided()) caps.push_back(fc.face);
+    std::vector<std::pair<Index, Index>> pairs;
+    if (caps.size() == 2) {
+      pairs.push_back({caps[0], caps[1]});
+    } else if (caps.size() < 2) {
+      for (Index a : faces)
+        for (Index b : faces)
+          if (a < b && (caps.empty() || a == caps[0] || b == caps[0])) pairs.push_back({a, b});
+    }
+    std::string last = caps.size() > 2 ? std::to_string(caps.size()) + " faces are not four-sided"
+                                        : "no source/target pair";
+    for (const auto& [a, b] : pairs) {
+      VolumeRoute t;
+      if (sweepable(cad, volume, a, b, corners, t)) {
+        t.scheme = VolumeScheme::kSweep;
+        t.reason = "sweep from face " + std::to_string(a) + " to face " + std::to_string(b) +
+                   " through " + std::to_string(t.side_faces.size()) + " side faces" +
+                   (why_not_map.empty() ? "" : "; not map: " + why_not_map);
+        return t;
+      }
+      last = "faces " + std::to_string(a) + "->" + std::to_string(b) + ": " + t.reason;
+    }
+    r.reason = "not sweep: " + last;
+  }
+  if (!why_not_map.empty()) r.reason = "not map: " + why_not_map + "; " + r.reason;
+  r.scheme = VolumeScheme::kGeode;
+  return r;
+}
+
+}  // namespace geode

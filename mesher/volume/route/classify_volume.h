@@ -1,0 +1,49 @@
+// Toolbox routing of one CAD volume (issue 6): map, sweep (with its source and target faces) or
+// Geode, from the faces' vertex angles and the face topology, before any meshing, so the interval
+// program can be given the constraints the scheme needs (sweep_constraints.h).
+//  - map: every face of the volume submaps (face_corners.h: one loop, angles near multiples of
+//    90 degrees, ends - corners - 2 reversals = 4); whether the volume is a box or a union of
+//    boxes is decided on the surface mesh by mesh_volume_map();
+//  - sweep: two faces S and T and a chain of four-sided side faces joining them, found by
+//    propagating "cross" (section) curves from S through the side faces: in each side face the
+//    logical side holding a cross curve and its opposite side are cross, the other two sides run
+//    along the sweep; every other face must be reached, T's curves must all be cross and no curve
+//    may be both (the one-to-one sweepability test of Blacker's Cooper tool, IMR 1996, restricted
+//    to one source);
+//  - else Geode.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "mesher/core/cad_query.h"
+#include "mesher/volume/route/face_corners.h"
+
+namespace geode {
+
+enum class VolumeScheme { kMap, kSweep, kGeode };
+const char* to_string(VolumeScheme s);
+
+struct RouteOptions {
+  route::CornerOptions corners;
+  bool allow_map = true;
+  bool allow_sweep = true;
+};
+
+struct VolumeRoute {
+  VolumeScheme scheme = VolumeScheme::kGeode;
+  Index source = kNone, target = kNone;  // sweep only: CAD face ids
+  std::vector<Index> side_faces;         // sweep only, ascending
+  std::vector<Index> cross_curves;       // sweep only: curves across the sweep (S, T, sections)
+  std::vector<Index> along_curves;       // sweep only: curves along the sweep direction
+  std::string reason;                    // one line: why this scheme (or why not the others)
+};
+
+VolumeRoute classify_volume(const CadQuery& cad, Index volume, const RouteOptions& opt = {});
+
+// The sweep test for one ordered pair of faces (exposed for tests and for a config file that
+// names the source and target): fills route.side_faces, cross and along curves; false with
+// route.reason when the pair does not sweep.
+bool sweepable(const CadQuery& cad, Index volume, Index source, Index target,
+               const std::vector<route::FaceCorners>& corners, VolumeRoute& route);
+
+}  // namespace geode
