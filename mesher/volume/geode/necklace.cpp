@@ -102,6 +102,7 @@ Status fill_necklace(const Mesh& host, const std::vector<NecklaceHex>& necklace,
       auto it = named.find(name);
       local[i] = it != named.end() ? it->second : (named[name] = out.mesh.nodes.add(x));
     }
+    out.template_nodes.insert(out.template_nodes.end(), local.begin(), local.end());
     for (const auto& th : templ.hexes) {
       Hex g;
       for (int k = 0; k < 8; ++k) g[k] = local[th[k]];

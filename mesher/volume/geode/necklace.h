@@ -37,6 +37,9 @@ struct NecklaceResult {
   std::vector<std::array<Index, 3>> void_triangles;  // host corner ids: the void-facing triangles,
                                                      // counter-clockwise seen from the void
   std::vector<Quad> void_quads;               // the template quads on the void (the diced surface)
+  // Necklace hex k, template point i -> node of `mesh`: template_nodes[k * #points + i]
+  // (the merged node, so shared sides give the same id from both hosts).
+  std::vector<Index> template_nodes;
 };
 
 // For each necklace hex whose diagonal_from is -1, chooses the top corner with the smallest

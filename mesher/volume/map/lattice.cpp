@@ -1,5 +1,6 @@
 #include "mesher/volume/map/lattice.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -1,5 +1,6 @@
 #include "mesher/volume/map/volume_boundary.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <map>
 #include <string>

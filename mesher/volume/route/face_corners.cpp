@@ -1,5 +1,6 @@
 #include "mesher/volume/route/face_corners.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 

@@ -1,5 +1,6 @@
 #include "mesher/volume/sweep/lsq_projection.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,258 @@
+// See assemble.h.
+#include "mesher/volume/geode/assemble.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <unordered_map>
+
+#include "mesher/core/hex_table.h"
+#include "mesher/core/owner_rule.h"
+
+namespace geode {
+namespace {
+
+constexpr double kTol = 1e-9;
+
+std::uint64_t edge_key(Index a, Index b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+struct TriHash {
+  std::size_t operator()(const std::array<Index, 3>& t) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (Index v : t) h = (h ^ static_cast<std::uint32_t>(v)) * 1099511628211ull;
+    return static_cast<std::size_t>(h);
+  }
+};
+std::array<Index, 3> tri_key(Index a, Index b, Index c) {
+  std::array<Index, 3> t{a, b, c};
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+// Canonical corner -> host-local corner for a host with top side 5 and the void diagonal starting
+// at host corner `from` (the rotation fill_necklace uses: canonical 4 -> from, the top cycle kept).
+std::array<int, 8> frame_of(int from) {
+  std::array<int, 8> f;
+  for (int j = 0; j < 4; ++j) {
+    f[4 + j] = 4 + (from - 4 + j) % 4;
+    f[j] = f[4 + j] - 4;
+  }
+  return f;
+}
+
+std::array<double, 8> trilinear_weights(const Vec3& p) {
+  std::array<double, 8> w;
+  for (int c = 0; c < 8; ++c) {
+    const auto& r = kHexCornerRef[c];
+    w[c] = (r[0] ? p.x() : 1 - p.x()) * (r[1] ? p.y() : 1 - p.y()) * (r[2] ? p.z() : 1 - p.z());
+  }
+  return w;
+}
+
+// Where a top point (z = 1) of the diagonal-0 template sits: the canonical top corners (4..7)
+// whose mean is the tet dicing's node there (1 corner, 2 for an edge or the diagonal, 3 for a
+// triangle centre). Empty when the point is none of those.
+std::vector<int> top_parents(const Vec3& p) {
+  const double x = p.x(), y = p.y();
+  auto near = [](double a, double b) { return std::abs(a - b) < kTol; };
+  const bool x0 = near(x, 0), x1 = near(x, 1), y0 = near(y, 0), y1 = near(y, 1);
+  if (x0 && y0) return {4};
+  if (x1 && y0) return {5};
+  if (x1 && y1) return {6};
+  if (x0 && y1) return {7};
+  if (y0) return near(x, 0.5) ? std::vector<int>{4, 5} : std::vector<int>{};
+  if (x1) return near(y, 0.5) ? std::vector<int>{5, 6} : std::vector<int>{};
+  if (y1) return near(x, 0.5) ? std::vector<int>{6, 7} : std::vector<int>{};
+  if (x0) return near(y, 0.5) ? std::vector<int>{7, 4} : std::vector<int>{};
+  if (near(x, y)) return near(x, 0.5) ? std::vector<int>{4, 6} : std::vector<int>{};
+  return x > y ? std::vector<int>{4, 5, 6} : std::vector<int>{4, 6, 7};
+}
+
+struct Maps {
+  std::vector<Index> host_to_out;                 // host node -> out node (top and bottom corners)
+  std::unordered_map<std::uint64_t, Index> edge;  // void edges (out ids) -> their midpoint node
+  std::unordered_map<std::array<Index, 3>, Index, TriHash> tri;  // void triangles -> centre node
+};
+
+// Owners and positions of the filled necklace's nodes; the void edge and triangle maps.
+Status place_necklace_nodes(const AssembleInput& in, const CadQuery* cad, Mesh& out, Maps& maps,
+                            AssembleReport& rep) {
+  const Mesh& host = *in.host;
+  const CanonicalTemplate& T = *in.templ;
+  const int np = static_cast<int>(T.points.size());
+  const std::vector<Index>& tn = in.filled->template_nodes;
+  std::vector<char> done(out.nodes.size(), 0);
+  maps.host_to_out.assign(host.nodes.size(), kNone);
+  for (std::size_t k = 0; k < in.necklace->size(); ++k) {  // corners first
+    const NecklaceHex& n = (*in.necklace)[k];
+    const auto fr = frame_of(n.diagonal_from);
+    for (int i = 0; i < np; ++i) {
+      const auto w = trilinear_weights(T.points[i]);
+      for (int c = 0; c < 8; ++c)
+        if (std::abs(w[c] - 1) < kTol) maps.host_to_out[host.hexes[n.hex][fr[c]]] = tn[k * np + i];
+    }
+  }
+  for (std::size_t k = 0; k < in.necklace->size(); ++k) {
+    const NecklaceHex& n = (*in.necklace)[k];
+    const Hex& hh = host.hexes[n.hex];
+    const auto fr = frame_of(n.diagonal_from);
+    for (int i = 0; i < np; ++i) {
+      const Index g = tn[k * np + i];
+      const Vec3& cp = T.points[i];
+      if (std::abs(cp.z() - 1) < kTol) {
+        const std::vector<int> par = top_parents(cp);
+        if (par.empty())
+          return Status::BadInput("geode assembly: template top point " + std::to_string(i) +
+                                  " is not a corner, edge midpoint or triangle centre");
+        std::vector<Index> o;
+        Vec3 x = Vec3::Zero();
+        for (int c : par) {
+          o.push_back(maps.host_to_out[hh[fr[c]]]);
+          x += host.nodes.point(hh[fr[c]]);
+        }
+        if (done[g]) continue;
+        done[g] = 1;
+        out.nodes.set_point(g, x / static_cast<double>(par.size()));
+        out.nodes.set_owner(g, par.size() == 1 ? host.nodes.owner(hh[fr[par[0]]])
+                                               : Owner{OwnerDim::kVolume, in.volume, 0, 0});
+        if (par.size() == 2) maps.edge[edge_key(o[0], o[1])] = g;
+        if (par.size() == 3) maps.tri[tri_key(o[0], o[1], o[2])] = g;
+        continue;
+      }
+      if (done[g]) continue;
+      done[g] = 1;
+      if (std::abs(cp.z()) > kTol) {
+        out.nodes.set_owner(g, {OwnerDim::kVolume, in.volume, 0, 0});
+        continue;
+      }
+      const auto w = trilinear_weights(cp);
+      std::vector<OwnerParent> parents;
+      for (int c = 0; c < 4; ++c)
+        if (w[c] > kTol) parents.push_back(owner_parent(host.nodes, hh[fr[c]], w[c]));
+      if (parents.size() == 1) {
+        out.nodes.set_point(g, parents[0].point);
+        out.nodes.set_owner(g, parents[0].owner);
+        continue;
+      }
+      if (!cad) { out.nodes.set_owner(g, {OwnerDim::kVolume, in.volume, 0, 0}); continue; }
+      const Owner ow = derive_owner(parents, *cad, in.volume);
+      const Vec3 x = out.nodes.point(g);
+      const ProjectedNode pn = project_new_node(ow, x, *cad);
+      out.nodes.set_point(g, pn.point);
+      out.nodes.set_owner(g, pn.owner);
+      if (ow.dim == OwnerDim::kCurve || ow.dim == OwnerDim::kSurface) ++rep.cad_nodes;
+      if (!pn.ok) ++rep.projection_failures;
+      rep.max_projection_move = std::max(rep.max_projection_move, pn.distance);
+    }
+  }
+  return Status::Ok();
+}
+
+// The four hexes of tet (a, b, c, d), positively oriented, into out.hexes (Leland et al. figure 1).
+Status dice_tets(const AssembleInput& in, Mesh& out, Maps& maps) {
+  const VoidSurface& vs = *in.void_surface;
+  const TetMeshOutput& tm = *in.tets;
+  const Index np = static_cast<Index>(tm.points.size() / 3);
+  const Index nsurf = static_cast<Index>(vs.host_node.size());
+  const Owner vol{OwnerDim::kVolume, in.volume, 0, 0};
+  std::vector<Index> pt(np);
+  for (Index p = 0; p < np; ++p) {
+    if (p < nsurf) {
+      pt[p] = maps.host_to_out[vs.host_node[p]];
+      if (pt[p] == kNone) return Status::BadInput("geode assembly: a void point is no necklace node");
+    } else {
+      pt[p] = out.nodes.add({tm.points[3 * p], tm.points[3 * p + 1], tm.points[3 * p + 2]}, vol);
+    }
+  }
+  auto edge_node = [&](Index a, Index b) {
+    auto [it, fresh] = maps.edge.try_emplace(edge_key(a, b), kNone);
+    if (fresh) it->second = out.nodes.add(0.5 * (out.nodes.point(a) + out.nodes.point(b)), vol);
+    return it->second;
+  };
+  auto face_node = [&](Index a, Index b, Index c) {
+    auto [it, fresh] = maps.tri.try_emplace(tri_key(a, b, c), kNone);
+    if (fresh)
+      it->second = out.nodes.add((out.nodes.point(a) + out.nodes.point(b) + out.nodes.point(c)) / 3.0, vol);
+    return it->second;
+  };
+  const Index ntet = static_cast<Index>(tm.tets.size() / 4);
+  for (Index t = 0; t < ntet; ++t) {
+    std::array<Index, 4> v;
+    for (int k = 0; k < 4; ++k) v[k] = pt[tm.tets[4 * t + k]];
+    const Vec3 p0 = out.nodes.point(v[0]);
+    if ((out.nodes.point(v[1]) - p0).cross(out.nodes.point(v[2]) - p0).dot(out.nodes.point(v[3]) - p0) < 0)
+      std::swap(v[2], v[3]);
+    Vec3 g = Vec3::Zero();
+    for (Index x : v) g += out.nodes.point(x);
+    const Index gc = out.nodes.add(g / 4.0, vol);
+    static constexpr int kPerm[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+    for (const auto& pr : kPerm) {
+      const Index a = v[pr[0]], b = v[pr[1]], c = v[pr[2]], d = v[pr[3]];
+      out.hexes.push_back({a, edge_node(a, b), face_node(a, b, c), edge_node(a, c), edge_node(a, d),
+                           face_node(a, b, d), gc, face_node(a, c, d)});
+      out.hex_block.push_back(0);
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status assemble_geode_mesh(const AssembleInput& in, const CadQuery* cad, Mesh& out,
+                           AssembleReport& rep) {
+  out = {};
+  rep = {};
+  if (!in.host || !in.necklace || !in.templ || !in.filled || !in.void_surface || !in.tets ||
+      !in.host_quad_face)
+    return Status::BadInput("geode assembly: missing input");
+  const int np = static_cast<int>(in.templ->points.size());
+  if (in.filled->template_nodes.size() != in.necklace->size() * np)
+    return Status::BadInput("geode assembly: the filled necklace does not match the template");
+  out.nodes = in.filled->mesh.nodes;
+  out.hexes = in.filled->mesh.hexes;
+  out.hex_block.assign(out.hexes.size(), 0);
+  rep.template_hexes = out.num_hexes();
+  Maps maps;
+  Status s = place_necklace_nodes(in, cad, out, maps, rep);
+  if (!s.ok()) return s;
+  const std::size_t void_edges = maps.edge.size();
+  s = dice_tets(in, out, maps);
+  if (!s.ok()) return s;
+  (void)void_edges;
+  rep.tets = static_cast<Index>(in.tets->tets.size() / 4);
+  rep.tet_hexes = out.num_hexes() - rep.template_hexes;
+  out.blocks.push_back({1, "volume" + std::to_string(in.volume), in.volume, "geode"});
+  // One side set per CAD face: the template hexes' sides on the canonical bottom (z = 0).
+  std::vector<std::vector<std::int8_t>> bottom(in.templ->hexes.size());
+  for (std::size_t j = 0; j < in.templ->hexes.size(); ++j)
+    for (int s6 = 0; s6 < 6; ++s6) {
+      bool on = true;
+      for (int c : kHexFaces[s6]) on = on && std::abs(in.templ->points[in.templ->hexes[j][c]].z()) < kTol;
+      if (on) bottom[j].push_back(static_cast<std::int8_t>(s6));
+    }
+  std::map<Index, SideSet> sets;
+  const Index nth = static_cast<Index>(in.templ->hexes.size());
+  for (std::size_t k = 0; k < in.necklace->size(); ++k) {
+    const Index face = (*in.host_quad_face)[(*in.necklace)[k].hex];
+    SideSet& ss = sets[face];
+    for (Index j = 0; j < nth; ++j)
+      for (std::int8_t s6 : bottom[j]) {
+        ss.hex.push_back(static_cast<Index>(k) * nth + j);
+        ss.side.push_back(s6);
+      }
+  }
+  for (auto& [face, ss] : sets) {
+    ss.id = static_cast<Index>(out.side_sets.size()) + 1;
+    ss.cad_face = face;
+    ss.name = "face" + std::to_string(face);
+    out.side_sets.push_back(std::move(ss));
+  }
+  return Status::Ok();
+}
+
+}  // namespace geode

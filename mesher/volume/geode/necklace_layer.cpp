@@ -1,0 +1,167 @@
+// See necklace_layer.h.
+#include "mesher/volume/geode/necklace_layer.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "mesher/core/quality.h"
+#include "mesher/core/validate.h"
+#include "mesher/volume/geode/front_proximity.h"
+
+namespace geode {
+namespace {
+
+// Mean length of the quad edges at each node (0 for unused nodes).
+std::vector<double> local_size(const Mesh& m) {
+  std::vector<double> sum(m.nodes.size(), 0.0);
+  std::vector<int> cnt(m.nodes.size(), 0);
+  for (const Quad& q : m.quads)
+    for (int k = 0; k < 4; ++k) {
+      const double l = (m.nodes.point(q[(k + 1) % 4]) - m.nodes.point(q[k])).norm();
+      sum[q[k]] += l; sum[q[(k + 1) % 4]] += l;
+      cnt[q[k]] += 1; cnt[q[(k + 1) % 4]] += 1;
+    }
+  for (std::size_t i = 0; i < sum.size(); ++i) sum[i] = cnt[i] ? sum[i] / cnt[i] : 0.0;
+  return sum;
+}
+
+// t_i <= t_j + g |x_i - x_j| over quad edges, to a fixed point (bounded passes).
+void grade(const Mesh& m, double g, std::vector<double>& t) {
+  for (int pass = 0; pass < 50; ++pass) {
+    bool changed = false;
+    for (const Quad& q : m.quads)
+      for (int k = 0; k < 4; ++k) {
+        const Index a = q[k], b = q[(k + 1) % 4];
+        const double l = g * (m.nodes.point(a) - m.nodes.point(b)).norm();
+        if (t[a] > t[b] + l) { t[a] = t[b] + l; changed = true; }
+        if (t[b] > t[a] + l) { t[b] = t[a] + l; changed = true; }
+      }
+    if (!changed) break;
+  }
+}
+
+// Mean inward unit normal of the quads at each node.
+std::vector<Vec3> mean_normals(const Mesh& m) {
+  std::vector<Vec3> n(m.nodes.size(), Vec3::Zero());
+  for (Index q = 0; q < m.num_quads(); ++q) {
+    const auto p = m.quad_points(q);
+    const Vec3 c = -(p[2] - p[0]).cross(p[3] - p[1]);
+    for (Index i : m.quads[q]) n[i] += c;
+  }
+  for (Vec3& v : n) if (v.norm() > 0) v.normalize();
+  return n;
+}
+
+void place_offsets(const Mesh& b, const std::vector<Vec3>& dir, const std::vector<double>& t,
+                   NecklaceLayer& out) {
+  for (Index i = 0; i < b.nodes.size(); ++i)
+    if (out.offset_node[i] != kNone)
+      out.host.nodes.set_point(out.offset_node[i], b.nodes.point(i) + t[i] * dir[i]);
+}
+
+// Hexes failing the validity / quality bound; fills the report's minimum and worst.
+std::vector<Index> failing_hexes(const NecklaceLayer& nl, const NecklaceLayerOptions& opt,
+                                 NecklaceLayerReport& rep) {
+  std::vector<Index> bad;
+  rep.min_scaled_jacobian = 1.0;
+  rep.worst_hex = kNone;
+  for (Index h = 0; h < nl.host.num_hexes(); ++h) {
+    const auto p = nl.host.hex_points(h);
+    const double sj = hex_scaled_jacobian(p);
+    if (sj < rep.min_scaled_jacobian) { rep.min_scaled_jacobian = sj; rep.worst_hex = h; }
+    if (sj < opt.min_scaled_jacobian || !hex_valid_exact(p)) bad.push_back(h);
+  }
+  return bad;
+}
+
+}  // namespace
+
+Status build_necklace_layer(const Mesh& b, const NecklaceLayerOptions& opt, NecklaceLayer& out,
+                            NecklaceLayerReport& rep, const Context&) {
+  out = {};
+  rep = {};
+  if (b.quads.empty()) return Status::BadInput("necklace layer: no boundary quads");
+  const WatertightReport w = check_watertight(b.quads);
+  if (!w.ok())
+    return Status::BadInput("necklace layer: the boundary quads are not closed and oriented (" +
+                            std::to_string(w.open_edges) + " open, " +
+                            std::to_string(w.nonmanifold_edges) + " non-manifold, " +
+                            std::to_string(w.same_direction_edges) + " misoriented edges)");
+  const Index nb = b.nodes.size();
+  std::vector<Vec3> dir = offset_directions(b, opt.directions);
+  const std::vector<double> h = local_size(b);
+  std::vector<double> t(nb, 0.0), maxd(nb, 0.0);
+  for (Index i = 0; i < nb; ++i) {
+    t[i] = opt.thickness_factor * h[i];
+    maxd[i] = t[i] * dir[i].norm() / opt.proximity_fraction;
+  }
+  const std::vector<double> clear = ray_clearance(b, dir, maxd);
+  for (Index i = 0; i < nb; ++i) {
+    const double len = dir[i].norm();
+    if (len > 0 && t[i] * len > opt.proximity_fraction * clear[i] * (1 + 1e-12)) {
+      t[i] = opt.proximity_fraction * clear[i] / len;
+      ++rep.proximity_limited;
+    }
+  }
+  grade(b, opt.gradation, t);
+
+  out.host.nodes = b.nodes;
+  out.offset_node.assign(nb, kNone);
+  for (const Quad& q : b.quads)
+    for (Index i : q)
+      if (out.offset_node[i] == kNone)
+        out.offset_node[i] = out.host.nodes.add(b.nodes.point(i), {OwnerDim::kVolume, opt.volume, 0, 0});
+  for (const Quad& q : b.quads) {
+    const auto& o = out.offset_node;
+    out.host.hexes.push_back({q[0], q[3], q[2], q[1], o[q[0]], o[q[3]], o[q[2]], o[q[1]]});
+    out.host.hex_block.push_back(0);
+  }
+  out.host.blocks.push_back({1, "necklace", opt.volume, "geode"});
+
+  const std::vector<Vec3> mean_n = mean_normals(b);
+  std::vector<int> strikes(nb, 0);
+  std::vector<char> shrunk(nb, 0);
+  place_offsets(b, dir, t, out);
+  for (int round = 0; round < opt.max_rounds; ++round) {
+    const std::vector<Index> bad = failing_hexes(out, opt, rep);
+    if (bad.empty()) break;
+    rep.rounds = round + 1;
+    std::vector<char> hit(nb, 0);
+    for (Index hx : bad)
+      for (Index i : b.quads[hx]) hit[i] = 1;
+    for (Index i = 0; i < nb; ++i) {
+      if (!hit[i]) continue;
+      t[i] *= opt.shrink;
+      shrunk[i] = 1;
+      // A direction that thinning does not fix (pointing out of a quad) is pulled to the normal.
+      if (++strikes[i] >= 3) dir[i] = 0.5 * dir[i] + 0.5 * mean_n[i] * std::max(1.0, dir[i].norm());
+    }
+    place_offsets(b, dir, t, out);
+  }
+  const std::vector<Index> bad = failing_hexes(out, opt, rep);
+  for (Index i = 0; i < nb; ++i) rep.shrunk_nodes += shrunk[i];
+  rep.min_thickness = INFINITY;
+  rep.max_thickness = 0;
+  for (Index i = 0; i < nb; ++i)
+    if (out.offset_node[i] != kNone && h[i] > 0) {
+      rep.min_thickness = std::min(rep.min_thickness, t[i] / h[i]);
+      rep.max_thickness = std::max(rep.max_thickness, t[i] / h[i]);
+    }
+  out.thickness = t;
+  rep.invalid = 0;
+  for (Index hx : bad)
+    if (!hex_valid_exact(out.host.hex_points(hx))) ++rep.invalid;
+  if (rep.invalid > 0) {
+    const Vec3 c = b.nodes.point(b.quads[rep.worst_hex][0]);
+    return Status::Failed("necklace layer: " + std::to_string(rep.invalid) +
+                          " necklace hexes stay invalid after " + std::to_string(opt.max_rounds) +
+                          " rounds; worst at boundary quad " + std::to_string(rep.worst_hex) +
+                          " near (" + std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " +
+                          std::to_string(c.z()) + ")");
+  }
+  return Status::Ok();
+}
+
+}  // namespace geode

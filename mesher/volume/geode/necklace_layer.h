@@ -1,0 +1,62 @@
+// The necklace layer of Geode (Leland et al., "The Geode algorithm", IMR 1998, section 2.3 and
+// step 2 of section 3): one hex per quad of the closed boundary of a solid, its bottom face the
+// quad and its top face the quad offset into the solid; the tops bound the void that is then
+// tet-meshed. Without plastering the boundary quads are the solid's own surface mesh.
+//
+// The offset of each node is t d: d from offset_directions() (each incident CAD face plane moved
+// by the same distance, so the layer keeps its thickness at sharp convex and concave edges and
+// corners), t graded to the local quad size, limited by the clearance to the opposite boundary
+// (ray_clearance: fronts take at most `proximity_fraction` of the gap each, so they do not cross)
+// and by a gradation bound between neighbours. Every necklace hex is then checked with the exact
+// validity test (quality.h) and, where one fails or scores below min_scaled_jacobian, the
+// thickness at its nodes is shrunk and the direction pulled toward the mean normal, until all
+// pass or max_rounds is reached.
+#pragma once
+#include <vector>
+
+#include "mesher/core/context.h"
+#include "mesher/core/mesh.h"
+#include "mesher/core/status.h"
+#include "mesher/volume/geode/offset_directions.h"
+
+namespace geode {
+
+struct NecklaceLayerOptions {
+  OffsetDirectionOptions directions;
+  double thickness_factor = 0.6;     // t = factor * mean incident quad edge length at the node
+  double proximity_fraction = 0.35;  // t |d| <= fraction * clearance along d
+  double gradation = 0.5;            // t_i <= t_j + gradation * |x_i - x_j| for quad neighbours
+  double min_scaled_jacobian = 0.05; // a necklace hex below this is shrunk as if invalid
+  double shrink = 0.75;              // thickness factor per round at the nodes of a failing hex
+  int max_rounds = 20;
+  Index volume = kNone;              // CAD volume id given to the offset nodes' owner
+};
+
+struct NecklaceLayer {
+  // Nodes: the boundary nodes first, same ids and owners as the input; then one offset node per
+  // boundary node used by a quad, owned by the volume. Hexes: one per input quad, in quad order,
+  // {q0, q3, q2, q1, o0, o3, o2, o1}: side 4 (bottom) is the boundary quad, side 5 (top) faces
+  // the void.
+  Mesh host;
+  std::vector<Index> offset_node;   // per input node: its offset node in host (kNone if unused)
+  std::vector<double> thickness;    // per input node, final t (model units)
+};
+
+struct NecklaceLayerReport {
+  int rounds = 0;                   // validity rounds that shrank something
+  Index shrunk_nodes = 0;           // nodes whose thickness was reduced by the validity loop
+  Index proximity_limited = 0;      // nodes whose thickness the clearance bound reduced
+  double min_thickness = 0, max_thickness = 0;  // relative to the local quad size
+  double min_scaled_jacobian = 0;   // of the necklace hexes at the end
+  Index invalid = 0;                // necklace hexes still failing at the end
+  Index worst_hex = kNone;          // = quad index
+};
+
+// boundary: nodes with owners and quads (counter-clockwise about the outward normal) with
+// quad_face, closed and consistently oriented. kFailed when some necklace hex is still invalid
+// after max_rounds (the report names it), kBadInput on an empty or open boundary.
+Status build_necklace_layer(const Mesh& boundary, const NecklaceLayerOptions& opt,
+                            NecklaceLayer& out, NecklaceLayerReport& report,
+                            const Context& ctx = {});
+
+}  // namespace geode

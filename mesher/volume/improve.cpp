@@ -1,0 +1,259 @@
+// See improve.h for the method and its sources.
+#include "mesher/volume/improve.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "mesher/core/quality.h"
+#include "mesher/core/topology.h"
+
+namespace geode {
+namespace {
+
+using Hex8 = std::array<Vec3, 8>;
+
+Hex8 hex_corners(const std::vector<Vec3>& pts, const Hex& h) {
+  Hex8 p;
+  for (int k = 0; k < 8; ++k) p[k] = pts[h[k]];
+  return p;
+}
+
+// Runs body(list[i]) for every i on `threads` workers; body writes only to its own slot.
+template <class Body>
+void for_each_in(const std::vector<Index>& list, int threads, const Body& body) {
+  const Index n = static_cast<Index>(list.size());
+  if (threads <= 1 || n < 2048) {
+    for (Index i = 0; i < n; ++i) body(list[i]);
+    return;
+  }
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<Index>(0, n, 1024), [&](const tbb::blocked_range<Index>& r) {
+      for (Index i = r.begin(); i != r.end(); ++i) body(list[i]);
+    });
+  });
+}
+
+// hexq.py's degenerate-edge tolerance: 1e-14 * the bounding-box diagonal of the hexes' nodes.
+double mesh_eps(const std::vector<Vec3>& pts, const std::vector<Hex>& hexes) {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Hex& h : hexes)
+    for (Index n : h) { lo = lo.cwiseMin(pts[n]); hi = hi.cwiseMax(pts[n]); }
+  return hexes.empty() ? 0.0 : 1e-14 * (hi - lo).norm();
+}
+
+// Per-hex quality, kept up to date for the hexes a round touched.
+struct HexState {
+  std::vector<double> sj;
+  std::vector<char> valid;  // as hex_quality counts it: not inverted and hex_valid_exact
+  double eps = 0.0;
+  void evaluate(const std::vector<Vec3>& pts, const std::vector<Hex>& hexes,
+                const std::vector<Index>& list, int threads) {
+    for_each_in(list, threads, [&](Index h) {
+      const Hex8 p = hex_corners(pts, hexes[h]);
+      sj[h] = hex_scaled_jacobian(p, eps);
+      valid[h] = !hex_inverted(p) && hex_valid_exact(p);
+    });
+  }
+  bool bad(Index h, double target) const { return !valid[h] || !(sj[h] >= target); }
+};
+
+// The hexes within `rings` node rings of the seeds, ascending. mark: per hex, set to stamp for the
+// patch; node_mark: per node, scratch.
+std::vector<Index> grow_patch(const std::vector<Index>& seeds, int rings,
+                              const std::vector<Hex>& hexes, const NodeHexes& star,
+                              std::vector<int>& mark, std::vector<int>& node_mark, int stamp) {
+  std::vector<Index> patch, frontier;
+  for (Index h : seeds)
+    if (mark[h] != stamp) { mark[h] = stamp; patch.push_back(h); frontier.push_back(h); }
+  for (int r = 0; r < rings && !frontier.empty(); ++r) {
+    std::vector<Index> next;
+    for (Index h : frontier)
+      for (Index n : hexes[h]) {
+        if (node_mark[n] == stamp) continue;
+        node_mark[n] = stamp;
+        for (Index j = star.offsets[n]; j < star.offsets[n + 1]; ++j) {
+          const Index g = star.hexes[j];
+          if (mark[g] != stamp) { mark[g] = stamp; patch.push_back(g); next.push_back(g); }
+        }
+      }
+    frontier.swap(next);
+  }
+  std::sort(patch.begin(), patch.end());
+  return patch;
+}
+
+// How a node may move (improve.h, step 2).
+NodeMove node_move(const Nodes& nodes, Index n, const CadQuery* cad,
+                   const std::vector<char>& on_boundary) {
+  switch (nodes.owner_dim[n]) {
+    case OwnerDim::kVertex: return NodeMove::fixed();
+    case OwnerDim::kCurve:
+    case OwnerDim::kSurface: return cad ? cad_slide(*cad, nodes.owner(n)) : NodeMove::fixed();
+    case OwnerDim::kVolume: return NodeMove::free();
+    case OwnerDim::kNone: break;
+  }
+  return on_boundary[n] ? NodeMove::fixed() : NodeMove::free();
+}
+
+// Nodes on the mesh boundary (built only when some node has no owner).
+std::vector<char> boundary_nodes(const Mesh& mesh, const Context& ctx) {
+  std::vector<char> on(mesh.nodes.size(), 0);
+  if (std::none_of(mesh.nodes.owner_dim.begin(), mesh.nodes.owner_dim.end(),
+                   [](OwnerDim d) { return d == OwnerDim::kNone; }))
+    return on;
+  const BoundaryFaces b = boundary_faces(build_faces(mesh.hexes, ctx));
+  for (const Quad& q : b.quads)
+    for (Index n : q) on[n] = 1;
+  return on;
+}
+
+struct RoundInput {
+  const Mesh& mesh;
+  const CadQuery* cad;
+  const std::vector<char>& on_boundary;
+  const NodeHexes& star;
+};
+
+// The movable nodes of a patch (every hex of the node in the patch), ascending, with their moves;
+// active: the nodes of the seeds in round 0, all in later rounds.
+void patch_nodes(const RoundInput& in, const std::vector<Index>& patch, const std::vector<int>& mark,
+                 int stamp, bool all_active, const std::vector<char>& seed_node,
+                 std::vector<Index>& nodes, std::vector<NodeMove>& moves, std::vector<char>& active) {
+  std::vector<Index> cand;
+  for (Index h : patch)
+    for (Index n : in.mesh.hexes[h]) cand.push_back(n);
+  std::sort(cand.begin(), cand.end());
+  cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+  for (Index n : cand) {
+    bool inside = true;
+    for (Index j = in.star.offsets[n]; j < in.star.offsets[n + 1] && inside; ++j)
+      inside = mark[in.star.hexes[j]] == stamp;
+    if (!inside) continue;
+    NodeMove m = node_move(in.mesh.nodes, n, in.cad, in.on_boundary);
+    if (m.kind == NodeMove::Kind::kFixed) continue;
+    nodes.push_back(n);
+    moves.push_back(std::move(m));
+    active.push_back(all_active || seed_node[n]);
+  }
+}
+
+std::string format_hex(const Mesh& mesh, const std::vector<Vec3>& pts, Index h, double sj) {
+  Vec3 c = Vec3::Zero();
+  for (Index n : mesh.hexes[h]) c += pts[n];
+  c /= 8.0;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "hex %d (scaled Jacobian %.4g) at (%.6g, %.6g, %.6g)", h, sj,
+                c.x(), c.y(), c.z());
+  return buf;
+}
+
+}  // namespace
+
+Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& opt,
+                        ImproveReport& report, const Context& ctx) {
+  report = ImproveReport{};
+  const Index nh = mesh.num_hexes(), nn = mesh.nodes.size();
+  std::vector<Vec3> pts(nn);
+  for (Index i = 0; i < nn; ++i) pts[i] = mesh.nodes.point(i);
+  const std::vector<Vec3> start = pts;
+  std::vector<Index> all(nh);
+  for (Index h = 0; h < nh; ++h) all[h] = h;
+  HexState state;
+  state.sj.resize(nh);
+  state.valid.resize(nh);
+  state.eps = mesh_eps(pts, mesh.hexes);
+  const int threads = std::max(1, ctx.threads);
+  state.evaluate(pts, mesh.hexes, all, threads);
+  const NodeHexes star = node_to_hex(mesh.hexes, nn);
+  const std::vector<char> on_boundary = boundary_nodes(mesh, ctx);
+  const RoundInput in{mesh, cad, on_boundary, star};
+
+  std::vector<int> mark(nh, -1), node_mark(nn, -1), stall(nh, 0);
+  std::vector<char> seed_node(nn, 0);
+  for (Index h = 0; h < nh; ++h) {
+    report.invalid_before += !state.valid[h];
+    report.bad_before += state.bad(h, opt.target_min_sj);
+  }
+  report.min_sj_before = nh ? *std::min_element(state.sj.begin(), state.sj.end()) : 0.0;
+
+  for (int round = 0; round < opt.max_rounds && !ctx.stop(); ++round) {
+    std::vector<Index> seeds;
+    for (Index h = 0; h < nh; ++h)
+      if (state.bad(h, opt.target_min_sj) && stall[h] < opt.patience) seeds.push_back(h);
+    if (seeds.empty()) break;
+    report.rounds = round + 1;
+    const std::vector<Index> patch =
+        grow_patch(seeds, opt.rings + round, mesh.hexes, star, mark, node_mark, round);
+    for (Index h : seeds)
+      for (Index n : mesh.hexes[h]) seed_node[n] = 1;
+    std::vector<Index> nodes;
+    std::vector<NodeMove> moves;
+    std::vector<char> active;
+    patch_nodes(in, patch, mark, round, round > 0, seed_node, nodes, moves, active);
+    for (Index h : seeds)
+      for (Index n : mesh.hexes[h]) seed_node[n] = 0;
+    std::vector<double> sj_seed(seeds.size());
+    std::vector<char> valid_seed(seeds.size());
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      sj_seed[i] = state.sj[seeds[i]];
+      valid_seed[i] = state.valid[seeds[i]];
+    }
+    const OptimizeNodesResult r =
+        optimize_nodes(pts, mesh.hexes, star, nodes, moves, active, opt.optimizer, threads);
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      if (moves[k].kind == NodeMove::Kind::kSlide) {
+        mesh.nodes.u[nodes[k]] = r.uv[k][0];
+        mesh.nodes.v[nodes[k]] = r.uv[k][1];
+      }
+    state.evaluate(pts, mesh.hexes, patch, threads);
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      const Index h = seeds[i];
+      const bool progress = (state.valid[h] && !valid_seed[i]) || state.sj[h] > sj_seed[i] + 1e-6;
+      stall[h] = progress ? 0 : stall[h] + 1;
+    }
+    report.patch_hexes += static_cast<Index>(patch.size());
+    report.visits += r.visits;
+    if (ctx.log) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "improve round %d: %zu seeds, %zu patch hexes, %zu movable nodes, %d sweeps",
+                    round, seeds.size(), patch.size(), nodes.size(), r.sweeps);
+      ctx.info(buf);
+    }
+    if (ctx.progress) ctx.progress("improve", double(round + 1) / opt.max_rounds);
+  }
+
+  Index worst_invalid = kNone, worst = kNone;
+  for (Index h = 0; h < nh; ++h) {
+    report.invalid_after += !state.valid[h];
+    report.bad_after += state.bad(h, opt.target_min_sj);
+    if (!state.valid[h] && (worst_invalid == kNone || state.sj[h] < state.sj[worst_invalid])) worst_invalid = h;
+    if (worst == kNone || state.sj[h] < state.sj[worst]) worst = h;
+  }
+  report.min_sj_after = worst == kNone ? 0.0 : state.sj[worst];
+  report.worst_hex = worst_invalid != kNone ? worst_invalid : worst;
+  for (Index i = 0; i < nn; ++i) {
+    if (pts[i] == start[i]) continue;
+    mesh.nodes.set_point(i, pts[i]);
+    ++report.nodes_moved;
+  }
+  if (report.worst_hex == kNone) return Status::Ok();
+  for (Index n : mesh.hexes[report.worst_hex]) report.worst_point += pts[n];
+  report.worst_point /= 8.0;
+  const std::string where = format_hex(mesh, pts, report.worst_hex, state.sj[report.worst_hex]);
+  if (report.invalid_after > 0)
+    return Status::Failed("improve: " + std::to_string(report.invalid_after) +
+                          " hexes still invalid; worst " + where);
+  if (report.min_sj_after < opt.target_min_sj)
+    return Status::Warning("improve: min scaled Jacobian below target " +
+                           std::to_string(opt.target_min_sj) + "; worst " + where);
+  return Status::Ok();
+}
+
+}  // namespace geode

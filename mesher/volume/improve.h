@@ -1,0 +1,72 @@
+// Local smoothing and untangling of a hex mesh around its bad hexes, with every node kept on its CAD
+// owner: the last step of the Geode pipeline (issue 5, step 6), and the clean-up after sheet
+// insertion and the toolbox.
+//
+// Method, per round r = 0, 1, ...:
+//  1. the bad hexes: invalid by the exact test (quality.h hex_valid_exact: Bernstein coefficients of
+//     det J, Johnen, Weill and Remacle 2017) or with a scaled Jacobian below target_min_sj;
+//  2. the patch: the bad hexes grown by rings + r node rings (every hex sharing a node with the
+//     patch, repeated); its movable nodes are those whose hexes all lie in the patch, by owner:
+//     vertex-owned fixed, curve-owned sliding on their curve (Owner u = t kept), face-owned sliding
+//     on their face (u, v kept), volume-owned free; a node with no owner (OwnerDim::kNone) is free
+//     inside the mesh and fixed on its boundary; curve- and face-owned nodes are fixed without a
+//     CadQuery. Projections are warm-started from the node's parameters (owner_rule.h
+//     project_new_node, Gmsh's rule);
+//  3. optimize_nodes (volume/geode/template_optimize.h) on those nodes: Knupp's untangling measure
+//     (Knupp 2001) on the Bernstein coefficients until every hex of a node's star is valid, then
+//     the minimum scaled Jacobian (pattern search, soft-min tie-break), a move kept only if the
+//     star stays valid by the exact test. Round 0 starts from the nodes of the bad hexes, later
+//     rounds from every movable node of the patch;
+//  4. a hex that stays bad without progress (no gain in validity or scaled Jacobian) through
+//     `patience` rounds as a seed is given up; the rounds stop when no seed is left.
+// Nodes of one colour (greedy colouring in node order, no two sharing a hex) are optimized in
+// parallel on ctx.threads workers: the output is byte-identical at any thread count.
+#pragma once
+#include "mesher/core/cad_query.h"
+#include "mesher/core/context.h"
+#include "mesher/core/mesh.h"
+#include "mesher/core/status.h"
+#include "mesher/volume/geode/template_optimize.h"
+
+namespace geode {
+
+// The optimizer defaults for improve: a node whose hexes are valid with min scaled Jacobian >= 0.6
+// stops (see MinSjOptions::good_enough), 40 sweeps per round.
+inline MinSjOptions improve_optimizer_defaults() {
+  MinSjOptions o;
+  o.max_sweeps = 40;
+  o.good_enough = 0.6;
+  return o;
+}
+
+struct ImproveOptions {
+  double target_min_sj = 0.3;  // hexes below this scaled Jacobian (Verdict, in [-1, 1]) are bad
+  int rings = 2;               // node rings grown around the bad hexes in round 0 (r + rings later)
+  int max_rounds = 30;         // rounds at most
+  MinSjOptions optimizer = improve_optimizer_defaults();
+  int patience = 3;            // rounds a seed may stay bad without progress before it is given up
+};
+
+struct ImproveReport {
+  Index invalid_before = 0, invalid_after = 0;  // hexes not proven valid by the exact test
+  double min_sj_before = 0, min_sj_after = 0;   // scaled Jacobian with hexq.py's edge tolerance
+  Index worst_hex = kNone;       // after: the invalid hex of lowest scaled Jacobian, else the
+                                 // hex of minimum scaled Jacobian
+  Vec3 worst_point = Vec3::Zero();  // its centroid (mean of its corners)
+  Index nodes_moved = 0;         // nodes whose coordinates changed
+  int rounds = 0;                // rounds run
+  Index bad_before = 0, bad_after = 0;  // hexes invalid or below target_min_sj
+  Index patch_hexes = 0;         // hexes in the patches, summed over rounds
+  Index visits = 0;              // node visits of the optimizer, summed over rounds
+};
+
+// Smooths and untangles locally around hexes that are invalid (exact Bernstein test, quality.h
+// hex_valid_exact) or below target_min_sj, with vertex-owned nodes fixed, curve-owned nodes sliding
+// on their CAD curve, face-owned on their CAD face (parameters in the Owner kept up to date), volume
+// nodes free. Deterministic for any thread count. Returns kFailed naming the worst hex and its
+// position if some hex is still invalid, kWarning if all are valid but some is below
+// target_min_sj, kOk otherwise. `cad` may be null (curve- and face-owned nodes then stay fixed).
+Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& opt,
+                        ImproveReport& report, const Context& ctx = {});
+
+}  // namespace geode
