@@ -1,11 +1,17 @@
-// `geode quality MESH [--cad INPUT]`: measures any mesh in the four formats. Exits 3 (after the
-// report) when a hex is inverted or invalid by the exact test, so scripts can rely on the code.
+// `geode quality MESH [--cad INPUT] [--report r.html] [-o OUT [--order 2]]`: measures any mesh in
+// the four formats. Exits 3 (after the report) when a hex is inverted or invalid by the exact test,
+// so scripts can rely on the code. --report writes the HTML report (cli/report.h); -o writes the
+// mesh again (any format, with its scaled_jacobian in VTU), --order 2 as hex20/quad8 with the
+// mid-edge nodes projected onto --cad. Progress and tables on stderr unless --quiet.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
 
 #include "cli/command.h"
 #include "cli/load.h"
+#include "cli/order2_output.h"
+#include "cli/progress.h"
+#include "cli/report.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
@@ -16,18 +22,16 @@ namespace geode::cli {
 namespace {
 
 struct QualityArgs {
-  std::string mesh, cad, json, overlap = "keep";
+  std::string mesh, cad, json, overlap = "keep", report, output;
   int threads = 1;
+  int order = 1;
+  bool quiet = false;
 };
 
 // Distance to the CAD of the mesh's boundary nodes, relative to the CAD bounding-box diagonal;
 // adds `cad_distance` and `volume` to the summary.
-Status add_cad_figures(const QualityArgs& a, const Mesh& mesh, const HexQuality* hq,
-                       nlohmann::json& j, StageClock& clock, const Context& ctx) {
-  CadModel cad;
-  ImprintReport report;
-  Status s = load_cad(a.cad, a.overlap, cad, report, clock);
-  if (!s.ok()) return s;
+void add_cad_figures(const CadModel& cad, const Mesh& mesh, const HexQuality* hq,
+                     nlohmann::json& j, StageClock& clock, const Context& ctx) {
   clock.start("cad_distance");
   CadCheckOptions co;
   co.bbox_diagonal = cad.bbox().diagonal();
@@ -46,13 +50,37 @@ Status add_cad_figures(const QualityArgs& a, const Mesh& mesh, const HexQuality*
                                                 : 0.0}};
   }
   clock.stop();
-  return Status::Ok();
+}
+
+// -o OUT: the mesh again, second order with --order 2 (mid-edge nodes on the CAD when loaded).
+Status write_output(const QualityArgs& a, Mesh& mesh, const CadModel* cad,
+                    const std::vector<double>& quality, nlohmann::json& j, StageClock& clock,
+                    const Context& ctx) {
+  WriteOptions wo;
+  wo.cell_quality = quality;
+  Order2Output o2;
+  if (a.order == 2) {
+    clock.start("order2");
+    const Status s = apply_order(a.order, mesh, cad, o2, wo, j, ctx);
+    if (!s.ok()) return s;
+    if (s.code == StatusCode::kWarning) error_line(a.mesh + ": --order 2: " + s.message);
+  }
+  clock.start("write");
+  const Status s = write_mesh(a.output, mesh, wo);
+  clock.stop();
+  return s;
 }
 
 int run_quality(const QualityArgs& a) {
   StageClock clock;
+  Progress progress(a.quiet);
   Context ctx;
   ctx.threads = a.threads;
+  ctx.progress = progress.callback();
+  if (!a.output.empty() && mesh_format_of(a.output) == MeshFormat::kUnknown) {
+    error_line(a.output + ": unknown output format (use .exo, .e, .vtu, .msh or .inp)");
+    return 1;
+  }
   Mesh mesh;
   Status s = load_mesh(a.mesh, false, mesh, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
@@ -83,12 +111,32 @@ int run_quality(const QualityArgs& a) {
                        {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes}};
   }
   clock.stop();
+  CadModel cad;
   if (!a.cad.empty()) {
-    s = add_cad_figures(a, mesh, hexes ? &hq : nullptr, j, clock, ctx);
+    ImprintReport ir;
+    s = load_cad(a.cad, a.overlap, cad, ir, clock);
+    if (!s.ok()) { error_line(s.message); return exit_code(s); }
+    add_cad_figures(cad, mesh, hexes ? &hq : nullptr, j, clock, ctx);
+  }
+  const std::vector<double>& quality = hexes ? hq.scaled_jacobian : qq.scaled_jacobian;
+  if (!a.report.empty()) {
+    clock.start("report");
+    ReportOptions ro;
+    ro.quality = &quality;
+    ro.threads = a.threads;
+    add_resources(j, clock);  // the page shows the times so far
+    s = write_html_report(a.report, mesh, j, ro);
+    clock.stop();
+    if (!s.ok()) { error_line(s.message); return exit_code(s); }
+  }
+  if (!a.output.empty()) {
+    s = write_output(a, mesh, a.cad.empty() ? nullptr : &cad, quality, j, clock, ctx);
     if (!s.ok()) { error_line(s.message); return exit_code(s); }
   }
   add_resources(j, clock);
-  if (a.json != "-") std::cerr << summary_text(j);
+  progress.finish();
+  if (a.json != "-" && !a.quiet) std::cerr << summary_text(j);
+  if (a.json != "-") progress.print(quality_table(j) + stage_table(j));
   if (!emit_json(j, a.json)) return 4;
   const bool bad = hexes ? (hq.inverted > 0 || hq.invalid > 0) : qq.inverted > 0;
   if (bad) {
@@ -114,7 +162,16 @@ void add_quality(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"error", "subtract", "keep"}));
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
-  c->callback([a, &run] { run = [a] { return run_quality(*a); }; });
+  c->add_option("--report", a->report, "Write a self-contained HTML report (summary, histograms "
+                "per block, worst elements, 3D view of the boundary coloured by quality)");
+  c->add_option("-o,--output", a->output, "Write the mesh again (.exo/.e, .vtu, .msh, .inp), with "
+                "the scaled Jacobian per element in VTU");
+  add_order_option(c, a->order);
+  c->add_flag("-q,--quiet", a->quiet, "No progress, summary or tables on stderr (errors only)");
+  c->callback([a, &run] {
+    if (a->order == 2 && a->output.empty()) throw CLI::ValidationError("--order", "needs -o OUT");
+    run = [a] { return run_quality(*a); };
+  });
 }
 
 }  // namespace geode::cli

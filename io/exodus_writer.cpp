@@ -4,6 +4,7 @@
 //   one per CAD face (quad_block_id(), named "face<N>", or "unassigned").
 // - The element id map holds our element number (hex index + 1, then #hexes + quad index + 1), so
 //   read_exodus() restores the original order.
+// - With WriteOptions::order2: HEX20 and SHELL8 blocks in Exodus node order (io/order2_nodes.h).
 // - Side sets (Exodus side = side + 1, hex_table.h) and node sets with their names. Names are
 //   cut at 80 characters (the database's name length is raised from the default 32).
 // - Block CAD volumes and side-set CAD faces as the integer properties CAD_VOLUME and CAD_FACE.
@@ -21,6 +22,7 @@
 #include "io/exodus_common.h"
 #include "io/formats.h"
 #include "io/io_util.h"
+#include "io/order2_nodes.h"
 
 namespace geode::io {
 
@@ -91,26 +93,29 @@ struct Writer {
     return Status::Failed(path + ": cannot write Exodus " + what + ": " + exodus_error());
   }
 
-  Status blocks(const std::vector<ExoBlock>& blks, std::vector<int>& hex_pos) {
+  Status blocks(const std::vector<ExoBlock>& blks, const MidEdgeNodes* o2,
+                std::vector<int>& hex_pos) {
     std::vector<int> elem_map;
     hex_pos.assign(mesh.hexes.size(), 0);
     std::vector<std::string> names;
     for (const ExoBlock& b : blks) {
-      const int npe = b.hex ? 8 : 4;
-      if (ex_put_block(exoid, EX_ELEM_BLOCK, b.id, b.hex ? "HEX8" : "SHELL4", b.elems.size(), npe,
-                       0, 0, 0) < 0)
+      const int npe = b.hex ? (o2 ? 20 : 8) : (o2 ? 8 : 4);
+      const char* type = b.hex ? (o2 ? "HEX20" : "HEX8") : (o2 ? "SHELL8" : "SHELL4");
+      if (ex_put_block(exoid, EX_ELEM_BLOCK, b.id, type, b.elems.size(), npe, 0, 0, 0) < 0)
         return fail("element block");
       std::vector<int> conn;
       conn.reserve(b.elems.size() * npe);
+      std::vector<Index> el;
       for (Index e : b.elems) {
         if (b.hex) {
           hex_pos[e] = static_cast<int>(elem_map.size()) + 1;
-          for (Index v : mesh.hexes[e]) conn.push_back(v + 1);
+          hex_nodes(mesh, o2, e, kExodusHex20, el);
           elem_map.push_back(e + 1);
         } else {
-          for (Index v : mesh.quads[e]) conn.push_back(v + 1);
+          quad_nodes(mesh, o2, e, el);
           elem_map.push_back(static_cast<int>(mesh.hexes.size()) + e + 1);
         }
+        for (Index v : el) conn.push_back(v + 1);
       }
       if (!b.elems.empty() &&
           ex_put_conn(exoid, EX_ELEM_BLOCK, b.id, conn.data(), nullptr, nullptr) < 0)
@@ -208,7 +213,7 @@ struct Writer {
     char* cn[3] = {cx.data(), cy.data(), cz.data()};
     if (ex_put_coord_names(exoid, cn) < 0) return fail("coordinate names");
     std::vector<int> hex_pos;
-    Status s = blocks(blks, hex_pos);
+    Status s = blocks(blks, opt.order2, hex_pos);
     if (s.ok()) s = sets(hex_pos);
     if (s.ok()) s = qa(opt.title);
     if (s.ok()) s = owners();

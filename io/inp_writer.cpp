@@ -3,6 +3,7 @@
 // side set (lines "element, S<k>", faces per abaqus_faces.h); *NSET per node set. Labels are made
 // valid Abaqus names (letters, digits, '_', starting with a letter, at most 80 characters, unique);
 // exact ids and names go in "**geode" comment lines, which Abaqus ignores and read_inp() uses.
+// With WriteOptions::order2: C3D20 and S8R (io/order2_nodes.h).
 // Hex element id = hex index + 1; quad element id = #hexes + quad index + 1; node id = index + 1.
 #include <algorithm>
 #include <cctype>
@@ -13,6 +14,7 @@
 #include "io/abaqus_faces.h"
 #include "io/formats.h"
 #include "io/io_util.h"
+#include "io/order2_nodes.h"
 
 namespace geode::io {
 
@@ -50,7 +52,18 @@ void write_ids(std::string& o, const std::vector<std::int64_t>& ids) {
   }
 }
 
-void write_elements(std::string& o, const Mesh& mesh, Labels& labels) {
+// One element line: id, then the 1-based node ids. Abaqus allows at most 16 entries on a data
+// line, so a 20-node element continues on a second line (a line ending in a comma continues).
+void write_element(std::string& o, std::int64_t id, const std::vector<Index>& nodes) {
+  append_int(o, id);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    o += i == 15 ? ",\n" : ", ";
+    append_int(o, std::int64_t(nodes[i]) + 1);
+  }
+  o += '\n';
+}
+
+void write_elements(std::string& o, const Mesh& mesh, const MidEdgeNodes* o2, Labels& labels) {
   std::vector<std::vector<Index>> of_block(mesh.blocks.size());
   for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
     of_block[mesh.hex_block[h]].push_back(static_cast<Index>(h));
@@ -59,15 +72,12 @@ void write_elements(std::string& o, const Mesh& mesh, Labels& labels) {
     o += "**geode block id=" + std::to_string(blk.id) + " volume=" + std::to_string(blk.volume) +
          " scheme=" + (blk.scheme.empty() ? "-" : one_line(blk.scheme)) +
          " name=" + one_line(blk.name) + "\n";
-    o += "*ELEMENT, TYPE=C3D8, ELSET=" + labels.make(blk.name, "BLOCK" + std::to_string(blk.id)) +
-         "\n";
+    o += std::string("*ELEMENT, TYPE=") + (o2 ? "C3D20" : "C3D8") +
+         ", ELSET=" + labels.make(blk.name, "BLOCK" + std::to_string(blk.id)) + "\n";
+    std::vector<Index> el;
     for (Index h : of_block[b]) {
-      append_int(o, static_cast<std::int64_t>(h) + 1);
-      for (Index v : mesh.hexes[h]) {
-        o += ", ";
-        append_int(o, std::int64_t(v) + 1);
-      }
-      o += '\n';
+      hex_nodes(mesh, o2, h, kAbaqusHex20, el);
+      write_element(o, static_cast<std::int64_t>(h) + 1, el);
     }
   }
   std::vector<Index> faces(mesh.quads.size(), kNone);
@@ -82,15 +92,12 @@ void write_elements(std::string& o, const Mesh& mesh, Labels& labels) {
   for (std::size_t k = 0; k < distinct.size(); ++k) {
     const Index f = distinct[k];
     o += "**geode quads face=" + std::to_string(f) + "\n";
-    o += "*ELEMENT, TYPE=S4, ELSET=" +
+    o += std::string("*ELEMENT, TYPE=") + (o2 ? "S8R" : "S4") + ", ELSET=" +
          labels.make(f >= 0 ? "face" + std::to_string(f) : "unassigned", "QUADS") + "\n";
+    std::vector<Index> el;
     for (Index q : of_face[k]) {
-      append_int(o, static_cast<std::int64_t>(mesh.hexes.size() + q) + 1);
-      for (Index v : mesh.quads[q]) {
-        o += ", ";
-        append_int(o, std::int64_t(v) + 1);
-      }
-      o += '\n';
+      quad_nodes(mesh, o2, q, el);
+      write_element(o, static_cast<std::int64_t>(mesh.hexes.size() + q) + 1, el);
     }
   }
 }
@@ -112,7 +119,7 @@ Status write_inp(const std::string& tmp_path, const std::string& path, const Mes
     append_double(o, mesh.nodes.z[i]);
     o += '\n';
   }
-  write_elements(o, mesh, labels);
+  write_elements(o, mesh, opt.order2, labels);
   for (const SideSet& ss : mesh.side_sets) {
     o += "**geode sideset id=" + std::to_string(ss.id) +
          " cad_face=" + std::to_string(ss.cad_face) + " name=" + one_line(ss.name) + "\n";

@@ -9,6 +9,7 @@
 
 #include "io/atomic_file.h"
 #include "io/formats.h"
+#include "io/order2_nodes.h"
 #include "io/io_util.h"
 
 namespace geode {
@@ -116,6 +117,10 @@ Status check_for_write(const std::string& path, const Mesh& mesh, const WriteOpt
     for (std::size_t j = 0; j < i; ++j)
       if (mesh.blocks[i].id == mesh.blocks[j].id || mesh.blocks[i].id <= 0)
         return Status::Internal(path + ": block ids must be positive and distinct");
+  if (opt.order2) {
+    Status s = io::check_order2(path, mesh, *opt.order2);
+    if (!s.ok()) return s;
+  }
   if (!mesh.quad_face.empty() && mesh.quad_face.size() != mesh.quads.size())
     return Status::Internal(path + ": quad_face size differs from the number of quads");
   for (const SideSet& ss : mesh.side_sets) {

@@ -5,6 +5,7 @@
 // hexes writes its quads instead, one surface entity per CAD face (tag and physical tag face+1,
 // name "face<N>"; quads of unknown face in one more entity named "unassigned"). Not written: the
 // quads of a mesh that also has hexes, node sets, node owners, block schemes and volumes.
+// With WriteOptions::order2: hex20 (17) and quad8 (16) in Gmsh's node order (io/order2_nodes.h).
 // Nodes are classified on the first entity whose elements use them; node tag = index + 1,
 // hex tag = index + 1.
 #include <algorithm>
@@ -15,6 +16,7 @@
 
 #include "io/formats.h"
 #include "io/io_util.h"
+#include "io/order2_nodes.h"
 #include "mesher/core/hex_table.h"
 
 namespace geode::io {
@@ -26,9 +28,15 @@ struct Entity {
   Index tag = 0;       // entity tag
   Index physical = 0;  // physical group tag
   std::string name;
-  int type = 5;  // Gmsh element type: 5 hex, 3 quad
+  int type = 5;  // Gmsh element type: 5 hex, 3 quad, 17 hex20, 16 quad8
+  int npe = 8;   // nodes per element
   std::vector<std::int64_t> elem_tags;
-  std::vector<std::array<Index, 8>> elems;  // first 4 used for quads
+  std::vector<Index> conn;  // npe node indices per element, in Gmsh's node order
+  std::size_t size() const { return elem_tags.size(); }
+  void add(std::int64_t tag, const std::vector<Index>& nodes) {
+    elem_tags.push_back(tag);
+    conn.insert(conn.end(), nodes.begin(), nodes.end());
+  }
 };
 
 std::string quoted(const std::string& s) {
@@ -37,22 +45,22 @@ std::string quoted(const std::string& s) {
   return o + "\"";
 }
 
-std::vector<Entity> make_entities(const Mesh& mesh) {
+std::vector<Entity> make_entities(const Mesh& mesh, const MidEdgeNodes* o2) {
   std::vector<Entity> ents;
   std::vector<int> of_block(mesh.blocks.size(), -1);
   for (std::size_t b = 0; b < mesh.blocks.size(); ++b) {
     Entity e;
     e.tag = e.physical = mesh.blocks[b].id;
     e.name = mesh.blocks[b].name.empty() ? "block" + std::to_string(e.tag) : mesh.blocks[b].name;
+    e.type = o2 ? 17 : 5;
+    e.npe = o2 ? 20 : 8;
     of_block[b] = static_cast<int>(ents.size());
     ents.push_back(std::move(e));
   }
-  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
-    Entity& e = ents[of_block[mesh.hex_block[h]]];
-    e.elem_tags.push_back(static_cast<std::int64_t>(h) + 1);
-    std::array<Index, 8> c;
-    std::copy(mesh.hexes[h].begin(), mesh.hexes[h].end(), c.begin());
-    e.elems.push_back(c);
+  std::vector<Index> el;
+  for (Index h = 0; h < mesh.num_hexes(); ++h) {
+    hex_nodes(mesh, o2, h, kGmshHex20, el);
+    ents[of_block[mesh.hex_block[h]]].add(static_cast<std::int64_t>(h) + 1, el);
   }
   std::int64_t next_tag = static_cast<std::int64_t>(mesh.hexes.size()) + 1;
   if (!mesh.hexes.empty()) {
@@ -60,15 +68,14 @@ std::vector<Entity> make_entities(const Mesh& mesh) {
       const SideSet& ss = mesh.side_sets[k];
       Entity e;
       e.dim = 2;
-      e.type = 3;
+      e.type = o2 ? 16 : 3;
+      e.npe = o2 ? 8 : 4;
       e.tag = static_cast<Index>(k) + 1;
       e.physical = ss.id;
       e.name = ss.name.empty() ? "sideset" + std::to_string(ss.id) : ss.name;
       for (std::size_t i = 0; i < ss.hex.size(); ++i) {
-        std::array<Index, 8> c{};
-        for (int j = 0; j < 4; ++j) c[j] = mesh.hexes[ss.hex[i]][kHexFaces[ss.side[i]][j]];
-        e.elems.push_back(c);
-        e.elem_tags.push_back(next_tag++);
+        hex_side_nodes(mesh, o2, ss.hex[i], ss.side[i], el);
+        e.add(next_tag++, el);
       }
       ents.push_back(std::move(e));
     }
@@ -86,17 +93,16 @@ std::vector<Entity> make_entities(const Mesh& mesh) {
   for (Index f : distinct) {
     Entity e;
     e.dim = 2;
-    e.type = 3;
+    e.type = o2 ? 16 : 3;
+    e.npe = o2 ? 8 : 4;
     e.tag = e.physical = f >= 0 ? f + 1 : max_face + 2;
     e.name = f >= 0 ? "face" + std::to_string(f) : "unassigned";
     ents.push_back(std::move(e));
   }
   for (std::size_t q = 0; q < faces.size(); ++q) {
     std::size_t k = std::lower_bound(distinct.begin(), distinct.end(), faces[q]) - distinct.begin();
-    std::array<Index, 8> c{};
-    std::copy(mesh.quads[q].begin(), mesh.quads[q].end(), c.begin());
-    ents[first + k].elems.push_back(c);
-    ents[first + k].elem_tags.push_back(static_cast<std::int64_t>(q) + 1);
+    quad_nodes(mesh, o2, static_cast<Index>(q), el);
+    ents[first + k].add(static_cast<std::int64_t>(q) + 1, el);
   }
   return ents;
 }
@@ -110,16 +116,14 @@ void write_entities(std::string& o, const Mesh& mesh, const std::vector<Entity>&
       if (e.dim != dim) continue;
       const double inf = std::numeric_limits<double>::infinity();
       std::array<double, 6> box{inf, inf, inf, -inf, -inf, -inf};
-      const int nc = e.type == 5 ? 8 : 4;
-      for (const auto& c : e.elems)
-        for (int j = 0; j < nc; ++j) {
-          const Vec3 p = mesh.nodes.point(c[j]);
-          for (int a = 0; a < 3; ++a) {
-            box[a] = std::min(box[a], p[a]);
-            box[3 + a] = std::max(box[3 + a], p[a]);
-          }
+      for (Index n : e.conn) {
+        const Vec3 p = mesh.nodes.point(n);
+        for (int a = 0; a < 3; ++a) {
+          box[a] = std::min(box[a], p[a]);
+          box[3 + a] = std::max(box[3 + a], p[a]);
         }
-      if (e.elems.empty()) box.fill(0.0);
+      }
+      if (e.conn.empty()) box.fill(0.0);
       append_int(o, e.tag);
       for (double b : box) {
         o += ' ';
@@ -136,10 +140,8 @@ void write_nodes(std::string& o, const Mesh& mesh, const std::vector<Entity>& en
   const Index nn = mesh.nodes.size();
   std::vector<int> owner(nn, -1);
   for (std::size_t k = 0; k < ents.size(); ++k) {
-    const int nc = ents[k].type == 5 ? 8 : 4;
-    for (const auto& c : ents[k].elems)
-      for (int j = 0; j < nc; ++j)
-        if (owner[c[j]] < 0) owner[c[j]] = static_cast<int>(k);
+    for (Index n : ents[k].conn)
+      if (owner[n] < 0) owner[n] = static_cast<int>(k);
   }
   for (Index i = 0; i < nn; ++i)
     if (owner[i] < 0) owner[i] = 0;  // unused nodes: on the first entity
@@ -172,21 +174,20 @@ void write_nodes(std::string& o, const Mesh& mesh, const std::vector<Entity>& en
 void write_elements(std::string& o, const std::vector<Entity>& ents) {
   std::size_t nblocks = 0, ne = 0;
   for (const Entity& e : ents) {
-    nblocks += !e.elems.empty();
-    ne += e.elems.size();
+    nblocks += e.size() > 0;
+    ne += e.size();
   }
   o += "$Elements\n" + std::to_string(nblocks) + " " + std::to_string(ne) + " 1 " +
        std::to_string(ne) + "\n";
   for (const Entity& e : ents) {
-    if (e.elems.empty()) continue;
+    if (e.size() == 0) continue;
     o += std::to_string(e.dim) + " " + std::to_string(e.tag) + " " + std::to_string(e.type) + " " +
-         std::to_string(e.elems.size()) + "\n";
-    const int nc = e.type == 5 ? 8 : 4;
-    for (std::size_t i = 0; i < e.elems.size(); ++i) {
+         std::to_string(e.size()) + "\n";
+    for (std::size_t i = 0; i < e.size(); ++i) {
       append_int(o, e.elem_tags[i]);
-      for (int j = 0; j < nc; ++j) {
+      for (int j = 0; j < e.npe; ++j) {
         o += ' ';
-        append_int(o, std::int64_t(e.elems[i][j]) + 1);
+        append_int(o, std::int64_t(e.conn[i * e.npe + j]) + 1);
       }
       o += '\n';
     }
@@ -197,8 +198,8 @@ void write_elements(std::string& o, const std::vector<Entity>& ents) {
 }  // namespace
 
 Status write_msh(const std::string& tmp_path, const std::string& path, const Mesh& mesh,
-                 const WriteOptions&) {
-  std::vector<Entity> ents = make_entities(mesh);
+                 const WriteOptions& opt) {
+  std::vector<Entity> ents = make_entities(mesh, opt.order2);
   std::string o = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n";
   o += std::to_string(ents.size()) + "\n";
   for (const Entity& e : ents)

@@ -2,7 +2,8 @@
 // data in base64 (each array: base64 of its UInt64 byte count followed by its little-endian bytes),
 // no compression. Not raw binary: meshio 5.0 (hence hexq.py) mislocates small arrays of raw
 // appended files when it re-bases their offsets, so raw files with empty sets failed to read.
-// Hexes are VTK_HEXAHEDRON (12) and quads VTK_QUAD (9) in our own corner order, which is VTK's.
+// Hexes are VTK_HEXAHEDRON (12) and quads VTK_QUAD (9) in our own corner order, which is VTK's;
+// with WriteOptions::order2, VTK_QUADRATIC_HEXAHEDRON (25) and VTK_QUADRATIC_QUAD (23).
 //
 // Arrays: point data owner_dim, owner_id (Int32), owner_u, owner_v (Float64); cell data block
 // (the Block::id of a hex, 0 for quads), cad_face (quads; -1 for hexes), scaled_jacobian when
@@ -19,6 +20,7 @@
 
 #include "io/formats.h"
 #include "io/io_util.h"
+#include "io/order2_nodes.h"
 #include "io/vtu_data.h"
 
 namespace geode::io {
@@ -168,7 +170,7 @@ std::vector<Array> cell_arrays(const Mesh& mesh, const WriteOptions& opt) {
   return c;
 }
 
-std::vector<Array> geometry_arrays(const Mesh& mesh, Array& points) {
+std::vector<Array> geometry_arrays(const Mesh& mesh, const WriteOptions& opt, Array& points) {
   const Nodes& nd = mesh.nodes;
   std::vector<double> xyz(3 * static_cast<std::size_t>(nd.size()));
   for (Index i = 0; i < nd.size(); ++i) {
@@ -179,16 +181,20 @@ std::vector<Array> geometry_arrays(const Mesh& mesh, Array& points) {
   points = make_array("Float64", "Points", xyz, 3);
   std::vector<std::int64_t> conn, offsets;
   std::vector<std::uint8_t> types;
-  conn.reserve(8 * mesh.hexes.size() + 4 * mesh.quads.size());
-  for (const Hex& h : mesh.hexes) {
-    for (Index v : h) conn.push_back(v);
+  const bool o2 = opt.order2 != nullptr;
+  conn.reserve((o2 ? 20 : 8) * mesh.hexes.size() + (o2 ? 8 : 4) * mesh.quads.size());
+  std::vector<Index> el;
+  for (Index h = 0; h < mesh.num_hexes(); ++h) {
+    hex_nodes(mesh, opt.order2, h, kVtkHex20, el);
+    conn.insert(conn.end(), el.begin(), el.end());
     offsets.push_back(static_cast<std::int64_t>(conn.size()));
-    types.push_back(12);
+    types.push_back(o2 ? 25 : 12);  // VTK_QUADRATIC_HEXAHEDRON, VTK_HEXAHEDRON
   }
-  for (const Quad& q : mesh.quads) {
-    for (Index v : q) conn.push_back(v);
+  for (Index q = 0; q < mesh.num_quads(); ++q) {
+    quad_nodes(mesh, opt.order2, q, el);
+    conn.insert(conn.end(), el.begin(), el.end());
     offsets.push_back(static_cast<std::int64_t>(conn.size()));
-    types.push_back(9);
+    types.push_back(o2 ? 23 : 9);  // VTK_QUADRATIC_QUAD, VTK_QUAD
   }
   return {make_array("Int64", "connectivity", conn), make_array("Int64", "offsets", offsets),
           make_array("UInt8", "types", types)};
@@ -203,7 +209,7 @@ Status write_vtu(const std::string& tmp_path, const std::string& path, const Mes
   std::vector<Array> field = field_arrays(mesh), pdata = point_arrays(mesh.nodes),
                      cdata = cell_arrays(mesh, opt);
   Array points;
-  std::vector<Array> cells = geometry_arrays(mesh, points);
+  std::vector<Array> cells = geometry_arrays(mesh, opt, points);
   std::uint64_t off = 0;
   std::string x =
       "<?xml version=\"1.0\"?>\n"
