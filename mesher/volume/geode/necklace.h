@@ -17,13 +17,11 @@
 
 #include "mesher/core/mesh.h"
 #include "mesher/core/status.h"
+#include "mesher/volume/geode/template.h"
 
 namespace geode {
 
-struct CanonicalTemplate {
-  std::vector<Vec3> points;                   // in the unit cube
-  std::vector<std::array<int, 8>> hexes;      // VTK order, indices into points
-};
+// CanonicalTemplate: template.h.
 
 struct NecklaceHex {
   Index hex = kNone;     // host hex (index into the host mesh)

@@ -4,12 +4,12 @@
 // diced tet mesh), filled with 26 hexes. Published counts: 48 nodes (32 boundary, 16 inside),
 // 114 edges, 93 faces of which 30 on the boundary.
 //
-// STATUS: this file defines the template's prescribed boundary (the interface it must meet) and a
-// checker for a candidate filling. The 26-hex connectivity itself has NOT been derived yet (see
-// the notes in template.cpp for what the derivation established so far; the search tool is
-// bench/template_search, target geode_template_search). The parts that do not
-// depend on it exist: placement and local optimization (template_instantiate.h,
-// template_optimize.h) and the necklace node merging (necklace.h).
+// The 26-hex filling was derived by a complete-by-shelling search (bench/template_search, after
+// Verhetsel, Pellerin and Remacle 2019) over the bottom-fan side pattern; its embedding by
+// optimize_template_embedding (template_embedding.h). It has every published count, and its
+// symmetry is the half turn about the vertical axis (which maps the top diagonal onto itself and
+// swaps the two top triangles), not the reflection through the diagonal's vertical plane that the
+// published template has: it is a different filling with the same counts (see template.cpp).
 //
 // Canonical frame: the unit cube, VTK corners (hex_table.h); bottom z = 0 (side 4), top z = 1
 // (side 5). Diagonal 0 splits the top along corners 4-6, diagonal 1 along corners 5-7. The four
@@ -45,6 +45,21 @@ TemplateBoundary transition_template_boundary(int diagonal, SidePattern pattern)
 // angle at an edge midpoint, mirror-symmetric), each as 5 quads over the local labels
 // 0 A0, 1 Am, 2 A1, 3 B1, 4 Bm, 5 B0, 6..8 inner nodes; found by exhaustive enumeration.
 std::vector<std::array<std::array<int, 4>, 5>> symmetric_side_patterns();
+
+// A template in its canonical frame (the unit cube, top = side 5 at z = 1).
+struct CanonicalTemplate {
+  std::vector<Vec3> points;                   // in the unit cube
+  std::vector<std::array<int, 8>> hexes;      // VTK order, indices into points
+};
+
+// The transition template with the recorded optimized embedding, top split on `diagonal`
+// (0: corners 4-6, 1: corners 5-7; diagonal 1 is diagonal 0 turned a quarter about the vertical
+// axis). Points 0..31 are transition_template_boundary(diagonal, kBottomFan)'s nodes (same order,
+// side inner nodes moved to the optimized positions), 32..47 the inside nodes.
+CanonicalTemplate transition_template(int diagonal);
+
+// The 26 hexes over that numbering for diagonal 0, as the search found them.
+const std::vector<std::array<int, 8>>& transition_template_hexes();
 
 // What check_transition_template measured.
 struct TemplateReport {

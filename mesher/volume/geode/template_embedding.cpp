@@ -59,6 +59,31 @@ bool side_frame(const Vec3& p, int& along) {
   return false;
 }
 
+// The parameterization of boundary node p: side inner nodes depend on (s, t, t_c) = q[0..2]
+// (their current values are written to q when q is given), every other boundary node is fixed.
+Param boundary_param(const Vec3& p, std::vector<double>* q) {
+  Param n;
+  n.base = p;
+  int along = -1;
+  if (!side_frame(p, along)) return n;
+  Vec3 da = Vec3::Zero();
+  da[along] = 1.0;
+  n.base.z() = 0.0;
+  if (std::abs(p[along] - 0.5) < kTol) {  // C: on the mid-line
+    n.terms = {{2, Vec3::UnitZ()}};
+    if (q) (*q)[2] = p.z();
+  } else {  // L at (s, t) or its mirror R at (1 - s, t)
+    const bool low = p[along] < 0.5;
+    n.base[along] = low ? 0.0 : 1.0;
+    n.terms = {{0, low ? da : Vec3(-da)}, {1, Vec3::UnitZ()}};
+    if (q) {
+      (*q)[0] = low ? p[along] : 1.0 - p[along];
+      (*q)[1] = p.z();
+    }
+  }
+  return n;
+}
+
 Problem build(const std::vector<Vec3>& boundary, const std::vector<std::array<int, 8>>& hexes,
               int num_inner, std::vector<double>& q) {
   Problem pr;
@@ -66,26 +91,7 @@ Problem build(const std::vector<Vec3>& boundary, const std::vector<std::array<in
   const int nb = static_cast<int>(boundary.size());
   pr.nodes.resize(nb + num_inner);
   q.assign(3 + 3 * num_inner, 0.0);
-  for (int i = 0; i < nb; ++i) {
-    const Vec3& p = boundary[i];
-    Param& n = pr.nodes[i];
-    n.base = p;
-    int along = -1;
-    if (!side_frame(p, along)) continue;
-    Vec3 da = Vec3::Zero();
-    da[along] = 1.0;
-    n.base.z() = 0.0;
-    if (std::abs(p[along] - 0.5) < kTol) {  // C: on the mid-line
-      n.terms = {{2, Vec3::UnitZ()}};
-      q[2] = p.z();
-    } else {  // L at (s, t) or its mirror R at (1 - s, t)
-      const bool low = p[along] < 0.5;
-      n.base[along] = low ? 0.0 : 1.0;
-      n.terms = {{0, low ? da : Vec3(-da)}, {1, Vec3::UnitZ()}};
-      q[0] = low ? p[along] : 1.0 - p[along];
-      q[1] = p.z();
-    }
-  }
+  for (int i = 0; i < nb; ++i) pr.nodes[i] = boundary_param(boundary[i], &q);
   for (int i = 0; i < num_inner; ++i) {
     const int k = 3 + 3 * i;
     pr.nodes[nb + i].terms = {{k, Vec3::UnitX()}, {k + 1, Vec3::UnitY()}, {k + 2, Vec3::UnitZ()}};
@@ -174,6 +180,18 @@ std::vector<double> lp_step(const Problem& pr, std::vector<double> q, const std:
 }
 
 }  // namespace
+
+std::vector<Vec3> place_side_nodes(const std::vector<Vec3>& boundary,
+                                   const std::array<double, 3>& side) {
+  std::vector<double> q = {side[0], side[1], side[2]};
+  std::vector<Vec3> out(boundary.size());
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    const Param n = boundary_param(boundary[i], nullptr);
+    out[i] = n.base;
+    for (const auto& [k, d] : n.terms) out[i] += q[k] * d;
+  }
+  return out;
+}
 
 EmbeddingResult optimize_template_embedding(const std::vector<Vec3>& boundary,
                                             const std::vector<std::array<int, 8>>& hexes,

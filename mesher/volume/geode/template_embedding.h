@@ -43,4 +43,9 @@ EmbeddingResult optimize_template_embedding(const std::vector<Vec3>& boundary,
                                             int num_inner, const EmbeddingOptions& opt = {});
 
 
+// The boundary nodes with every side inner node moved to (s, t), (0.5, t_c), (1 - s, t) of its
+// face (side = {s, t, t_c}); other nodes unchanged.
+std::vector<Vec3> place_side_nodes(const std::vector<Vec3>& boundary,
+                                   const std::array<double, 3>& side);
+
 }  // namespace geode

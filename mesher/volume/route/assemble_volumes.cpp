@@ -1,0 +1,63 @@
+#include "mesher/volume/route/assemble_volumes.h"
+
+#include <string>
+
+namespace geode {
+
+void start_assembly(const Mesh& surface, Mesh& assembly) {
+  assembly = Mesh{};
+  assembly.nodes = surface.nodes;
+}
+
+Status append_volume_mesh(const Mesh& vm, Index surface_nodes, Mesh& a) {
+  if (vm.nodes.size() < surface_nodes || a.nodes.size() < surface_nodes)
+    return Status::BadInput("volume mesh does not start with the " + std::to_string(surface_nodes) +
+                            " surface nodes");
+  std::vector<Index> map(vm.nodes.size());
+  for (Index n = 0; n < vm.nodes.size(); ++n)
+    map[n] = n < surface_nodes ? n : a.nodes.add(vm.nodes.point(n), vm.nodes.owner(n));
+  const Index block = static_cast<Index>(a.blocks.size());
+  Block b = vm.blocks.empty() ? Block{} : vm.blocks[0];
+  b.id = block + 1;
+  a.blocks.push_back(b);
+  for (const Hex& h : vm.hexes) {
+    Hex g;
+    for (int c = 0; c < 8; ++c) g[c] = map[h[c]];
+    a.hexes.push_back(g);
+    a.hex_block.push_back(block);
+  }
+  return Status::Ok();
+}
+
+std::vector<Index> compact_unused_nodes(Mesh& mesh) {
+  std::vector<char> used(mesh.nodes.size(), 0);
+  for (const Hex& h : mesh.hexes)
+    for (Index n : h) used[n] = 1;
+  std::vector<Index> map(mesh.nodes.size(), kNone);
+  Nodes kept;
+  for (Index n = 0; n < mesh.nodes.size(); ++n)
+    if (used[n]) map[n] = kept.add(mesh.nodes.point(n), mesh.nodes.owner(n));
+  mesh.nodes = std::move(kept);
+  for (Hex& h : mesh.hexes)
+    for (Index& n : h) n = map[n];
+  std::vector<Quad> quads;
+  std::vector<Index> qf;
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q) {
+    Quad k = mesh.quads[q];
+    bool ok = true;
+    for (Index& n : k) { n = map[n]; ok = ok && n != kNone; }
+    if (!ok) continue;
+    quads.push_back(k);
+    if (q < mesh.quad_face.size()) qf.push_back(mesh.quad_face[q]);
+  }
+  mesh.quads = std::move(quads);
+  mesh.quad_face = std::move(qf);
+  for (NodeSet& s : mesh.node_sets) {
+    std::vector<Index> nn;
+    for (Index n : s.nodes) if (map[n] != kNone) nn.push_back(map[n]);
+    s.nodes = std::move(nn);
+  }
+  return map;
+}
+
+}  // namespace geode

@@ -1,0 +1,101 @@
+// End to end without the CLI: a catalogue model is loaded (geometry/cad_model.h), its surfaces
+// meshed (mesh_surfaces.h), every volume routed (classify_volume.h) and meshed by its scheme
+// (map_volume.h, sweep_volume.h), the blocks joined (assemble_volumes.h) and checked: every hex
+// valid by the exact test, the hex boundary closed and oriented, nodes on their CAD owners.
+// With GEODE_TOOLBOX_OUT set, each mesh is written there as <model>.vtu for hexq.py.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+
+#include "io/mesh_io.h"
+#include "mesher/core/quality.h"
+#include "mesher/core/validate.h"
+#include "mesher/volume/map/map_volume.h"
+#include "mesher/volume/route/assemble_volumes.h"
+#include "mesher/volume/route/classify_volume.h"
+#include "mesher/volume/sweep/sweep_volume.h"
+#include "tests/volume_map/toolbox_fixture.h"
+
+namespace geode {
+namespace {
+
+struct Case {
+  const char* file;
+  double size;                 // model units
+  VolumeScheme expected;       // the routing every volume must get
+  double min_sj;               // lower bound asserted on the routed scheme's hexes
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file; }
+
+class ToolboxModel : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ToolboxModel, RoutesAndMeshesValid) {
+  const Case& c = GetParam();
+  const std::string path = test::model_path(c.file);
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
+  CadModel cad;
+  Mesh surface;
+  SurfaceMeshReport srep;
+  const Status s = test::load_and_mesh(path, c.size, cad, surface, srep);
+  if (!s.ok()) GTEST_SKIP() << "surface meshing failed (not the toolbox): " << s.message;
+  Mesh all;
+  start_assembly(surface, all);
+  for (Index v = 0; v < cad.num_volumes(); ++v) {
+    const VolumeRoute r = classify_volume(cad, v);
+    EXPECT_EQ(r.scheme, c.expected) << "volume " << v << ": " << r.reason;
+    Mesh out;
+    Status ms;
+    if (r.scheme == VolumeScheme::kMap) {
+      MapReport mr;
+      ms = mesh_volume_map(cad, v, surface, {}, out, &mr);
+      std::cout << c.file << " volume " << v << " map " << mr.dims[0] << "x" << mr.dims[1] << "x"
+                << mr.dims[2] << (mr.submap ? " submap" : "") << " hexes " << mr.hexes
+                << " min_sj " << mr.min_sj << " mean_sj " << mr.mean_sj << "\n";
+    } else if (r.scheme == VolumeScheme::kSweep) {
+      SweepReport sr;
+      ms = mesh_volume_sweep(cad, v, r.source, r.target, surface, {}, out, &sr);
+      std::cout << c.file << " volume " << v << " sweep " << r.source << "->" << r.target
+                << " layers " << sr.layers << " hexes " << sr.hexes << " min_sj " << sr.min_sj
+                << " mean_sj " << sr.mean_sj << " residual " << sr.max_residual_rel << "\n";
+    } else {
+      continue;
+    }
+    ASSERT_TRUE(ms.ok()) << ms.message;
+    ASSERT_TRUE(append_volume_mesh(out, surface.nodes.size(), all).ok());
+  }
+  compact_unused_nodes(all);
+  ASSERT_GT(all.num_hexes(), 0);
+  const HexQuality hq = hex_quality(all);
+  EXPECT_EQ(hq.invalid, 0u);
+  EXPECT_GE(hq.sj.min, c.min_sj);
+  EXPECT_TRUE(check_watertight(all).ok());
+  CadCheckOptions co;
+  co.bbox_diagonal = cad.bbox().diagonal();
+  EXPECT_EQ(check_cad(all, cad, co).off_owner, 0u);
+  std::cout << c.file << ": " << all.num_hexes() << " hexes, min sj " << hq.sj.min << ", mean "
+            << hq.sj.mean << "\n";
+  if (const char* dir = std::getenv("GEODE_TOOLBOX_OUT")) {
+    Mesh w = all;
+    w.quads.clear();
+    w.quad_face.clear();
+    const std::string stem = std::filesystem::path(c.file).stem().string();
+    EXPECT_TRUE(write_mesh(std::string(dir) + "/" + stem + ".vtu", w).ok());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Catalogue, ToolboxModel,
+    ::testing::Values(Case{"boxes8.brep", 1.0, VolumeScheme::kMap, 0.9},
+                      Case{"cylinder.brep", 20.0, VolumeScheme::kSweep, 0.2},
+                      Case{"square_duct.brep", 40.0, VolumeScheme::kSweep, 0.2},
+                      Case{"bent_pipe.brep", 5.0, VolumeScheme::kSweep, 0.2},
+                      Case{"sg1_revolved.stp", 4.0, VolumeScheme::kSweep, 0.2}),
+    [](const ::testing::TestParamInfo<Case>& i) {
+      return std::filesystem::path(i.param.file).stem().string();
+    });
+
+}  // namespace
+}  // namespace geode
