@@ -239,7 +239,7 @@ Status insert_layers(const Mesh& mesh, const std::vector<HexSide>& sides, const 
     if (g.border) ++r.border_nodes;
     r.total_max = std::max(r.total_max, depth(o, g.height, N) * g.o.norm());
     for (int k = 1; k <= N; ++k) {
-      Vec3 x = x0 - depth(o, g.height, k) * g.o;
+      Vec3 x = x0 + depth(o, g.height, k) * g.o;  // o points inward
       Owner ow{OwnerDim::kVolume, vol, 0, 0};
       if (g.border && !to_border(cad, g, x0, x, ow)) ++r.projection_failures;
       out.nodes.set_point(level(c, k), x);
