@@ -8,3 +8,7 @@ add_executable(geode_template_search template_search/search.cpp
                ${CMAKE_SOURCE_DIR}/mesher/volume/geode/template.cpp)
 target_include_directories(geode_template_search PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(geode_template_search PRIVATE Eigen3::Eigen)
+
+# Local untangling and smoothing of a perturbed 1M-hex grid (mesher/volume/improve.h).
+add_executable(geode_bench_improve improve.cpp)
+target_link_libraries(geode_bench_improve PRIVATE geode_mesher)

@@ -6,10 +6,12 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <limits>
 #include <string>
 
+#include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
 #include "mesher/core/topology.h"
 
@@ -89,9 +91,32 @@ std::vector<Index> grow_patch(const std::vector<Index>& seeds, int rings,
   return patch;
 }
 
+// True when node n lies on a hex side that no other hex shares (the mesh boundary): checked on
+// the sides through n of the hexes around n, so no global face table is needed.
+bool on_boundary(const std::vector<Hex>& hexes, const NodeHexes& star, Index n) {
+  auto side_key = [&](Index h, int s) {
+    std::array<Index, 4> k;
+    for (int c = 0; c < 4; ++c) k[c] = hexes[h][kHexFaces[s][c]];
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  for (Index j = star.offsets[n]; j < star.offsets[n + 1]; ++j) {
+    const Index h = star.hexes[j];
+    for (int s = 0; s < 6; ++s) {
+      const std::array<Index, 4> key = side_key(h, s);
+      if (!std::binary_search(key.begin(), key.end(), n)) continue;
+      int uses = 0;
+      for (Index i = star.offsets[n]; i < star.offsets[n + 1]; ++i)
+        for (int t = 0; t < 6; ++t) uses += side_key(star.hexes[i], t) == key;
+      if (uses < 2) return true;
+    }
+  }
+  return false;
+}
+
 // How a node may move (improve.h, step 2).
-NodeMove node_move(const Nodes& nodes, Index n, const CadQuery* cad,
-                   const std::vector<char>& on_boundary) {
+NodeMove node_move(const Mesh& mesh, const NodeHexes& star, Index n, const CadQuery* cad) {
+  const Nodes& nodes = mesh.nodes;
   switch (nodes.owner_dim[n]) {
     case OwnerDim::kVertex: return NodeMove::fixed();
     case OwnerDim::kCurve:
@@ -99,25 +124,12 @@ NodeMove node_move(const Nodes& nodes, Index n, const CadQuery* cad,
     case OwnerDim::kVolume: return NodeMove::free();
     case OwnerDim::kNone: break;
   }
-  return on_boundary[n] ? NodeMove::fixed() : NodeMove::free();
-}
-
-// Nodes on the mesh boundary (built only when some node has no owner).
-std::vector<char> boundary_nodes(const Mesh& mesh, const Context& ctx) {
-  std::vector<char> on(mesh.nodes.size(), 0);
-  if (std::none_of(mesh.nodes.owner_dim.begin(), mesh.nodes.owner_dim.end(),
-                   [](OwnerDim d) { return d == OwnerDim::kNone; }))
-    return on;
-  const BoundaryFaces b = boundary_faces(build_faces(mesh.hexes, ctx));
-  for (const Quad& q : b.quads)
-    for (Index n : q) on[n] = 1;
-  return on;
+  return on_boundary(mesh.hexes, star, n) ? NodeMove::fixed() : NodeMove::free();
 }
 
 struct RoundInput {
   const Mesh& mesh;
   const CadQuery* cad;
-  const std::vector<char>& on_boundary;
   const NodeHexes& star;
 };
 
@@ -136,7 +148,7 @@ void patch_nodes(const RoundInput& in, const std::vector<Index>& patch, const st
     for (Index j = in.star.offsets[n]; j < in.star.offsets[n + 1] && inside; ++j)
       inside = mark[in.star.hexes[j]] == stamp;
     if (!inside) continue;
-    NodeMove m = node_move(in.mesh.nodes, n, in.cad, in.on_boundary);
+    NodeMove m = node_move(in.mesh, in.star, n, in.cad);
     if (m.kind == NodeMove::Kind::kFixed) continue;
     nodes.push_back(n);
     moves.push_back(std::move(m));
@@ -170,10 +182,20 @@ Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& o
   state.valid.resize(nh);
   state.eps = mesh_eps(pts, mesh.hexes);
   const int threads = std::max(1, ctx.threads);
+  const auto tq = std::chrono::steady_clock::now();
   state.evaluate(pts, mesh.hexes, all, threads);
+  if (ctx.log) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "improve: %d hexes evaluated in %.3f s", nh,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - tq).count());
+    ctx.info(buf);
+  }
   const NodeHexes star = node_to_hex(mesh.hexes, nn);
-  const std::vector<char> on_boundary = boundary_nodes(mesh, ctx);
-  const RoundInput in{mesh, cad, on_boundary, star};
+  const RoundInput in{mesh, cad, star};
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&t0] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
 
   std::vector<int> mark(nh, -1), node_mark(nn, -1), stall(nh, 0);
   std::vector<char> seed_node(nn, 0);
@@ -222,8 +244,10 @@ Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& o
     report.visits += r.visits;
     if (ctx.log) {
       char buf[200];
-      std::snprintf(buf, sizeof buf, "improve round %d: %zu seeds, %zu patch hexes, %zu movable nodes, %d sweeps",
-                    round, seeds.size(), patch.size(), nodes.size(), r.sweeps);
+      std::snprintf(buf, sizeof buf,
+                    "improve round %d: %zu seeds, %zu patch hexes, %zu movable nodes, %d sweeps, "
+                    "%d visits, at %.3f s",
+                    round, seeds.size(), patch.size(), nodes.size(), r.sweeps, r.visits, elapsed());
       ctx.info(buf);
     }
     if (ctx.progress) ctx.progress("improve", double(round + 1) / opt.max_rounds);
