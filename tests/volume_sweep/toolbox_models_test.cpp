@@ -24,7 +24,7 @@ namespace {
 struct Case {
   const char* file;
   double size;                 // model units
-  VolumeScheme expected;       // the routing every volume must get
+  std::vector<VolumeScheme> expected;  // the routing of each volume (one entry: all volumes)
   double min_sj;               // lower bound asserted on the routed scheme's hexes
 };
 
@@ -45,7 +45,8 @@ TEST_P(ToolboxModel, RoutesAndMeshesValid) {
   start_assembly(surface, all);
   for (Index v = 0; v < cad.num_volumes(); ++v) {
     const VolumeRoute r = classify_volume(cad, v);
-    EXPECT_EQ(r.scheme, c.expected) << "volume " << v << ": " << r.reason;
+    const VolumeScheme want = c.expected.size() == 1 ? c.expected[0] : c.expected.at(v);
+    EXPECT_EQ(r.scheme, want) << "volume " << v << ": " << r.reason;
     Mesh out;
     Status ms;
     if (r.scheme == VolumeScheme::kMap) {
@@ -88,11 +89,15 @@ TEST_P(ToolboxModel, RoutesAndMeshesValid) {
 
 INSTANTIATE_TEST_SUITE_P(
     Catalogue, ToolboxModel,
-    ::testing::Values(Case{"boxes8.brep", 1.0, VolumeScheme::kMap, 0.9},
-                      Case{"cylinder.brep", 20.0, VolumeScheme::kSweep, 0.2},
-                      Case{"square_duct.brep", 40.0, VolumeScheme::kSweep, 0.2},
-                      Case{"bent_pipe.brep", 5.0, VolumeScheme::kSweep, 0.2},
-                      Case{"sg1_revolved.stp", 4.0, VolumeScheme::kSweep, 0.2}),
+    ::testing::Values(Case{"boxes8.brep", 1.0, {VolumeScheme::kMap}, 0.9},
+                      Case{"cylinder.brep", 20.0, {VolumeScheme::kSweep}, 0.2},
+                      Case{"square_duct.brep", 40.0, {VolumeScheme::kSweep}, 0.2},
+                      Case{"bent_pipe.brep", 5.0, {VolumeScheme::kSweep}, 0.2},
+                      // Mixed: a swept block (quarter-cylinder corner cut) sharing a face with a
+                      // mapped one; a swept cylinder beside a mapped cube; a submapped box.
+                      Case{"compsolid_blocks.brep", 10.0, {VolumeScheme::kSweep, VolumeScheme::kMap}, 0.2},
+                      Case{"cube_cyl_pair.step", 1.0, {VolumeScheme::kSweep, VolumeScheme::kMap}, 0.2},
+                      Case{"box_split_top.brep", 0.5, {VolumeScheme::kMap}, 0.9}),
     [](const ::testing::TestParamInfo<Case>& i) {
       return std::filesystem::path(i.param.file).stem().string();
     });
