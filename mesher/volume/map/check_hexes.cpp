@@ -44,4 +44,17 @@ HexCheck check_hexes(const Mesh& mesh, Index first, const Context& ctx) {
   return r;
 }
 
+bool improve_if_needed(Mesh& mesh, bool enabled, double below_sj, const ImproveOptions& opt,
+                       HexCheck& check, Index& moved, const Context& ctx) {
+  moved = 0;
+  if (!enabled || (check.invalid == 0 && check.min_sj >= below_sj)) return false;
+  ImproveOptions o = opt;
+  o.target_min_sj = std::max(o.target_min_sj, below_sj);
+  ImproveReport rep;
+  improve_hex_mesh(mesh, nullptr, o, rep, ctx);  // the check below is the verdict
+  moved = rep.nodes_moved;
+  check = check_hexes(mesh, 0, ctx);
+  return true;
+}
+
 }  // namespace geode::volume

@@ -4,6 +4,7 @@
 #pragma once
 #include "mesher/core/context.h"
 #include "mesher/core/mesh.h"
+#include "mesher/volume/improve.h"
 
 namespace geode::volume {
 
@@ -16,5 +17,11 @@ struct HexCheck {
 
 // Hexes [first, mesh.num_hexes()), on ctx.threads workers; the result does not depend on them.
 HexCheck check_hexes(const Mesh& mesh, Index first, const Context& ctx = {});
+
+// When `check` has an invalid hex, or its min_sj < below_sj, runs improve_hex_mesh (improve.h)
+// with no CadQuery (nodes owned by curves and faces stay fixed, so the surface shared with other
+// volumes does not move) and checks again. Returns whether it ran; `moved` gets the nodes moved.
+bool improve_if_needed(Mesh& mesh, bool enabled, double below_sj, const ImproveOptions& opt,
+                       HexCheck& check, Index& moved, const Context& ctx = {});
 
 }  // namespace geode::volume

@@ -181,7 +181,9 @@ Status mesh_volume_map(const CadQuery& cad, Index volume, const Mesh& surface,
   add_hexes(L, g, 0, out);
   out.quads = vb.quads;
   out.quad_face = vb.face;
-  const volume::HexCheck hc = volume::check_hexes(out, 0, ctx);
+  volume::HexCheck hc = volume::check_hexes(out, 0, ctx);
+  rep.improved = volume::improve_if_needed(out, opt.improve, opt.improve_below_sj,
+                                           opt.improve_options, hc, rep.nodes_moved, ctx);
   rep.hexes = hc.hexes;
   rep.invalid = hc.invalid;
   rep.first_invalid = hc.first_invalid;

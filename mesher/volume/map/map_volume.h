@@ -16,6 +16,7 @@
 #include "mesher/core/context.h"
 #include "mesher/core/mesh.h"
 #include "mesher/core/status.h"
+#include "mesher/volume/improve.h"
 #include "mesher/volume/map/lattice.h"
 
 namespace geode {
@@ -24,6 +25,12 @@ struct MapOptions {
   volume::LatticeOptions lattice;
   int smooth_iterations = 200;   // submap only: Gauss-Seidel sweeps over the interior nodes
   double smooth_tolerance = 1e-9;// stop when the largest move is below this fraction of the bbox
+  // When a hex is invalid, or the worst scaled Jacobian is below improve_below_sj, run
+  // improve_hex_mesh (improve.h) with no CadQuery: only the new volume nodes move, so the surface
+  // nodes (shared with the neighbouring volumes) stay put and the blocks stay conformal.
+  bool improve = true;
+  double improve_below_sj = 0.0;
+  ImproveOptions improve_options;
 };
 
 struct MapReport {
@@ -34,6 +41,8 @@ struct MapReport {
   Index invalid = 0;                   // hexes failing hex_valid_exact
   Index first_invalid = kNone;
   double min_sj = 0.0, mean_sj = 0.0;  // Verdict scaled Jacobian over the volume's hexes
+  bool improved = false;               // improve_hex_mesh ran (figures above are after it)
+  Index nodes_moved = 0;
 };
 
 // `surface`: the model's conformal quad mesh (mesh_surfaces.h) with quad_face set; its faces of

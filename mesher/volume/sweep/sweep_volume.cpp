@@ -141,7 +141,9 @@ Status mesh_volume_sweep(const CadQuery& cad, Index volume, Index source_face, I
     out.quads.push_back({node(q[0], L), node(q[3], L), node(q[2], L), node(q[1], L)});
     out.quad_face.push_back(target_face);
   }
-  const volume::HexCheck hc = volume::check_hexes(out, 0, ctx);
+  volume::HexCheck hc = volume::check_hexes(out, 0, ctx);
+  rep.improved = volume::improve_if_needed(out, opt.improve, opt.improve_below_sj,
+                                           opt.improve_options, hc, rep.nodes_moved, ctx);
   rep.hexes = hc.hexes;
   rep.invalid = hc.invalid;
   rep.first_invalid = hc.first_invalid;

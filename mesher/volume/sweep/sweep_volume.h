@@ -11,12 +11,18 @@
 #include "mesher/core/context.h"
 #include "mesher/core/mesh.h"
 #include "mesher/core/status.h"
+#include "mesher/volume/improve.h"
 
 namespace geode {
 
 struct SweepOptions {
   bool blend_from_target = true;     // false: every layer projected from the source only
   bool residual_correction = true;   // carry the boundary residual of the affine fit inside
+  // As MapOptions: improve_hex_mesh without a CadQuery (only new volume nodes move) when a hex is
+  // invalid or the worst scaled Jacobian is below improve_below_sj.
+  bool improve = true;
+  double improve_below_sj = 0.0;
+  ImproveOptions improve_options;
 };
 
 struct SweepReport {
@@ -30,6 +36,8 @@ struct SweepReport {
   double max_residual_rel = 0.0;     // largest affine-fit residual on a layer's boundary,
                                      // relative to the source section's RMS radius
   Index target_projection_failures = 0;  // target nodes left where the projection put them
+  bool improved = false;             // improve_hex_mesh ran (figures above are after it)
+  Index nodes_moved = 0;
 };
 
 // `surface`: the model's conformal quad mesh (mesh_surfaces.h) with quad_face set; the side faces
