@@ -91,25 +91,26 @@ std::vector<Index> grow_patch(const std::vector<Index>& seeds, int rings,
   return patch;
 }
 
-// True when node n lies on a hex side that no other hex shares (the mesh boundary): checked on
-// the sides through n of the hexes around n, so no global face table is needed.
+// True when node n lies on a hex side that no other hex shares (the mesh boundary): the sides
+// through n of the hexes around n, sorted, each must appear twice. No global face table needed.
 bool on_boundary(const std::vector<Hex>& hexes, const NodeHexes& star, Index n) {
-  auto side_key = [&](Index h, int s) {
-    std::array<Index, 4> k;
-    for (int c = 0; c < 4; ++c) k[c] = hexes[h][kHexFaces[s][c]];
-    std::sort(k.begin(), k.end());
-    return k;
-  };
+  std::vector<std::array<Index, 4>> keys;
   for (Index j = star.offsets[n]; j < star.offsets[n + 1]; ++j) {
-    const Index h = star.hexes[j];
+    const Hex& h = hexes[star.hexes[j]];
     for (int s = 0; s < 6; ++s) {
-      const std::array<Index, 4> key = side_key(h, s);
-      if (!std::binary_search(key.begin(), key.end(), n)) continue;
-      int uses = 0;
-      for (Index i = star.offsets[n]; i < star.offsets[n + 1]; ++i)
-        for (int t = 0; t < 6; ++t) uses += side_key(star.hexes[i], t) == key;
-      if (uses < 2) return true;
+      std::array<Index, 4> k;
+      for (int c = 0; c < 4; ++c) k[c] = h[kHexFaces[s][c]];
+      if (std::find(k.begin(), k.end(), n) == k.end()) continue;
+      std::sort(k.begin(), k.end());
+      keys.push_back(k);
     }
+  }
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    if (j - i < 2) return true;
+    i = j;
   }
   return false;
 }
@@ -121,7 +122,7 @@ NodeMove node_move(const Mesh& mesh, const NodeHexes& star, Index n, const CadQu
     case OwnerDim::kVertex: return NodeMove::fixed();
     case OwnerDim::kCurve:
     case OwnerDim::kSurface: return cad ? cad_slide(*cad, nodes.owner(n)) : NodeMove::fixed();
-    case OwnerDim::kVolume: return NodeMove::free();
+    case OwnerDim::kVolume:
     case OwnerDim::kNone: break;
   }
   return on_boundary(mesh.hexes, star, n) ? NodeMove::fixed() : NodeMove::free();
@@ -197,6 +198,8 @@ Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& o
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
 
+  MinSjOptions optimizer = opt.optimizer;  // a node must not stop on quality below the target
+  optimizer.good_enough = std::max(optimizer.good_enough, opt.target_min_sj);
   std::vector<int> mark(nh, -1), node_mark(nn, -1), stall(nh, 0);
   std::vector<char> seed_node(nn, 0);
   for (Index h = 0; h < nh; ++h) {
@@ -228,7 +231,7 @@ Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& o
       valid_seed[i] = state.valid[seeds[i]];
     }
     const OptimizeNodesResult r =
-        optimize_nodes(pts, mesh.hexes, star, nodes, moves, active, opt.optimizer, threads);
+        optimize_nodes(pts, mesh.hexes, star, nodes, moves, active, optimizer, threads);
     for (std::size_t k = 0; k < nodes.size(); ++k)
       if (moves[k].kind == NodeMove::Kind::kSlide) {
         mesh.nodes.u[nodes[k]] = r.uv[k][0];

@@ -8,14 +8,15 @@
 //  2. the patch: the bad hexes grown by rings + r node rings (every hex sharing a node with the
 //     patch, repeated); its movable nodes are those whose hexes all lie in the patch, by owner:
 //     vertex-owned fixed, curve-owned sliding on their curve (Owner u = t kept), face-owned sliding
-//     on their face (u, v kept), volume-owned free; a node with no owner (OwnerDim::kNone) is free
-//     inside the mesh and fixed on its boundary; curve- and face-owned nodes are fixed without a
-//     CadQuery. Projections are warm-started from the node's parameters (owner_rule.h
+//     on their face (u, v kept), volume-owned (or unowned, OwnerDim::kNone) free inside the mesh
+//     and fixed on its boundary (a boundary node moves only along a CAD owner); curve- and
+//     face-owned nodes are fixed without a CadQuery. Projections are warm-started from the node's parameters (owner_rule.h
 //     project_new_node, Gmsh's rule);
 //  3. optimize_nodes (volume/geode/template_optimize.h) on those nodes: Knupp's untangling measure
 //     (Knupp 2001) on the Bernstein coefficients until every hex of a node's star is valid, then
 //     the minimum scaled Jacobian (pattern search, soft-min tie-break), a move kept only if the
-//     star stays valid by the exact test. Round 0 starts from the nodes of the bad hexes, later
+//     star stays valid by the exact test. A node stops once its hexes are valid with minimum
+//     scaled Jacobian >= max(optimizer.good_enough, target_min_sj). Round 0 starts from the nodes of the bad hexes, later
 //     rounds from every movable node of the patch;
 //  4. a hex that stays bad without progress (no gain in validity or scaled Jacobian) through
 //     `patience` rounds as a seed is given up; the rounds stop when no seed is left.

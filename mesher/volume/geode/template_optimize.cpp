@@ -83,6 +83,12 @@ NodeMove cad_slide(const CadQuery& cad, const Owner& owner) {
     o.u = uv[0];
     o.v = uv[1];
     const ProjectedNode r = project_new_node(o, q, cad);
+    if (!r.ok) {  // the CAD projection failed: a non-finite point, which every visit rejects
+      SlidePoint bad;
+      bad.p = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+      bad.uv = uv;
+      return bad;
+    }
     return slide_point(cad, r.owner, r.point);
   };
   return m;
@@ -330,11 +336,12 @@ std::vector<NodeState> initial_states(const Problem& pb, const std::vector<char>
     const NodeMove& m = pb.moves[k];
     s.uv = m.uv;
     if (m.kind == NodeMove::Kind::kSlide) {
+      // The tangent basis at the start; the point and its parameters stay as given until a move
+      // is accepted (a node that never moves is left bit for bit as it was).
       const SlidePoint sp = m.slide(pb.pts[node], m.uv);
       s.a = sp.a;
       s.b = sp.b;
-      s.uv = sp.uv;
-      pb.pts[node] = sp.p;  // on the entity from the start
+      if (!sp.p.allFinite()) s.step = s.max_step = 0.0;  // no projection there: the node stays
     }
   }
   return st;
