@@ -1,0 +1,88 @@
+// Routing (mesher/volume/route/classify_volume.h, face_corners.h) on catalogue models; kept with
+// the sweep tests since the sweep's source and target come from it.
+#include "mesher/volume/route/classify_volume.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "geometry/cad_model.h"
+#include "tests/volume_map/toolbox_fixture.h"
+
+namespace geode {
+namespace {
+
+bool load(const std::string& name, CadModel& cad) {
+  const std::string path = test::model_path(name);
+  if (!std::filesystem::exists(path)) return false;
+  return CadModel::load(path, cad).ok();
+}
+
+TEST(ClassifyVolume, Boxes8AllMap) {
+  CadModel cad;
+  if (!load("boxes8.brep", cad)) GTEST_SKIP() << "boxes8.brep absent";
+  ASSERT_EQ(cad.num_volumes(), 8);
+  for (Index v = 0; v < 8; ++v) {
+    const VolumeRoute r = classify_volume(cad, v);
+    EXPECT_EQ(r.scheme, VolumeScheme::kMap) << r.reason;
+  }
+  // With map disallowed the notched cube is not a one-to-one sweep either (its L-shaped faces
+  // are not four-sided), so it goes to Geode.
+  RouteOptions no_map;
+  no_map.allow_map = false;
+  EXPECT_EQ(classify_volume(cad, 0, no_map).scheme, VolumeScheme::kGeode);
+}
+
+TEST(ClassifyVolume, CylinderSweepsBetweenItsDisks) {
+  CadModel cad;
+  if (!load("cylinder.brep", cad)) GTEST_SKIP() << "cylinder.brep absent";
+  const VolumeRoute r = classify_volume(cad, 0);
+  ASSERT_EQ(r.scheme, VolumeScheme::kSweep) << r.reason;
+  EXPECT_EQ(cad.faces()[r.source].type, SurfaceType::kPlane);
+  EXPECT_EQ(cad.faces()[r.target].type, SurfaceType::kPlane);
+  ASSERT_EQ(r.side_faces.size(), 1u);
+  EXPECT_EQ(cad.faces()[r.side_faces[0]].type, SurfaceType::kCylinder);
+  // The two circles run across the sweep, the seam along it.
+  EXPECT_EQ(r.cross_curves.size(), 2u);
+  ASSERT_EQ(r.along_curves.size(), 1u);
+  EXPECT_EQ(cad.curves()[r.along_curves[0]].type, CurveType::kLine);
+  // The lateral face has four ends (its seam junctions) and cannot be a sweep source.
+  const route::FaceCorners fc = route::face_corners(cad, r.side_faces[0]);
+  EXPECT_TRUE(fc.four_sided());
+  for (const route::Junction& j : fc.junctions[0]) EXPECT_NEAR(j.angle_deg, 90.0, 1.0);
+  std::vector<route::FaceCorners> all;
+  for (Index f : cad.faces_of_volume(0)) all.push_back(route::face_corners(cad, f));
+  VolumeRoute t;
+  EXPECT_FALSE(sweepable(cad, 0, r.side_faces[0], r.source, all, t));
+  EXPECT_FALSE(t.reason.empty());
+}
+
+TEST(ClassifyVolume, SquareDuctSweepsThroughThreeSegments) {
+  CadModel cad;
+  if (!load("square_duct.brep", cad)) GTEST_SKIP() << "square_duct.brep absent";
+  const VolumeRoute r = classify_volume(cad, 0);
+  ASSERT_EQ(r.scheme, VolumeScheme::kSweep) << r.reason;
+  EXPECT_EQ(r.side_faces.size(), 12u);
+  // 4 curves on each cap, 4 on each of the two miter sections; 4 x 3 along.
+  EXPECT_EQ(r.cross_curves.size(), 16u);
+  EXPECT_EQ(r.along_curves.size(), 12u);
+}
+
+TEST(ClassifyVolume, SteppedRevolvedShaftIsNotAOneToOneSweep) {
+  CadModel cad;
+  if (!load("sg1_revolved.stp", cad)) GTEST_SKIP() << "sg1_revolved.stp absent";
+  const VolumeRoute r = classify_volume(cad, 0);
+  // Four planar annuli (two ends, two steps): no single source/target pair; a rotational sweep
+  // about the axis is not implemented.
+  EXPECT_EQ(r.scheme, VolumeScheme::kGeode);
+  EXPECT_NE(r.reason.find("not four-sided"), std::string::npos) << r.reason;
+}
+
+TEST(ClassifyVolume, LBracketGoesToGeode) {
+  CadModel cad;
+  if (!load("l_bracket.stp", cad)) GTEST_SKIP() << "l_bracket.stp absent";
+  EXPECT_EQ(classify_volume(cad, 0).scheme, VolumeScheme::kGeode);
+}
+
+}  // namespace
+}  // namespace geode
