@@ -15,6 +15,7 @@
 #include "mesher/volume/map/map_volume.h"
 #include "mesher/volume/route/assemble_volumes.h"
 #include "mesher/volume/route/classify_volume.h"
+#include "mesher/volume/route/mesh_volume_routed.h"
 #include "mesher/volume/sweep/sweep_volume.h"
 #include "tests/volume_map/toolbox_fixture.h"
 
@@ -47,6 +48,8 @@ TEST_P(ToolboxModel, RoutesAndMeshesValid) {
     const VolumeRoute r = classify_volume(cad, v);
     const VolumeScheme want = c.expected.size() == 1 ? c.expected[0] : c.expected.at(v);
     EXPECT_EQ(r.scheme, want) << "volume " << v << ": " << r.reason;
+    if (r.scheme == VolumeScheme::kSweep)
+      EXPECT_FALSE(r.target_shared) << "volume " << v << ": the swept target is shared";
     Mesh out;
     Status ms;
     if (r.scheme == VolumeScheme::kMap) {
@@ -84,6 +87,30 @@ TEST_P(ToolboxModel, RoutesAndMeshesValid) {
     w.quad_face.clear();
     const std::string stem = std::filesystem::path(c.file).stem().string();
     EXPECT_TRUE(write_mesh(std::string(dir) + "/" + stem + ".vtu", w).ok());
+  }
+}
+
+// The dispatcher gives the scheme's own result, and refuses a Geode route.
+TEST(MeshVolumeRouted, DispatchesByRoute) {
+  const std::string path = test::model_path("cube_cyl_pair.step");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
+  CadModel cad;
+  Mesh surface;
+  SurfaceMeshReport srep;
+  const Status s = test::load_and_mesh(path, 1.0, cad, surface, srep);
+  ASSERT_TRUE(s.ok()) << s.message;
+  for (Index v = 0; v < cad.num_volumes(); ++v) {
+    const VolumeRoute r = classify_volume(cad, v);
+    Mesh out;
+    ToolboxReport rep;
+    ASSERT_TRUE(mesh_volume_routed(cad, v, r, surface, {}, out, &rep).ok());
+    EXPECT_EQ(rep.scheme, r.scheme);
+    EXPECT_EQ(rep.hexes, out.num_hexes());
+    ASSERT_EQ(out.blocks.size(), 1u);
+    EXPECT_EQ(out.blocks[0].scheme, to_string(r.scheme));
+    VolumeRoute g = r;
+    g.scheme = VolumeScheme::kGeode;
+    EXPECT_EQ(mesh_volume_routed(cad, v, g, surface, {}, out).code, StatusCode::kBadInput);
   }
 }
 

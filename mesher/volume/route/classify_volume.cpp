@@ -30,6 +30,16 @@ std::vector<Index> side_curves(const route::FaceCorners& fc, int s) {
   return out;
 }
 
+// Whether `face` bounds a volume other than `volume`.
+bool face_shared(const CadQuery& cad, Index volume, Index face) {
+  for (Index v = 0; v < cad.num_volumes(); ++v) {
+    if (v == volume) continue;
+    const std::vector<Index> fs = cad.faces_of_volume(v);
+    if (std::find(fs.begin(), fs.end(), face) != fs.end()) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool sweepable(const CadQuery& cad, Index volume, Index source, Index target,
@@ -130,8 +140,17 @@ VolumeRoute classify_volume(const CadQuery& cad, Index volume, const RouteOption
     for (const auto& [a, b] : pairs) {
       VolumeRoute t;
       if (sweepable(cad, volume, a, b, corners, t)) {
+        // Keep a shared face as the source: the target is the face the sweep re-meshes.
+        t.target_shared = face_shared(cad, volume, b);
+        VolumeRoute u;
+        if (t.target_shared && !face_shared(cad, volume, a) &&
+            sweepable(cad, volume, b, a, corners, u)) {
+          t = u;
+          t.target_shared = false;
+        }
         t.scheme = VolumeScheme::kSweep;
-        t.reason = "sweep from face " + std::to_string(a) + " to face " + std::to_string(b) +
+        t.reason = "sweep from face " + std::to_string(t.source) + " to face " +
+                   std::to_string(t.target) +
                    " through " + std::to_string(t.side_faces.size()) + " side faces" +
                    (why_not_map.empty() ? "" : "; not map: " + why_not_map);
         return t;

@@ -35,6 +35,10 @@ struct VolumeRoute {
   std::vector<Index> side_faces;         // sweep only, ascending
   std::vector<Index> cross_curves;       // sweep only: curves across the sweep (S, T, sections)
   std::vector<Index> along_curves;       // sweep only: curves along the sweep direction
+  // sweep only: the target face also bounds another volume. The sweep re-meshes its target
+  // face (sweep_volume.h), so the neighbour must then be meshed from the swept quads, not from
+  // the surface mesh's; classify_volume() picks an unshared target whenever one of S, T is.
+  bool target_shared = false;
   std::string reason;                    // one line: why this scheme (or why not the others)
 };
 
