@@ -264,10 +264,13 @@ Status write_html_report(const std::string& path, const Mesh& mesh, const nlohma
       opt.title.empty() ? "geode: " + summary.value("input", std::string("mesh")) : opt.title;
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
                   esc(title) + "</title>\n<style>" + report_css() + "</style></head>\n<body>\n";
-  h += "<h1>" + esc(title) + "</h1>\n";
-  h += summary_tables(summary);
+  h += "<h1>" + esc(title) + "</h1>\n<p class=\"note\">" + std::to_string(mesh.nodes.size()) +
+       " nodes, " + std::to_string(mesh.num_hexes()) + " hexes, " + std::to_string(mesh.num_quads()) +
+       " quads. Written by geode 0.1.0; this file needs nothing else to be viewed.</p>\n";
+  // The 3D view first, so it is what a reader (and the headless-browser test) sees on opening.
   h += "<section id=\"view-section\"><h2>Boundary coloured by scaled Jacobian</h2>\n" +
        view_controls() + "<div id=\"view\"></div></section>\n";
+  h += summary_tables(summary);
   h += histograms(mesh, *q);
   h += worst_table(mesh, *q, opt.worst);
   h += "<details><summary>JSON summary</summary><pre id=\"json\">" + esc(summary.dump(2)) +

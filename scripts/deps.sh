@@ -6,7 +6,8 @@ PKGS=(cmake make g++ pkg-config libgtest-dev
       libocct-data-exchange-dev libocct-ocaf-dev
       libtet1.5-dev libeigen3-dev libexodusii-dev libtbb-dev libcli11-dev nlohmann-json3-dev
       libglpk-dev
-      gmsh python3-gmsh python3-numpy python3-meshio python3-netcdf4)  # the peer and the checker
+      gmsh python3-gmsh python3-numpy python3-meshio python3-netcdf4  # the peer and the checker
+      libjs-three chromium freecad-python3)  # report 3D view (inlined), its headless test, FreeCAD macro test
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

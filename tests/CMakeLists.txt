@@ -41,3 +41,14 @@ endif()
 if(TARGET geode_geometry_tests)
   add_dependencies(geode_geometry_tests sample_models)
 endif()
+
+# Analyst-facing output (issue 9): --order 2, the HTML report in headless Chromium, the FreeCAD
+# macro under freecadcmd, progress. Tests needing chromium, freecadcmd or python3-meshio/gmsh skip
+# when they are absent (scripts/deps.sh installs them).
+geode_test_dir(analyst geode_io geode_geometry geode_mesher nlohmann_json::nlohmann_json)
+if(TARGET geode_analyst_tests)
+  target_sources(geode_analyst_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/progress.cpp)
+  target_compile_definitions(geode_analyst_tests PRIVATE
+    GEODE_FREECAD_MACRO="${CMAKE_SOURCE_DIR}/freecad/GeodeMesh.FCMacro")
+  add_dependencies(geode_analyst_tests geode sample_models)
+endif()
