@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 #include "io/mesh_io.h"
 #include "mesher/core/quality.h"
@@ -81,6 +83,32 @@ TEST_P(ToolboxModel, RoutesAndMeshesValid) {
   EXPECT_EQ(check_cad(all, cad, co).off_owner, 0u);
   std::cout << c.file << ": " << all.num_hexes() << " hexes, min sj " << hq.sj.min << ", mean "
             << hq.sj.mean << "\n";
+  // The independent checker agrees (minimum scaled Jacobian, no duplicated nodes), for one model
+  // (hexq.py takes a few seconds per mesh).
+  if (std::string(c.file) == "compsolid_blocks.brep" && std::filesystem::exists(GEODE_HEXQ)) {
+    Mesh w = all;
+    w.quads.clear();
+    w.quad_face.clear();
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("geode_toolbox_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string vtu = (dir / "mesh.vtu").string(), js = (dir / "hexq.txt").string();
+    ASSERT_TRUE(write_mesh(vtu, w).ok());
+    // hexq.py prints JSON; pick the two figures with its own interpreter (no JSON library here).
+    const std::string cmd = std::string("'") + GEODE_HEXQ + "' '" + vtu + "' | /usr/bin/python3 -c " +
+        "\"import json,sys; j=json.load(sys.stdin); print(repr(j['scaled_jacobian']['min']), "
+        "j['conformity']['duplicate_nodes'], j['conformity']['nonmanifold_faces'])\" > '" + js + "' 2>/dev/null";
+    if (std::system(cmd.c_str()) == 0) {
+      std::ifstream in(js);
+      double ref_min = -2;
+      long dups = -1, nonmanifold = -1;
+      in >> ref_min >> dups >> nonmanifold;
+      EXPECT_NEAR(ref_min, hq.sj.min, 1e-9);
+      EXPECT_EQ(dups, 0);
+      EXPECT_EQ(nonmanifold, 0);
+    }
+    std::filesystem::remove_all(dir);
+  }
   if (const char* dir = std::getenv("GEODE_TOOLBOX_OUT")) {
     Mesh w = all;
     w.quads.clear();
