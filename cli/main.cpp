@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   geode::cli::add_sheets(app, run);
   geode::cli::add_refine(app, run);
   geode::cli::add_surface(app, run);
+  geode::cli::add_layers(app, run);
+  geode::cli::add_fix_boundary(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

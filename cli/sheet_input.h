@@ -1,0 +1,32 @@
+// What the sheet commands (refine, layers, fix-boundary) share: the mesh read from a file and,
+// with --cad, the CAD it was made from, its boundary nodes associated by projection
+// (mesher/sheet/associate.h).
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/summary.h"
+#include "geometry/cad_model.h"
+#include "mesher/core/context.h"
+#include "mesher/core/mesh.h"
+#include "mesher/sheet/associate.h"
+
+namespace geode::cli {
+
+struct SheetInput {
+  Mesh mesh;
+  CadModel cad;
+  bool has_cad = false;
+  nlohmann::json association;  // the AssociateReport, empty without --cad
+};
+
+// Reads `mesh_path` (stage "read"); with a non-empty `cad_path` loads the CAD (stages "read_cad",
+// "imprint" under the "keep" overlap policy) and associates the mesh with it (stage "associate").
+Status load_sheet_input(const std::string& mesh_path, const std::string& cad_path,
+                        StageClock& clock, const Context& ctx, SheetInput& in);
+
+// The invalid and inverted counts of the summary and a message when any hex is invalid.
+bool report_invalid(const std::string& output, const HexQuality& hq);
+
+}  // namespace geode::cli
