@@ -81,6 +81,33 @@ TEST(SweepVolume, TwistedAndScaledLayersStayExact) {
   EXPECT_EQ(rep.invalid, 0);
 }
 
+// A face the surface mesher failed on is left out of the surface mesh: as the target it is not
+// needed; as the source the sweep runs from the other end.
+TEST(SweepVolume, MissingTargetOrSourceFace) {
+  for (Index missing : {1, 0}) {
+    Nodes nodes;
+    std::vector<Quad> quads;
+    Mesh full = box_surface(3, 4, 5, 1.0, nodes, quads);
+    Mesh surface = full;
+    surface.quads.clear();
+    surface.quad_face.clear();
+    for (std::size_t q = 0; q < full.quads.size(); ++q)
+      if (full.quad_face[q] != missing) {
+        surface.quads.push_back(full.quads[q]);
+        surface.quad_face.push_back(full.quad_face[q]);
+      }
+    test::FacesOnlyCad cad(3);
+    Mesh out;
+    SweepReport rep;
+    const Status s = mesh_volume_sweep(cad, 0, 0, 1, surface, {}, out, &rep);
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_EQ(rep.swapped, missing == 0);
+    EXPECT_EQ(rep.hexes, 60);
+    EXPECT_NEAR(hex_quality(out).volume, 60.0, 1e-9);
+    EXPECT_TRUE(check_watertight(out).ok());
+  }
+}
+
 TEST(SweepVolume, UnmappedSidesFail) {
   Nodes nodes;
   std::vector<Quad> quads;

@@ -83,7 +83,7 @@ Status orient_faces(const std::vector<Index>& faces, VolumeBoundary& b, const Qu
 }  // namespace
 
 Status volume_boundary(const CadQuery& cad, Index volume, const Mesh& surface,
-                       VolumeBoundary& out) {
+                       VolumeBoundary& out, Index open_face) {
   out = VolumeBoundary{};
   std::vector<Index> faces = cad.faces_of_volume(volume);
   std::sort(faces.begin(), faces.end());
@@ -97,21 +97,23 @@ Status volume_boundary(const CadQuery& cad, Index volume, const Mesh& surface,
     out.face.push_back(f);
     out.source.push_back(q);
   }
-  for (std::size_t i = 0; i < faces.size(); ++i)
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    if (per_face[i] == 0 && faces[i] == open_face) { out.closed = false; continue; }
     if (per_face[i] == 0)
       return Status::Failed("volume " + std::to_string(volume) + ": face " +
                             std::to_string(faces[i]) + " has no quads");
+  }
   QuadEdgeMap em;
   if (!em.build(out.quads))
     return Status::Failed("volume " + std::to_string(volume) + ": non-manifold boundary edge");
   for (const auto& [key, u] : em.map)
-    if (u.n != 2)
+    if (u.n != 2 && out.closed)
       return Status::Failed("volume " + std::to_string(volume) + ": open boundary edge " +
                             std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu));
   Status s = orient_faces(faces, out, em);
   if (!s.ok()) return Status::Failed("volume " + std::to_string(volume) + ": " + s.message);
   out.signed_volume = enclosed_volume(surface.nodes, out.quads);
-  if (out.signed_volume < 0) {
+  if (out.closed && out.signed_volume < 0) {
     for (Quad& q : out.quads) std::swap(q[1], q[3]);
     out.signed_volume = -out.signed_volume;
   }

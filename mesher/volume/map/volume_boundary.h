@@ -21,12 +21,17 @@ struct VolumeBoundary {
   std::vector<Index> face;      // CAD face per quad
   std::vector<Index> source;    // the quad's index in the surface mesh
   double signed_volume = 0.0;   // enclosed volume (model units^3), > 0 after orientation
+  bool closed = true;           // false: open_face had no quads (orientation sign undecided)
 };
 
 // Collects the quads of the faces of `volume` and flips whole faces so that the surface is
 // consistently oriented and encloses a positive volume. kFailed when a face of the volume has no
 // quads, or the quads do not form a closed 2-manifold (an open or non-manifold edge is named).
-Status volume_boundary(const CadQuery& cad, Index volume, const Mesh& surface, VolumeBoundary& out);
+// With open_face set (a sweep target whose face meshing failed), that face may have no quads and
+// open edges are allowed; the orientation is then consistent but its sign is not decided
+// (signed_volume of an open surface means nothing), and `closed` says so.
+Status volume_boundary(const CadQuery& cad, Index volume, const Mesh& surface, VolumeBoundary& out,
+                       Index open_face = kNone);
 
 // Undirected edge key (lower node id in the high half).
 inline std::uint64_t edge_key(Index a, Index b) {

@@ -1,10 +1,12 @@
 #include "mesher/volume/sweep/sweep_volume.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "mesher/core/quality.h"
 #include "mesher/volume/map/check_hexes.h"
 #include "mesher/volume/map/volume_boundary.h"
 #include "mesher/volume/sweep/lsq_projection.h"
@@ -73,8 +75,18 @@ Status mesh_volume_sweep(const CadQuery& cad, Index volume, Index source_face, I
   SweepReport rep;
   const std::string where = "volume " + std::to_string(volume) + ": sweep " +
                             std::to_string(source_face) + "->" + std::to_string(target_face) + ": ";
+  // A target face the surface mesher failed on is not needed (the sweep re-meshes it); a failed
+  // source is: swap them.
+  auto has_quads = [&](Index f) {
+    return std::find(surface.quad_face.begin(), surface.quad_face.end(), f) != surface.quad_face.end();
+  };
+  if (!has_quads(source_face) && has_quads(target_face)) {
+    std::swap(source_face, target_face);
+    rep.swapped = true;
+  }
   volume::VolumeBoundary vb;
-  Status s = volume::volume_boundary(cad, volume, surface, vb);
+  Status s = volume::volume_boundary(cad, volume, surface, vb,
+                                     has_quads(target_face) ? kNone : target_face);
   if (!s.ok()) return s;
   SweepColumns sc;
   s = volume::sweep_columns(vb.quads, vb.face, source_face, target_face, sc);
@@ -131,6 +143,17 @@ Status mesh_volume_sweep(const CadQuery& cad, Index volume, Index source_face, I
                            node(b, k + 1), node(c, k + 1), node(d, k + 1)});
       out.hex_block.push_back(0);
     }
+  // Open boundary (no target quads): the orientation's sign was not decided; turn every hex and
+  // quad over if the hexes came out negative.
+  if (!vb.closed) {
+    double vol = 0.0;
+    for (Index h = 0; h < out.num_hexes(); ++h) vol += hex_volume(out.hex_points(h));
+    if (vol < 0) {
+      for (Hex& h : out.hexes) h = {h[0], h[3], h[2], h[1], h[4], h[7], h[6], h[5]};
+      for (Quad& q : sc.source) std::swap(q[1], q[3]);
+      for (Quad& q : vb.quads) std::swap(q[1], q[3]);
+    }
+  }
   out.blocks.push_back({1, "volume" + std::to_string(volume), volume, "sweep"});
   for (std::size_t q = 0; q < vb.quads.size(); ++q) {
     if (vb.face[q] == target_face) continue;

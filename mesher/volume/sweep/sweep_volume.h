@@ -38,6 +38,7 @@ struct SweepReport {
   Index target_projection_failures = 0;  // target nodes left where the projection put them
   bool improved = false;             // improve_hex_mesh ran (figures above are after it)
   Index nodes_moved = 0;
+  bool swapped = false;              // the source face had no quads: swept from the target
 };
 
 // `surface`: the model's conformal quad mesh (mesh_surfaces.h) with quad_face set; the side faces
@@ -45,7 +46,8 @@ struct SweepReport {
 // quads ending on the target. `out` gets the nodes of `surface` (same ids), then the new nodes
 // (layer by layer, target layer last); the hexes (VTK order: bottom on layer k, top on k + 1);
 // hex_block 0 for one Block {id 1, volume, scheme "sweep"}; and the volume's boundary quads,
-// outward, with the target face's quads replaced by the swept ones. kFailed when the side
+// outward, with the target face's quads replaced by the swept ones. The target face may be missing
+// from `surface` (its face meshing failed); a missing source with a meshed target is swapped. kFailed when the side
 // structure does not allow the sweep, or naming the first hex that is not valid (exact test).
 Status mesh_volume_sweep(const CadQuery& cad, Index volume, Index source_face, Index target_face,
                          const Mesh& surface, const SweepOptions& opt, Mesh& out,
