@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <string>
 
@@ -64,6 +65,8 @@ struct HexState {
     });
   }
   bool bad(Index h, double target) const { return !valid[h] || !(sj[h] >= target); }
+  // Orders hex states: any valid one above any invalid one, then by scaled Jacobian.
+  double key(Index h) const { return valid[h] ? 3.0 + sj[h] : sj[h]; }
 };
 
 // The hexes within `rings` node rings of the seeds, ascending. mark: per hex, set to stamp for the
@@ -172,6 +175,12 @@ std::string format_hex(const Mesh& mesh, const std::vector<Vec3>& pts, Index h, 
 Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& opt,
                         ImproveReport& report, const Context& ctx) {
   report = ImproveReport{};
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
+  auto elapsed = [&t0] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  auto cpu = [c0] { return double(std::clock() - c0) / CLOCKS_PER_SEC; };  // all threads
   const Index nh = mesh.num_hexes(), nn = mesh.nodes.size();
   std::vector<Vec3> pts(nn);
   for (Index i = 0; i < nn; ++i) pts[i] = mesh.nodes.point(i);
@@ -183,24 +192,21 @@ Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& o
   state.valid.resize(nh);
   state.eps = mesh_eps(pts, mesh.hexes);
   const int threads = std::max(1, ctx.threads);
-  const auto tq = std::chrono::steady_clock::now();
   state.evaluate(pts, mesh.hexes, all, threads);
   if (ctx.log) {
     char buf[120];
-    std::snprintf(buf, sizeof buf, "improve: %d hexes evaluated in %.3f s", nh,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - tq).count());
+    std::snprintf(buf, sizeof buf, "improve: %d hexes evaluated at %.3f s (CPU %.3f s)", nh,
+                  elapsed(), cpu());
     ctx.info(buf);
   }
   const NodeHexes star = node_to_hex(mesh.hexes, nn);
   const RoundInput in{mesh, cad, star};
-  const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&t0] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
 
   MinSjOptions optimizer = opt.optimizer;  // a node must not stop on quality below the target
   optimizer.good_enough = std::max(optimizer.good_enough, opt.target_min_sj);
   std::vector<int> mark(nh, -1), node_mark(nn, -1), stall(nh, 0);
+  std::vector<double> best(nh);
+  for (Index h = 0; h < nh; ++h) best[h] = state.key(h);
   std::vector<char> seed_node(nn, 0);
   for (Index h = 0; h < nh; ++h) {
     report.invalid_before += !state.valid[h];
@@ -224,12 +230,6 @@ Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& o
     patch_nodes(in, patch, mark, round, round > 0, seed_node, nodes, moves, active);
     for (Index h : seeds)
       for (Index n : mesh.hexes[h]) seed_node[n] = 0;
-    std::vector<double> sj_seed(seeds.size());
-    std::vector<char> valid_seed(seeds.size());
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-      sj_seed[i] = state.sj[seeds[i]];
-      valid_seed[i] = state.valid[seeds[i]];
-    }
     const OptimizeNodesResult r =
         optimize_nodes(pts, mesh.hexes, star, nodes, moves, active, optimizer, threads);
     for (std::size_t k = 0; k < nodes.size(); ++k)
@@ -238,10 +238,10 @@ Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& o
         mesh.nodes.v[nodes[k]] = r.uv[k][1];
       }
     state.evaluate(pts, mesh.hexes, patch, threads);
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-      const Index h = seeds[i];
-      const bool progress = (state.valid[h] && !valid_seed[i]) || state.sj[h] > sj_seed[i] + 1e-6;
-      stall[h] = progress ? 0 : stall[h] + 1;
+    for (Index h : seeds) {  // progress: better than the hex has ever been
+      const double k = state.key(h);
+      stall[h] = k > best[h] + 1e-6 ? 0 : stall[h] + 1;
+      best[h] = std::max(best[h], k);
     }
     report.patch_hexes += static_cast<Index>(patch.size());
     report.visits += r.visits;
@@ -249,8 +249,9 @@ Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& o
       char buf[200];
       std::snprintf(buf, sizeof buf,
                     "improve round %d: %zu seeds, %zu patch hexes, %zu movable nodes, %d sweeps, "
-                    "%d visits, at %.3f s",
-                    round, seeds.size(), patch.size(), nodes.size(), r.sweeps, r.visits, elapsed());
+                    "%d visits, at %.3f s (CPU %.3f s)",
+                    round, seeds.size(), patch.size(), nodes.size(), r.sweeps, r.visits, elapsed(),
+                    cpu());
       ctx.info(buf);
     }
     if (ctx.progress) ctx.progress("improve", double(round + 1) / opt.max_rounds);

@@ -239,6 +239,27 @@ TEST(Improve, SameCoordinatesAtOneAndTwoThreads) {
   EXPECT_EQ(a.nodes.v, b.nodes.v);
 }
 
+TEST(Improve, BoundaryNodesWithoutCadOwnerStayFixed) {
+  // Every node owned by the volume (no CAD at all): the boundary nodes must not move, even the one
+  // displaced within its face, while the folded interior is repaired.
+  const int n = 4;
+  Mesh m = grid(n, n, n, [](int i, int j, int k) { return Vec3(i, j, k); });
+  for (Index v = 0; v < m.nodes.size(); ++v) m.nodes.set_owner(v, {OwnerDim::kVolume, 0, 0, 0});
+  m.nodes.set_point(node_id(n, 2, 2, 0), Vec3(2.3, 2.2, 0));       // poor, on the face z = 0
+  m.nodes.set_point(node_id(n, 2, 2, 1), Vec3(2.9, 3.2, 2.3));     // folds its hexes
+  const Mesh before = m;
+  ImproveReport rep;
+  EXPECT_TRUE(improve_hex_mesh(m, nullptr, ImproveOptions{}, rep).ok());
+  EXPECT_GT(rep.invalid_before, 0);
+  EXPECT_EQ(rep.invalid_after, 0);
+  for (Index v = 0; v < m.nodes.size(); ++v) {
+    const Vec3 p = before.nodes.point(v);
+    const bool boundary = p.minCoeff() <= 0.0 || p.maxCoeff() >= n;
+    if (boundary) { EXPECT_EQ(m.nodes.point(v), p) << "node " << v; }
+  }
+  EXPECT_NE(m.nodes.point(node_id(n, 2, 2, 1)), before.nodes.point(node_id(n, 2, 2, 1)));
+}
+
 TEST(Improve, HopelessHexFailsNamingIt) {
   // Hex 0 of a 3^3 grid gets two coincident corners, both fixed (vertex-owned): det J = 0 at them,
   // so no move can make it valid.

@@ -104,12 +104,11 @@ Hex8 corners(const std::vector<Vec3>& pts, const Hex& h) {
   return p;
 }
 
-// Knupp's untangling measure of one hex on its Bernstein coefficients: 0 when the exact test
-// proves it valid, else sum max(0, delta - b / scale3) (> 0, since some b <= 0).
+// Knupp's untangling measure of one hex on its Bernstein coefficients: sum max(0, delta - b /
+// scale3). Continuous, and 0 only when every coefficient is >= delta * scale3 > 0 (then the hex is
+// valid).
 double hex_tangle(const Hex8& p, double scale3, double delta) {
   const std::array<double, 27> c = hex_jacobian_bernstein(p);
-  if (*std::min_element(c.begin(), c.end()) > 0.0) return 0.0;
-  if (hex_valid_exact(p)) return 0.0;
   double t = 0.0;
   for (double b : c) t += std::max(0.0, delta - b / scale3);
   return t;
@@ -122,16 +121,12 @@ bool hex_valid_fast(const Hex8& p) {
 }
 
 struct LocalScore {
-  double tangle = 0.0;  // Knupp's measure over the star (0: every hex proven valid)
+  double tangle = 0.0;  // Knupp's measure over the star (only while some hex of it is invalid)
   double min = 0.0, soft = 0.0;
 };
 
-// Untangle first, then raise the minimum, then the soft-min.
-bool better(const LocalScore& n, const LocalScore& o) {
-  if (o.tangle > 0.0 || n.tangle > 0.0) {
-    if (n.tangle < o.tangle * (1 - 1e-9)) return true;
-    if (n.tangle > o.tangle) return false;
-  }
+// The star valid: raise the minimum, or keep it and raise the soft-min.
+bool better_quality(const LocalScore& n, const LocalScore& o) {
   if (n.min > o.min + 1e-12) return true;
   return n.min >= o.min && n.soft > o.soft + 1e-12;
 }
@@ -165,8 +160,10 @@ class Visitor {
   double run() {
     Vec3& x = pb_.pts[node_];
     const Vec3 start = x;
-    cur_ = score(true);
-    if (cur_.tangle == 0.0 && cur_.min >= pb_.opt.good_enough) { st_.step = 0.0; return 0.0; }
+    // Untangle first (Knupp 2001): while a hex of the star is invalid, only the tangle counts.
+    tangled_ = !star_valid();
+    cur_ = score(tangled_);
+    if (!tangled_ && cur_.min >= pb_.opt.good_enough) { st_.step = 0.0; return 0.0; }
     bool improved = try_point(laplacian());
     for (const Vec3& d : directions()) {
       if (d.squaredNorm() == 0.0) continue;
@@ -178,15 +175,19 @@ class Visitor {
   }
 
  private:
-  LocalScore score(bool with_tangle) {
+  // The tangle measure of the star (tangled), else its quality.
+  LocalScore score(bool tangled) {
     LocalScore s;
+    if (tangled) {
+      for (const Index* h = begin_; h != end_; ++h)
+        s.tangle += hex_tangle(corners(pb_.pts, pb_.hexes[*h]), st_.scale3, pb_.opt.tangle_delta);
+      return s;
+    }
     double mn = std::numeric_limits<double>::infinity();
     for (const Index* h = begin_; h != end_; ++h) {
-      const Hex8 p = corners(pb_.pts, pb_.hexes[*h]);
-      const double v = hex_scaled_jacobian(p);
+      const double v = hex_scaled_jacobian(corners(pb_.pts, pb_.hexes[*h]));
       sj_[h - begin_] = v;
       mn = std::min(mn, v);
-      if (with_tangle) s.tangle += hex_tangle(p, st_.scale3, pb_.opt.tangle_delta);
     }
     double sum = 0.0;  // log-sum-exp shifted by the minimum for stability
     for (double v : sj_) sum += std::exp(-pb_.opt.softmin_beta * (v - mn));
@@ -246,15 +247,10 @@ class Visitor {
     const Vec3 old = x;
     if (t == old || !t.allFinite()) return false;
     x = t;
-    bool ok;
-    LocalScore s;
-    if (cur_.tangle > 0.0) {
-      s = score(true);
-      ok = better(s, cur_);
-    } else {  // the star is valid: cheap quality check first, the exact test only to accept
-      s = score(false);
-      ok = better(s, cur_) && star_valid();
-    }
+    const LocalScore s = score(tangled_);
+    // Tangled: the measure must fall. Valid: the cheap quality check first, then the exact test.
+    const bool ok = tangled_ ? s.tangle < cur_.tangle * (1.0 - 1e-9)
+                             : better_quality(s, cur_) && star_valid();
     if (!ok) { x = old; return false; }
     cur_ = s;
     if (move_.kind == NodeMove::Kind::kSlide) { st_.uv = sp.uv; st_.a = sp.a; st_.b = sp.b; }
@@ -269,6 +265,7 @@ class Visitor {
   const Index* end_;
   std::vector<double> sj_;
   LocalScore cur_;
+  bool tangled_ = false;
 };
 
 // Greedy colouring in index order: colour[k] is the smallest colour not used by a neighbour

@@ -75,8 +75,9 @@ struct MinSjOptions {
   double softmin_beta = 40.0; // sharpness of the log-sum-exp soft-min (scaled Jacobians in [-1,1])
   double good_enough = 2.0;   // a node whose hexes are valid with min scaled Jacobian >= this stops
                               // (the default, above 1, never stops on quality)
-  double tangle_delta = 1e-3; // Knupp's offset: Bernstein coefficients below delta * (edge length)^3
-                              // count in the tangle measure of a hex not proven valid
+  double tangle_delta = 0.1;  // Knupp's offset beta: Bernstein coefficients below delta * (edge
+                              // length)^3 count in the tangle measure of a hex not proven valid
+                              // (a large offset keeps untangling away from collapsed hexes)
 };
 
 struct MinSjResult {
