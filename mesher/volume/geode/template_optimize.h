@@ -4,18 +4,19 @@
 // space, on a plane (a face of the host hex), on a line (an edge of the host hex), on a surface
 // given by a projector, or sliding on a CAD curve or face with its parameters kept (kSlide).
 //
-// Method: coordinate-wise pattern search per node (Hooke and Jeeves 1961) on the lexicographic
-// triple (tangle, minimum scaled Jacobian of the node's hexes, soft-min of them):
-//  - tangle is Knupp's untangling measure ("Hexahedral and tetrahedral mesh untangling", Knupp
-//    2001: sum of max(0, delta - J)) taken over the 27 Bernstein coefficients of det J of each hex
-//    that the exact test (quality.h hex_valid_exact, Johnen, Weill and Remacle 2017) does not prove
-//    valid, normalized by the node's edge length cubed. It has no barrier, so nodes may pass through
-//    inverted states while untangling, and it is 0 exactly when every hex of the star is valid;
-//    from then on a move that makes any of them invalid (exact test, not only the corners) is
-//    rejected.
-//  - then a move is kept when it raises the local minimum, or keeps it and raises the log-sum-exp
-//    soft-min (Kreisselmeier and Steinhauser 1979). The true minimum of a valid star never
-//    decreases.
+// Method: coordinate-wise pattern search per node (Hooke and Jeeves 1961) in two phases, chosen at
+// each visit of a node by the exact test of its hexes (quality.h hex_valid_exact, Johnen, Weill and
+// Remacle 2017: Bernstein coefficients of det J):
+//  - some hex of the star invalid: minimize Knupp's untangling measure ("Hexahedral and
+//    tetrahedral mesh untangling", Knupp 2001: sum of max(0, beta - J)), here over the 27 Bernstein
+//    coefficients of every hex of the star, normalized by the node's mean edge length cubed, with
+//    offset beta = tangle_delta. It has no barrier, so nodes may pass through inverted states, it is
+//    continuous, and it is 0 only when every coefficient is positive (every hex valid). A move is
+//    kept only when the measure falls.
+//  - every hex of the star valid: a move is kept when it raises the minimum scaled Jacobian of the
+//    star, or keeps it and raises the log-sum-exp soft-min (Kreisselmeier and Steinhauser 1979), and
+//    the star stays valid by the exact test (not only at the corners). The minimum of a valid star
+//    never decreases.
 // Before the axis trials, each visit tries the node at the mean of its edge neighbours (Laplacian),
 // projected onto its entity; it is kept under the same rule.
 // Nodes are visited by colour (greedy colouring by node index, so that nodes of one colour share no
