@@ -170,118 +170,146 @@ std::string format_hex(const Mesh& mesh, const std::vector<Vec3>& pts, Index h, 
   return buf;
 }
 
+// The state of one improve_hex_mesh call.
+struct Work {
+  Mesh& mesh;
+  const CadQuery* cad;
+  const ImproveOptions& opt;
+  const Context& ctx;
+  int threads = 1;
+  std::vector<Vec3> pts, start;   // working and original coordinates
+  HexState state;
+  NodeHexes star;
+  MinSjOptions optimizer;
+  std::vector<int> mark, node_mark, stall;  // per hex, node, hex
+  std::vector<double> best;                 // per hex: the best HexState::key seen
+  std::vector<char> seed_node;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  std::clock_t c0 = std::clock();
+
+  Work(Mesh& m, const CadQuery* c, const ImproveOptions& o, const Context& x)
+      : mesh(m), cad(c), opt(o), ctx(x), threads(std::max(1, x.threads)), optimizer(o.optimizer) {
+    // a node must not stop on quality below the target
+    optimizer.good_enough = std::max(optimizer.good_enough, o.target_min_sj);
+  }
+  void log(const char* what, const std::string& detail) const {
+    if (!ctx.log) return;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " at %.3f s (CPU %.3f s, all threads)",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                  double(std::clock() - c0) / CLOCKS_PER_SEC);
+    ctx.info(std::string("improve: ") + what + detail + buf);
+  }
+};
+
+void setup(Work& w, ImproveReport& report) {
+  const Index nh = w.mesh.num_hexes(), nn = w.mesh.nodes.size();
+  w.pts.resize(nn);
+  for (Index i = 0; i < nn; ++i) w.pts[i] = w.mesh.nodes.point(i);
+  w.start = w.pts;
+  std::vector<Index> all(nh);
+  for (Index h = 0; h < nh; ++h) all[h] = h;
+  w.state.sj.resize(nh);
+  w.state.valid.resize(nh);
+  w.state.eps = mesh_eps(w.pts, w.mesh.hexes);
+  w.state.evaluate(w.pts, w.mesh.hexes, all, w.threads);
+  w.log("hexes evaluated", " (" + std::to_string(nh) + ")");
+  w.star = node_to_hex(w.mesh.hexes, nn);
+  w.mark.assign(nh, -1);
+  w.node_mark.assign(nn, -1);
+  w.stall.assign(nh, 0);
+  w.best.resize(nh);
+  w.seed_node.assign(nn, 0);
+  for (Index h = 0; h < nh; ++h) {
+    w.best[h] = w.state.key(h);
+    report.invalid_before += !w.state.valid[h];
+    report.bad_before += w.state.bad(h, w.opt.target_min_sj);
+  }
+  report.min_sj_before = nh ? *std::min_element(w.state.sj.begin(), w.state.sj.end()) : 0.0;
+}
+
+// One round (improve.h steps 1-4); false when no seed is left.
+bool run_round(Work& w, int round, ImproveReport& report) {
+  const std::vector<Hex>& hexes = w.mesh.hexes;
+  std::vector<Index> seeds;
+  for (Index h = 0; h < w.mesh.num_hexes(); ++h)
+    if (w.state.bad(h, w.opt.target_min_sj) && w.stall[h] < w.opt.patience) seeds.push_back(h);
+  if (seeds.empty()) return false;
+  report.rounds = round + 1;
+  const std::vector<Index> patch =
+      grow_patch(seeds, w.opt.rings + round, hexes, w.star, w.mark, w.node_mark, round);
+  for (Index h : seeds)
+    for (Index n : hexes[h]) w.seed_node[n] = 1;
+  std::vector<Index> nodes;
+  std::vector<NodeMove> moves;
+  std::vector<char> active;
+  const RoundInput in{w.mesh, w.cad, w.star};
+  patch_nodes(in, patch, w.mark, round, round > 0, w.seed_node, nodes, moves, active);
+  for (Index h : seeds)
+    for (Index n : hexes[h]) w.seed_node[n] = 0;
+  const OptimizeNodesResult r =
+      optimize_nodes(w.pts, hexes, w.star, nodes, moves, active, w.optimizer, w.threads);
+  for (std::size_t k = 0; k < nodes.size(); ++k)
+    if (moves[k].kind == NodeMove::Kind::kSlide) {
+      w.mesh.nodes.u[nodes[k]] = r.uv[k][0];
+      w.mesh.nodes.v[nodes[k]] = r.uv[k][1];
+    }
+  w.state.evaluate(w.pts, hexes, patch, w.threads);
+  for (Index h : seeds) {  // progress: better than the hex has ever been
+    const double k = w.state.key(h);
+    w.stall[h] = k > w.best[h] + 1e-6 ? 0 : w.stall[h] + 1;
+    w.best[h] = std::max(w.best[h], k);
+  }
+  report.patch_hexes += static_cast<Index>(patch.size());
+  report.visits += r.visits;
+  w.log(("round " + std::to_string(round)).c_str(),
+        ": " + std::to_string(seeds.size()) + " seeds, " + std::to_string(patch.size()) +
+            " patch hexes, " + std::to_string(nodes.size()) + " movable nodes, " +
+            std::to_string(r.sweeps) + " sweeps, " + std::to_string(r.visits) + " visits");
+  if (w.ctx.progress) w.ctx.progress("improve", double(round + 1) / w.opt.max_rounds);
+  return true;
+}
+
+// Writes the coordinates back and fills the "after" half of the report.
+Status finish(Work& w, ImproveReport& report) {
+  const HexState& st = w.state;
+  Index worst_invalid = kNone, worst = kNone;
+  for (Index h = 0; h < w.mesh.num_hexes(); ++h) {
+    report.invalid_after += !st.valid[h];
+    report.bad_after += st.bad(h, w.opt.target_min_sj);
+    if (!st.valid[h] && (worst_invalid == kNone || st.sj[h] < st.sj[worst_invalid])) worst_invalid = h;
+    if (worst == kNone || st.sj[h] < st.sj[worst]) worst = h;
+  }
+  report.min_sj_after = worst == kNone ? 0.0 : st.sj[worst];
+  report.worst_hex = worst_invalid != kNone ? worst_invalid : worst;
+  for (Index i = 0; i < w.mesh.nodes.size(); ++i) {
+    if (w.pts[i] == w.start[i]) continue;
+    w.mesh.nodes.set_point(i, w.pts[i]);
+    ++report.nodes_moved;
+  }
+  if (report.worst_hex == kNone) return Status::Ok();
+  for (Index n : w.mesh.hexes[report.worst_hex]) report.worst_point += w.pts[n];
+  report.worst_point /= 8.0;
+  const std::string where = format_hex(w.mesh, w.pts, report.worst_hex, st.sj[report.worst_hex]);
+  if (report.invalid_after > 0)
+    return Status::Failed("improve: " + std::to_string(report.invalid_after) +
+                          " hexes still invalid; worst " + where);
+  if (report.min_sj_after < w.opt.target_min_sj)
+    return Status::Warning("improve: min scaled Jacobian below target " +
+                           std::to_string(w.opt.target_min_sj) + "; worst " + where);
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& opt,
                         ImproveReport& report, const Context& ctx) {
   report = ImproveReport{};
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t c0 = std::clock();
-  auto elapsed = [&t0] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  auto cpu = [c0] { return double(std::clock() - c0) / CLOCKS_PER_SEC; };  // all threads
-  const Index nh = mesh.num_hexes(), nn = mesh.nodes.size();
-  std::vector<Vec3> pts(nn);
-  for (Index i = 0; i < nn; ++i) pts[i] = mesh.nodes.point(i);
-  const std::vector<Vec3> start = pts;
-  std::vector<Index> all(nh);
-  for (Index h = 0; h < nh; ++h) all[h] = h;
-  HexState state;
-  state.sj.resize(nh);
-  state.valid.resize(nh);
-  state.eps = mesh_eps(pts, mesh.hexes);
-  const int threads = std::max(1, ctx.threads);
-  state.evaluate(pts, mesh.hexes, all, threads);
-  if (ctx.log) {
-    char buf[120];
-    std::snprintf(buf, sizeof buf, "improve: %d hexes evaluated at %.3f s (CPU %.3f s)", nh,
-                  elapsed(), cpu());
-    ctx.info(buf);
-  }
-  const NodeHexes star = node_to_hex(mesh.hexes, nn);
-  const RoundInput in{mesh, cad, star};
-
-  MinSjOptions optimizer = opt.optimizer;  // a node must not stop on quality below the target
-  optimizer.good_enough = std::max(optimizer.good_enough, opt.target_min_sj);
-  std::vector<int> mark(nh, -1), node_mark(nn, -1), stall(nh, 0);
-  std::vector<double> best(nh);
-  for (Index h = 0; h < nh; ++h) best[h] = state.key(h);
-  std::vector<char> seed_node(nn, 0);
-  for (Index h = 0; h < nh; ++h) {
-    report.invalid_before += !state.valid[h];
-    report.bad_before += state.bad(h, opt.target_min_sj);
-  }
-  report.min_sj_before = nh ? *std::min_element(state.sj.begin(), state.sj.end()) : 0.0;
-
-  for (int round = 0; round < opt.max_rounds && !ctx.stop(); ++round) {
-    std::vector<Index> seeds;
-    for (Index h = 0; h < nh; ++h)
-      if (state.bad(h, opt.target_min_sj) && stall[h] < opt.patience) seeds.push_back(h);
-    if (seeds.empty()) break;
-    report.rounds = round + 1;
-    const std::vector<Index> patch =
-        grow_patch(seeds, opt.rings + round, mesh.hexes, star, mark, node_mark, round);
-    for (Index h : seeds)
-      for (Index n : mesh.hexes[h]) seed_node[n] = 1;
-    std::vector<Index> nodes;
-    std::vector<NodeMove> moves;
-    std::vector<char> active;
-    patch_nodes(in, patch, mark, round, round > 0, seed_node, nodes, moves, active);
-    for (Index h : seeds)
-      for (Index n : mesh.hexes[h]) seed_node[n] = 0;
-    const OptimizeNodesResult r =
-        optimize_nodes(pts, mesh.hexes, star, nodes, moves, active, optimizer, threads);
-    for (std::size_t k = 0; k < nodes.size(); ++k)
-      if (moves[k].kind == NodeMove::Kind::kSlide) {
-        mesh.nodes.u[nodes[k]] = r.uv[k][0];
-        mesh.nodes.v[nodes[k]] = r.uv[k][1];
-      }
-    state.evaluate(pts, mesh.hexes, patch, threads);
-    for (Index h : seeds) {  // progress: better than the hex has ever been
-      const double k = state.key(h);
-      stall[h] = k > best[h] + 1e-6 ? 0 : stall[h] + 1;
-      best[h] = std::max(best[h], k);
-    }
-    report.patch_hexes += static_cast<Index>(patch.size());
-    report.visits += r.visits;
-    if (ctx.log) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "improve round %d: %zu seeds, %zu patch hexes, %zu movable nodes, %d sweeps, "
-                    "%d visits, at %.3f s (CPU %.3f s)",
-                    round, seeds.size(), patch.size(), nodes.size(), r.sweeps, r.visits, elapsed(),
-                    cpu());
-      ctx.info(buf);
-    }
-    if (ctx.progress) ctx.progress("improve", double(round + 1) / opt.max_rounds);
-  }
-
-  Index worst_invalid = kNone, worst = kNone;
-  for (Index h = 0; h < nh; ++h) {
-    report.invalid_after += !state.valid[h];
-    report.bad_after += state.bad(h, opt.target_min_sj);
-    if (!state.valid[h] && (worst_invalid == kNone || state.sj[h] < state.sj[worst_invalid])) worst_invalid = h;
-    if (worst == kNone || state.sj[h] < state.sj[worst]) worst = h;
-  }
-  report.min_sj_after = worst == kNone ? 0.0 : state.sj[worst];
-  report.worst_hex = worst_invalid != kNone ? worst_invalid : worst;
-  for (Index i = 0; i < nn; ++i) {
-    if (pts[i] == start[i]) continue;
-    mesh.nodes.set_point(i, pts[i]);
-    ++report.nodes_moved;
-  }
-  if (report.worst_hex == kNone) return Status::Ok();
-  for (Index n : mesh.hexes[report.worst_hex]) report.worst_point += pts[n];
-  report.worst_point /= 8.0;
-  const std::string where = format_hex(mesh, pts, report.worst_hex, state.sj[report.worst_hex]);
-  if (report.invalid_after > 0)
-    return Status::Failed("improve: " + std::to_string(report.invalid_after) +
-                          " hexes still invalid; worst " + where);
-  if (report.min_sj_after < opt.target_min_sj)
-    return Status::Warning("improve: min scaled Jacobian below target " +
-                           std::to_string(opt.target_min_sj) + "; worst " + where);
-  return Status::Ok();
+  Work w(mesh, cad, opt, ctx);
+  setup(w, report);
+  for (int round = 0; round < opt.max_rounds && !ctx.stop(); ++round)
+    if (!run_round(w, round, report)) break;
+  return finish(w, report);
 }
 
 }  // namespace geode
