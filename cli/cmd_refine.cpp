@@ -1,42 +1,87 @@
 // `geode refine MESH -o OUT --dice N [--sheets ID,...]`: dices the chosen dual sheets (all by
 // default) of any all-hex mesh into N copies (mesher/sheet/dice.h) and writes the result with the
-// quality summary. Exits 3 (after writing) when a hex of the result is invalid by the exact test.
+// quality summary. `--region box:x0,y0,z0,x1,y1,z1` or `--region face:ID,...` (CAD faces, with
+// --cad or the face ids the file carries) dices the sheets through the region instead
+// (mesher/sheet/refine_region.h; N defaults to 2). `--cad` associates the mesh with its CAD and
+// projects new boundary nodes onto it. Exits 3 (after writing) when a hex of the result is invalid
+// by the exact test.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "cli/command.h"
 #include "cli/load.h"
+#include "cli/sheet_input.h"
 #include "cli/summary.h"
 #include "io/mesh_io.h"
 #include "mesher/core/quality.h"
 #include "mesher/sheet/dice.h"
+#include "mesher/sheet/refine_region.h"
 
 namespace geode::cli {
 namespace {
 
 struct RefineArgs {
-  std::string mesh, output, json;
+  std::string mesh, output, json, cad, region;
   int dice = 0;
   std::vector<Index> sheets;
   int threads = 1;
 };
 
+// The hexes of --region: "box:x0,y0,z0,x1,y1,z1" or "face:ID,ID,...".
+Status region_hexes(const std::string& spec, const Mesh& mesh, std::vector<Index>& hexes) {
+  const auto colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  std::vector<double> v;
+  try {
+    std::size_t at = colon == std::string::npos ? spec.size() : colon + 1;
+    while (at < spec.size()) {
+      std::size_t end = spec.find(',', at);
+      if (end == std::string::npos) end = spec.size();
+      v.push_back(std::stod(spec.substr(at, end - at)));
+      at = end + 1;
+    }
+  } catch (const std::exception&) {
+    return Status::BadInput("--region " + spec + ": a value is not a number");
+  }
+  if (kind == "box" && v.size() == 6) {
+    hexes = hexes_in_box(mesh, Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5]));
+  } else if (kind == "face" && !v.empty()) {
+    std::vector<Index> faces(v.begin(), v.end());
+    hexes = hexes_on_faces(mesh, faces);
+  } else {
+    return Status::BadInput("--region " + spec + ": expected box:x0,y0,z0,x1,y1,z1 or face:ID,...");
+  }
+  if (hexes.empty()) return Status::BadInput("--region " + spec + ": no hex in the region");
+  return Status::Ok();
+}
+
 int run_refine(const RefineArgs& a) {
   StageClock clock;
   Context ctx;
   ctx.threads = a.threads;
-  Mesh mesh;
-  Status s = load_mesh(a.mesh, true, mesh, clock);
+  SheetInput in;
+  Status s = load_sheet_input(a.mesh, a.cad, clock, ctx, in);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
+  const Mesh& mesh = in.mesh;
+  const CadQuery* cad = in.has_cad ? &in.cad : nullptr;
+  if (a.region.empty() && a.dice < 1) { error_line("refine: give --dice N or --region"); return 1; }
   clock.start("topology");
   const DiceTopology topo = build_dice_topology(mesh, ctx);
   clock.start("dice");
-  DiceOptions o;
-  o.copies = a.dice;
-  o.sheets = a.sheets;
   Mesh out;
   DiceReport report;
-  s = dice(mesh, topo, o, nullptr, out, ctx, &report);
+  RegionRefineReport rr;
+  if (!a.region.empty()) {
+    std::vector<Index> hexes;
+    s = region_hexes(a.region, mesh, hexes);
+    if (s.ok()) s = refine_region(mesh, topo, hexes, a.dice > 0 ? a.dice : 2, cad, out, &rr, ctx);
+    report = rr.dice;
+  } else {
+    DiceOptions o;
+    o.copies = a.dice;
+    o.sheets = a.sheets;
+    s = dice(mesh, topo, o, cad, out, ctx, &report);
+  }
   if (!s.ok()) { error_line(a.mesh + ": " + s.message); return exit_code(s); }
   clock.start("quality");
   const HexQuality hq = hex_quality(out, ctx);
@@ -52,7 +97,17 @@ int run_refine(const RefineArgs& a) {
                                                    : static_cast<Index>(a.sheets.size())},
                  {"new_edge_nodes", report.new_edge_nodes},
                  {"new_face_nodes", report.new_face_nodes},
-                 {"new_hex_nodes", report.new_hex_nodes}};
+                 {"new_hex_nodes", report.new_hex_nodes},
+                 {"projected", report.projected},
+                 {"projection_failures", report.projection_failures}};
+  if (!a.region.empty()) {
+    j["refine"]["dice"] = a.dice > 0 ? a.dice : 2;
+    j["refine"]["sheets_diced"] = rr.sheets;
+    j["refine"]["region"] = {{"spec", a.region}, {"hexes", rr.region_hexes},
+                             {"touched_hexes", rr.touched_hexes},
+                             {"outside_touched", rr.outside_touched}};
+  }
+  if (in.has_cad) j["association"] = in.association;
   add_resources(j, clock);
   if (a.json != "-") std::cerr << summary_text(j);
   if (!emit_json(j, a.json)) return 4;
@@ -72,7 +127,11 @@ void add_refine(CLI::App& app, Runner& run) {
   c->add_option("mesh", a->mesh, "Mesh file (.exo/.e, .vtu, .msh, .inp)")->required();
   c->add_option("-o,--output", a->output, "Output mesh file (format from the extension)")->required();
   c->add_option("--dice", a->dice, "Split each chosen sheet into N copies (all sheets by N: N^3 "
-                "times the hexes)")->required()->check(CLI::Range(1, 64));
+                "times the hexes); default 2 with --region")->check(CLI::Range(1, 64));
+  c->add_option("--region", a->region, "Dice the sheets through a region: box:x0,y0,z0,x1,y1,z1 "
+                "(hex centroids) or face:ID,... (hexes on those CAD faces)");
+  c->add_option("--cad", a->cad, "CAD file the mesh was made from: boundary nodes associated, new "
+                "boundary nodes projected onto it");
   c->add_option("--sheets", a->sheets, "Sheet ids to dice, comma separated (as `geode sheets` "
                 "lists them); default all")->delimiter(',');
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
