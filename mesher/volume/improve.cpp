@@ -305,6 +305,16 @@ Status finish(Work& w, ImproveReport& report) {
 Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& opt,
                         ImproveReport& report, const Context& ctx) {
   report = ImproveReport{};
+  const Nodes& nd = mesh.nodes;
+  const std::size_t nn = nd.x.size();
+  if (nd.y.size() != nn || nd.z.size() != nn || nd.owner_dim.size() != nn ||
+      nd.owner_id.size() != nn || nd.u.size() != nn || nd.v.size() != nn)
+    return Status::BadInput("improve: the node arrays have different sizes");
+  for (Index h = 0; h < mesh.num_hexes(); ++h)
+    for (Index n : mesh.hexes[h])
+      if (n < 0 || n >= static_cast<Index>(nn))
+        return Status::BadInput("improve: hex " + std::to_string(h) + " uses node " +
+                                std::to_string(n) + ", not in the mesh");
   Work w(mesh, cad, opt, ctx);
   setup(w, report);
   for (int round = 0; round < opt.max_rounds && !ctx.stop(); ++round)

@@ -66,7 +66,9 @@ struct ImproveReport {
 // on their CAD curve, face-owned on their CAD face (parameters in the Owner kept up to date), volume
 // nodes free. Deterministic for any thread count. Returns kFailed naming the worst hex and its
 // position if some hex is still invalid, kWarning if all are valid but some is below
-// target_min_sj, kOk otherwise. `cad` may be null (curve- and face-owned nodes then stay fixed).
+// target_min_sj, kOk otherwise; kBadInput (mesh untouched) if the node arrays differ in size or a
+// hex uses a node that does not exist. `cad` may be null (curve- and face-owned nodes then stay
+// fixed). ctx.log gets one line per round; ctx.cancelled is polled between rounds.
 Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& opt,
                         ImproveReport& report, const Context& ctx = {});
 
