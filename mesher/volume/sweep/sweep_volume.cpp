@@ -65,36 +65,12 @@ void place_target(const CadQuery& cad, Index target, const SweepColumns& sc,
   (void)sc;
 }
 
-}  // namespace
-
-Status mesh_volume_sweep(const CadQuery& cad, Index volume, Index source_face, Index target_face,
-                         const Mesh& surface, const SweepOptions& opt, Mesh& out,
-                         SweepReport* report, const Context& ctx) {
-  out = Mesh{};
-  out.nodes = surface.nodes;
-  SweepReport rep;
-  const std::string where = "volume " + std::to_string(volume) + ": sweep " +
-                            std::to_string(source_face) + "->" + std::to_string(target_face) + ": ";
-  // A target face the surface mesher failed on is not needed (the sweep re-meshes it); a failed
-  // source is: swap them.
-  auto has_quads = [&](Index f) {
-    return std::find(surface.quad_face.begin(), surface.quad_face.end(), f) != surface.quad_face.end();
-  };
-  if (!has_quads(source_face) && has_quads(target_face)) {
-    std::swap(source_face, target_face);
-    rep.swapped = true;
-  }
-  volume::VolumeBoundary vb;
-  Status s = volume::volume_boundary(cad, volume, surface, vb,
-                                     has_quads(target_face) ? kNone : target_face);
-  if (!s.ok()) return s;
-  SweepColumns sc;
-  s = volume::sweep_columns(vb.quads, vb.face, source_face, target_face, sc);
-  if (!s.ok()) return Status::Failed(where + s.message);
+// New nodes of layers 1..L (layer L on the target face, last) in `out`; the interior node ids of
+// every layer (layer 0: the source's own).
+std::vector<std::vector<Index>> place_layers(const CadQuery& cad, Index volume, Index target_face,
+                                             const Mesh& surface, const SweepColumns& sc,
+                                             const SweepOptions& opt, Mesh& out, SweepReport& rep) {
   const Index L = sc.layers;
-  rep.layers = L;
-  rep.source_quads = static_cast<Index>(sc.source.size());
-
   const std::vector<Vec3> x0 = layer_points(sc, surface.nodes, 0);
   const std::vector<Vec3> xL = layer_points(sc, surface.nodes, L);
   std::vector<Vec3> p0(sc.interior.size());
@@ -125,6 +101,41 @@ Status mesh_volume_sweep(const CadQuery& cad, Index volume, Index source_face, I
   }
   for (std::size_t i = 0; i < p0.size(); ++i) ids[L].push_back(out.nodes.add(pL[i], ownL[i]));
   rep.new_nodes = out.nodes.size() - first_new;
+  return ids;
+}
+
+}  // namespace
+
+Status mesh_volume_sweep(const CadQuery& cad, Index volume, Index source_face, Index target_face,
+                         const Mesh& surface, const SweepOptions& opt, Mesh& out,
+                         SweepReport* report, const Context& ctx) {
+  out = Mesh{};
+  out.nodes = surface.nodes;
+  SweepReport rep;
+  const std::string where = "volume " + std::to_string(volume) + ": sweep " +
+                            std::to_string(source_face) + "->" + std::to_string(target_face) + ": ";
+  // A target face the surface mesher failed on is not needed (the sweep re-meshes it); a failed
+  // source is: swap them.
+  auto has_quads = [&](Index f) {
+    return std::find(surface.quad_face.begin(), surface.quad_face.end(), f) != surface.quad_face.end();
+  };
+  if (!has_quads(source_face) && has_quads(target_face)) {
+    std::swap(source_face, target_face);
+    rep.swapped = true;
+  }
+  volume::VolumeBoundary vb;
+  Status s = volume::volume_boundary(cad, volume, surface, vb,
+                                     has_quads(target_face) ? kNone : target_face);
+  if (!s.ok()) return s;
+  SweepColumns sc;
+  s = volume::sweep_columns(vb.quads, vb.face, source_face, target_face, sc);
+  if (!s.ok()) return Status::Failed(where + s.message);
+  const Index L = sc.layers;
+  rep.layers = L;
+  rep.source_quads = static_cast<Index>(sc.source.size());
+
+  const std::vector<std::vector<Index>> ids =
+      place_layers(cad, volume, target_face, surface, sc, opt, out, rep);
 
   // Node of source node n at layer k.
   std::unordered_map<Index, std::pair<bool, Index>> where_is;  // boundary?, position
