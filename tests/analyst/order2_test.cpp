@@ -73,8 +73,9 @@ TEST(Order2, QuadMidEdgeNodesLieOnTheCylinderAndTheirOwners) {
   EXPECT_EQ(rep.on_curve, 12 * 2 + 3);  // the two circles and the seam
   EXPECT_EQ(rep.on_face, rep.edges - rep.on_curve);
   EXPECT_EQ(rep.projection_failures, 0);
-  // The straight midpoint of a 30-degree chord is at radius cos(15 deg): the projection moved it.
-  EXPECT_GT(rep.max_move_rel, 0.1);
+  // The straight midpoint of a 30-degree chord is at radius cos(15 deg): the projection moved it
+  // by 1 - cos(15 deg), over a chord of 2 sin(15 deg).
+  EXPECT_NEAR(rep.max_move_rel, (1 - std::cos(kPi / 12)) / (2 * std::sin(kPi / 12)), 1e-9);
   ASSERT_EQ(mid.quad.size(), m.quads.size());
   for (std::size_t q = 0; q < m.quads.size(); ++q)
     for (int k = 0; k < 4; ++k) {

@@ -18,7 +18,8 @@ import numpy as np
 def main():
     mesh, cad, out = sys.argv[1:4]
     pts = meshio.read(mesh).points
-    gmsh.initialize(["-v", "0"])
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
     gmsh.model.occ.importShapes(cad)
     gmsh.model.occ.synchronize()
     surfaces = [t for _, t in gmsh.model.getEntities(2)]

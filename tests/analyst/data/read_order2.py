@@ -33,11 +33,12 @@ def mid_error(points, cells, edges):
 
 def gmsh_types(path):
     import gmsh
-    gmsh.initialize(["-v", "0"]) if not gmsh.isInitialized() else None
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
     gmsh.open(path)
     types, tags, _ = gmsh.model.mesh.getElements()
     out = {gmsh.model.mesh.getElementProperties(t)[0]: len(tg) for t, tg in zip(types, tags)}
-    gmsh.clear()
+    gmsh.finalize()
     return out
 
 
