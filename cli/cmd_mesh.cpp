@@ -1,18 +1,36 @@
-// `geode mesh INPUT -o OUT`: the whole pipeline, CAD to all-hex mesh. The options below are the
-// interface; the volume schemes are filled in by the Geode (issue 5) and toolbox (issue 6) work.
-// Until a scheme exists the command reads and checks the input (exit 2 on bad input, the overlap
-// policy applied) and then stops with exit 3 saying which stage is missing. It never writes a
-// partial or placeholder mesh.
+// `geode mesh INPUT -o OUT`: the whole pipeline, CAD to all-hex mesh (issue 5, the Geode scheme):
+// surface quads at twice the target size (mesh_surfaces) -> per solid: necklace, void tets,
+// dicing with the transition template (mesh_volume_geode) -> one conformal mesh -> local
+// improvement -> exact validity, conformity, CAD distance -> write (atomic) and JSON summary.
+// Exit 0 ok, 1 usage, 2 bad input, 3 meshing failed or the mesh is invalid (written only with
+// --allow-invalid, and still exit 3), 4 internal error. Never a partial or placeholder mesh.
+#include <sys/resource.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <thread>
 
 #include "cli/command.h"
 #include "cli/load.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
+#include "io/vtu_tets.h"
+#include "mesher/core/quality.h"
+#include "mesher/core/validate.h"
+#include "mesher/surface/mesh_surfaces.h"
+#include "mesher/volume/geode/merge_volumes.h"
+#include "mesher/volume/geode/mesh_volume_geode.h"
+#include "mesher/volume/geode/bottom_fan_template.h"
+#include "mesher/volume/geode/volume_boundary.h"
+#include "mesher/volume/improve.h"
 
 namespace geode::cli {
 namespace {
+
+constexpr long kDefaultHexes = 20000;  // when neither --size nor --hexes is given
 
 struct MeshArgs {
   std::string input, output, json, scheme = "auto", overlap = "error", config, dump_stage;
@@ -20,8 +38,202 @@ struct MeshArgs {
   long hexes = 0;
   int plaster = 0;
   int threads = 1;
+  double tet_timeout = 600.0;
   bool allow_invalid = false;
 };
+
+// Final hex count of Geode at size H: 26 per boundary quad (made at 2H) plus 4 per tet (edge
+// ~2H). Model: quads ~ A / (2H)^2, tets ~ c V / (regular tet of edge 2H); `scale` corrects it
+// after a run.
+double predicted_hexes(double H, double area, double volume, double scale) {
+  const double quads = area / (4 * H * H);
+  const double tet_volume = std::pow(2 * H, 3) / (6 * std::sqrt(2.0));
+  return scale * (26 * quads + 4 * 1.6 * volume / tet_volume);
+}
+
+// H with predicted_hexes(H) = n, by bisection in log H.
+double size_for_hexes(double n, double area, double volume, double scale) {
+  double lo = 1e-9, hi = 1e9;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (predicted_hexes(mid, area, volume, scale) > n ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+std::string dump_path(const std::string& output, const std::string& stage) {
+  const std::size_t dot = output.find_last_of('.');
+  const std::size_t slash = output.find_last_of('/');
+  const std::string stem = dot != std::string::npos && (slash == std::string::npos || dot > slash)
+                               ? output.substr(0, dot) : output;
+  return stem + "." + stage + ".vtu";
+}
+
+struct Run {
+  Mesh surface, mesh;
+  SurfaceMeshReport surface_report;
+  std::vector<GeodeVolumeReport> volumes;
+  double H = 0.0;
+};
+
+// Surface at 2H, then Geode per volume, merged. Stages on the clock; dumps as asked.
+Status run_geode(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ, double H,
+                 StageClock& clock, const Context& ctx, Run& r) {
+  r = {};
+  r.H = H;
+  clock.start("surface");
+  SurfaceMeshOptions so;
+  so.size.size = 2 * H;  // dicing halves every boundary edge
+  Status s = mesh_surfaces(cad, so, r.surface, r.surface_report, ctx);
+  if (!s.ok()) return Status::Failed("surface meshing: " + s.message);
+  if (a.dump_stage == "surface") {
+    WriteOptions wo;
+    wo.cell_quality = quad_quality(r.surface, ctx).scaled_jacobian;
+    s = write_mesh(dump_path(a.output, "surface"), r.surface, wo);
+    if (!s.ok()) return s;
+  }
+  GeodeStageHook hook;
+  Status dump_status;
+  hook.begin = [&](const std::string& st) { clock.start(st); };
+  hook.done = [&](const std::string& st, const Mesh* m, const TetMeshOutput* t) {
+    if (st != a.dump_stage) return;
+    const std::string path = dump_path(a.output, st);
+    if (m) {
+      WriteOptions wo;
+      wo.cell_quality = hex_quality(*m, ctx).scaled_jacobian;
+      dump_status = write_mesh(path, *m, wo);
+    } else if (t && !r.volumes.empty()) {
+      dump_status = write_tets_vtu(path, t->points, t->tets, r.volumes.back().void_points);
+    }
+  };
+  const double tol = 1e-9 * cad.bbox().diagonal();
+  for (Index v = 0; v < cad.num_volumes(); ++v) {
+    std::vector<Index> faces = cad.volumes()[v].faces;
+    std::vector<bool> flip;
+    for (Index f : faces) flip.push_back(cad.faces()[f].volumes[0] != v);
+    const VolumeBoundary vb = volume_boundary(r.surface, faces, flip);
+    GeodeVolumeOptions go;
+    go.tet_edge = 2 * H;
+    go.tets.timeout_s = a.tet_timeout;
+    Mesh part;
+    r.volumes.emplace_back();
+    s = mesh_volume_geode(vb.mesh, templ, &cad, v, go, part, r.volumes.back(), hook, ctx);
+    if (!s.ok()) return Status::Failed("volume " + std::to_string(v) + " (" +
+                                       cad.volumes()[v].name + "): " + s.message);
+    if (!dump_status.ok()) return dump_status;
+    append_volume_mesh(r.mesh, part, tol);
+  }
+  return Status::Ok();
+}
+
+nlohmann::json volume_json(const GeodeVolumeReport& g) {
+  const auto& n = g.necklace;
+  const auto& as = g.assemble;
+  return {{"boundary_quads", g.boundary_quads},
+          {"necklace", {{"rounds", n.rounds}, {"shrunk_nodes", n.shrunk_nodes},
+                        {"proximity_limited", n.proximity_limited},
+                        {"min_thickness_rel", n.min_thickness}, {"max_thickness_rel", n.max_thickness},
+                        {"min_scaled_jacobian", n.min_scaled_jacobian}}},
+          {"void", {{"points", g.void_points}, {"triangles", g.void_triangles},
+                    {"min_angle_deg", g.void_min_angle_deg}, {"mean_edge", g.void_mean_edge}}},
+          {"tets", {{"points", g.tet_points}, {"tets", g.tets}}},
+          {"hexes", {{"template", as.template_hexes}, {"tet", as.tet_hexes}}},
+          {"cad_nodes", as.cad_nodes}, {"projection_failures", as.projection_failures},
+          {"max_projection_move", as.max_projection_move}};
+}
+
+nlohmann::json checks_json(const CadModel& cad, const Mesh& mesh, const Context& ctx, bool& ok) {
+  const ConformityReport c = check_conformity(mesh, {}, ctx);
+  const WatertightReport w = check_watertight(mesh, ctx);
+  CadCheckOptions co;
+  co.bbox_diagonal = cad.bbox().diagonal();
+  const CadCheckReport d = check_cad(mesh, cad, co, ctx);
+  ok = c.ok() && w.ok() && d.ok() && d.max_distance <= 1e-6;
+  return {{"conformity", {{"ok", c.ok()}, {"nonmanifold_faces", c.nonmanifold_faces},
+                          {"orientation_mismatch", c.orientation_mismatch},
+                          {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes},
+                          {"duplicate_hexes", c.duplicate_hexes}}},
+          {"watertight", {{"ok", w.ok()}, {"boundary_faces", w.faces}, {"open_edges", w.open_edges},
+                          {"euler_characteristic", w.euler_characteristic}}},
+          {"cad_distance", {{"max_rel", d.max_distance}, {"mean_rel", d.mean_distance},
+                            {"nodes", d.boundary_nodes}, {"worst_node", d.worst_node},
+                            {"projection_failures", d.projection_failures},
+                            {"owned_nodes", d.owned_nodes}, {"off_owner", d.off_owner},
+                            {"max_owner_error_rel", d.max_owner_error}}}};
+}
+
+double children_peak_rss_mb() {
+  rusage ru{};
+  getrusage(RUSAGE_CHILDREN, &ru);
+  return static_cast<double>(ru.ru_maxrss) / 1024.0;
+}
+
+// Improvement, quality, checks, write and summary, once the mesh exists.
+int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, const Context& ctx,
+           nlohmann::json& j) {
+  clock.start("smoothed");
+  ImproveOptions io;
+  io.max_rounds = 8;  // the defaults' 30 rounds cost minutes for little more on these meshes
+  ImproveReport ir;
+  const Status is = improve_hex_mesh(r.mesh, &cad, io, ir, ctx);
+  if (a.dump_stage == "smoothed") {
+    WriteOptions wo;
+    wo.cell_quality = hex_quality(r.mesh, ctx).scaled_jacobian;
+    const Status s = write_mesh(dump_path(a.output, "smoothed"), r.mesh, wo);
+    if (!s.ok()) { error_line(s.message); return exit_code(s); }
+  }
+  clock.start("quality");
+  const HexQuality hq = hex_quality(r.mesh, ctx);
+  j = mesh_summary(a.input, r.mesh, &hq, nullptr);
+  j["scheme"] = "geode";
+  j["size"] = r.H;
+  j["target_hexes"] = a.hexes;
+  nlohmann::json vols = nlohmann::json::array();
+  for (const auto& g : r.volumes) vols.push_back(volume_json(g));
+  j["geode"] = {{"volumes", vols}, {"plaster", 0},
+                {"improve", { {"invalid_before", ir.invalid_before}, {"invalid_after", ir.invalid_after},
+                             {"min_sj_before", ir.min_sj_before}, {"min_sj_after", ir.min_sj_after},
+                             {"nodes_moved", ir.nodes_moved}, {"rounds", ir.rounds},
+                             {"bad_before", ir.bad_before}, {"bad_after", ir.bad_after},
+                             {"status", is.message}}}};
+  double cad_volume = 0;
+  for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
+  j["volume"] = {{"mesh", hq.volume}, {"cad", cad_volume},
+                 {"rel_error", cad_volume > 0 ? (hq.volume - cad_volume) / cad_volume : 0.0}};
+  clock.start("checks");
+  bool checks_ok = true;
+  const nlohmann::json checks = checks_json(cad, r.mesh, ctx, checks_ok);
+  for (const auto& [k, v] : checks.items()) j[k] = v;
+  const bool valid = hq.invalid == 0 && hq.inverted == 0;
+  if (valid || a.allow_invalid) {
+    clock.start("write");
+    WriteOptions wo;
+    wo.cell_quality = hq.scaled_jacobian;
+    const Status s = write_mesh(a.output, r.mesh, wo);
+    if (!s.ok()) { error_line(s.message); return exit_code(s); }
+  }
+  clock.stop();
+  add_resources(j, clock);
+  j["tetgen_child_peak_rss_mb"] = children_peak_rss_mb();
+  if (a.json != "-") std::cerr << summary_text(j);
+  if (!emit_json(j, a.json)) return 4;
+  if (!valid) {
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& p : r.mesh.hex_points(hq.worst)) c += p / 8.0;
+    error_line(a.input + ": " + std::to_string(hq.invalid) + " invalid hexes (exact test); worst hex " +
+               std::to_string(hq.worst) + " (scaled Jacobian " +
+               std::to_string(hq.scaled_jacobian[hq.worst]) + ") at (" + std::to_string(c.x()) +
+               ", " + std::to_string(c.y()) + ", " + std::to_string(c.z()) + ")" +
+               (a.allow_invalid ? "; written anyway (--allow-invalid)" : "; no mesh written"));
+    return 3;
+  }
+  if (!checks_ok) {
+    error_line(a.input + ": the mesh is valid but a conformity, watertightness or CAD-distance "
+               "check failed (see the JSON summary)");
+    return 3;
+  }
+  return 0;
+}
 
 int run_mesh(const MeshArgs& a) {
   StageClock clock;
@@ -29,13 +241,43 @@ int run_mesh(const MeshArgs& a) {
     error_line(a.output + ": unknown output format (use .exo, .e, .vtu, .msh or .inp)");
     return 1;
   }
+  if (a.plaster > 0) {
+    error_line("--plaster " + std::to_string(a.plaster) +
+               ": plastering is not implemented yet; use --plaster 0 (the default)");
+    return 3;
+  }
+  if (a.scheme == "map" || a.scheme == "sweep") {
+    error_line("--scheme " + a.scheme + " is not implemented yet (use geode or auto)");
+    return 3;
+  }
+  Context ctx;
+  ctx.threads = std::max(1, a.threads);
   CadModel cad;
   ImprintReport report;
   Status s = load_cad(a.input, a.overlap, cad, report, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
-  error_line(a.input + ": volume meshing (scheme '" + a.scheme +
-             "') is not implemented yet; no mesh written");
-  return 3;
+  if (cad.num_volumes() == 0) { error_line(a.input + ": no solid to mesh"); return 2; }
+  double area = 0, volume = 0;
+  for (const CadVolume& v : cad.volumes()) {
+    volume += v.volume;
+    for (Index f : v.faces) area += cad.faces()[f].area;
+  }
+  const double target = static_cast<double>(a.size > 0 ? 0 : (a.hexes > 0 ? a.hexes : kDefaultHexes));
+  double H = a.size > 0 ? a.size : size_for_hexes(target, area, volume, 1.0);
+  // The embedded bottom-fan template (template.h's transition_template has not landed yet).
+  const CanonicalTemplate templ = bottom_fan_template();
+  Run r;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    s = run_geode(a, cad, templ, H, clock, ctx, r);
+    if (!s.ok()) { error_line(a.input + ": " + s.message); return exit_code(s); }
+    const double got = static_cast<double>(r.mesh.num_hexes());
+    if (target <= 0 || std::abs(got / target - 1) <= 0.15 || attempt == 1) break;
+    // One correction: rescale the model by what this run made, solve again.
+    const double scale = got / predicted_hexes(H, area, volume, 1.0);
+    H = size_for_hexes(target, area, volume, scale);
+  }
+  nlohmann::json j;
+  return finish(a, cad, r, clock, ctx, j);
 }
 
 }  // namespace
@@ -48,21 +290,27 @@ void add_mesh(CLI::App& app, Runner& run) {
                 ".msh (Gmsh 4.1), .inp (Abaqus)")->required();
   auto* size = c->add_option("--size", a->size, "Target element size H (model units)")
                    ->check(CLI::PositiveNumber);
-  c->add_option("--hexes", a->hexes, "Target number of hexes of the final mesh (within 25%)")
+  c->add_option("--hexes", a->hexes, "Target number of hexes of the final mesh (within 25%; "
+                "default 20000 when --size is not given)")
       ->check(CLI::PositiveNumber)->excludes(size);
-  c->add_option("--scheme", a->scheme, "auto (route each volume to map, sweep or geode), map, "
-                "sweep or geode")->check(CLI::IsMember({"auto", "map", "sweep", "geode"}));
+  c->add_option("--scheme", a->scheme, "geode (necklace + tets + transition template), or auto "
+                "(for now: geode for every volume; map and sweep are not implemented yet)")
+      ->check(CLI::IsMember({"auto", "map", "sweep", "geode"}));
   c->add_option("--plaster", a->plaster, "Geode: hex layers plastered inward before the "
-                "necklace (default 0)")->check(CLI::NonNegativeNumber);
+                "necklace (default 0; > 0 is not implemented yet and exits 3)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--overlap", a->overlap, "Overlapping solids: error (default, exit 2 naming the "
                 "pairs), subtract, keep")->check(CLI::IsMember({"error", "subtract", "keep"}));
   c->add_option("--config", a->config, "TOML file with per-volume scheme, size, source/target "
-                "faces and interval counts")->check(CLI::ExistingFile);
+                "faces and interval counts (not read yet)")->check(CLI::ExistingFile);
   c->add_option("--threads", a->threads, "Worker threads (output is identical for any count)")
       ->check(CLI::PositiveNumber);
+  c->add_option("--tet-timeout", a->tet_timeout, "Seconds TetGen may run on one void before it "
+                "is stopped and the run fails with exit 3 (default 600)")->check(CLI::PositiveNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
-  c->add_option("--dump-stage", a->dump_stage, "Write the named stage's result as VTU "
-                "(surface, necklace, tets, diced, smoothed)");
+  c->add_option("--dump-stage", a->dump_stage, "Write the named stage's result as OUT.<stage>.vtu "
+                "with owner and quality arrays: surface, necklace, tets, diced, smoothed")
+      ->check(CLI::IsMember({"surface", "necklace", "tets", "diced", "smoothed"}));
   c->add_flag("--allow-invalid", a->allow_invalid, "Write the mesh even if some hex is invalid "
               "(still exits 3)");
   c->callback([a, &run] { run = [a] { return run_mesh(*a); }; });

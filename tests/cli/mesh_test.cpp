@@ -1,0 +1,92 @@
+// `geode mesh --scheme geode` end to end (issue 5): a box and a cylinder mesh with every hex valid
+// by the exact test, the boundary on the CAD (1e-6 of the bounding-box diagonal, measured by
+// projection onto each node's owner), one conformal watertight mesh; the .exo reads back with the
+// same counts; a TetGen failure and --plaster > 0 exit 3 with a message and write nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_geode.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string model_path(const char* dir, const char* name) { return std::string(dir) + "/" + name; }
+
+nlohmann::json mesh_ok(const std::string& model, const fs::path& dir, long hexes) {
+  const geode::test::RunResult r = geode::test::run_geode(
+      {"mesh", model, "--scheme", "geode", "--hexes", std::to_string(hexes), "-o",
+       (dir / "out.exo").string(), "--json", "-"}, dir);
+  EXPECT_EQ(r.exit_code, 0) << model << ": " << r.err;
+  if (r.exit_code != 0 || r.out.empty()) return {};
+  return nlohmann::json::parse(r.out);
+}
+
+void expect_valid_on_cad(const nlohmann::json& j, const fs::path& dir, long target) {
+  ASSERT_FALSE(j.is_null());
+  const long hexes = j["hexes"].get<long>();
+  EXPECT_GT(hexes, 0);
+  EXPECT_NEAR(static_cast<double>(hexes) / target, 1.0, 0.25) << hexes << " hexes";
+  EXPECT_EQ(j["quality"]["invalid"].get<long>(), 0);
+  EXPECT_EQ(j["quality"]["inverted"].get<long>(), 0);
+  EXPECT_GT(j["quality"]["scaled_jacobian"]["min"].get<double>(), 0.0);
+  EXPECT_TRUE(j["conformity"]["ok"].get<bool>()) << j["conformity"].dump();
+  EXPECT_EQ(j["conformity"]["duplicate_nodes"].get<long>(), 0);
+  EXPECT_TRUE(j["watertight"]["ok"].get<bool>()) << j["watertight"].dump();
+  EXPECT_LE(j["cad_distance"]["max_rel"].get<double>(), 1e-6);
+  EXPECT_EQ(j["cad_distance"]["off_owner"].get<long>(), 0);
+  EXPECT_EQ(j["cad_distance"]["projection_failures"].get<long>(), 0);
+  EXPECT_LT(std::abs(j["volume"]["rel_error"].get<double>()), 0.02);
+  // Count check of Geode: 26 hexes per boundary quad, 4 per tet.
+  long expect = 0;
+  for (const auto& v : j["geode"]["volumes"])
+    expect += 26 * v["boundary_quads"].get<long>() + 4 * v["tets"]["tets"].get<long>();
+  EXPECT_EQ(hexes, expect);
+  ASSERT_TRUE(fs::exists(dir / "out.exo"));
+  const geode::test::RunResult q =
+      geode::test::run_geode({"quality", (dir / "out.exo").string(), "--json", "-"}, dir);
+  ASSERT_EQ(q.exit_code, 0) << q.err;
+  const nlohmann::json jq = nlohmann::json::parse(q.out);
+  EXPECT_EQ(jq["hexes"].get<long>(), hexes);
+  EXPECT_EQ(jq["quality"]["invalid"].get<long>(), 0);
+}
+
+TEST(MeshCli, BoxIsValidConformalAndOnTheCad) {
+  const std::string model = model_path(GEODE_MODELS_DIR, "box_split_top.brep");
+  if (!fs::exists(model)) GTEST_SKIP() << model << " not found (GEODE_MODELS_DIR)";
+  const fs::path dir = geode::test::fresh_dir("mesh_box");
+  expect_valid_on_cad(mesh_ok(model, dir, 4000), dir, 4000);
+}
+
+TEST(MeshCli, CylinderIsValidConformalAndOnTheCad) {
+  const std::string model = model_path(GEODE_SAMPLE_DIR, "cylinder.step");
+  ASSERT_TRUE(fs::exists(model)) << "the sample models are built with the tests";
+  const fs::path dir = geode::test::fresh_dir("mesh_cylinder");
+  expect_valid_on_cad(mesh_ok(model, dir, 4000), dir, 4000);
+}
+
+TEST(MeshCli, TetGenFailureExits3AndWritesNothing) {
+  const std::string model = model_path(GEODE_SAMPLE_DIR, "cylinder.step");
+  const fs::path dir = geode::test::fresh_dir("mesh_tetgen_fail");
+  // A TetGen child stopped by its time limit is one of the failures tetrahedralize_void reports.
+  const geode::test::RunResult r = geode::test::run_geode(
+      {"mesh", model, "--hexes", "4000", "--tet-timeout", "1e-9", "-o", (dir / "out.exo").string()},
+      dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("TetGen"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out.exo"));
+}
+
+TEST(MeshCli, PlasteringIsNotImplementedAndSaysSo) {
+  const std::string model = model_path(GEODE_SAMPLE_DIR, "cylinder.step");
+  const fs::path dir = geode::test::fresh_dir("mesh_plaster");
+  const geode::test::RunResult r = geode::test::run_geode(
+      {"mesh", model, "--plaster", "2", "-o", (dir / "out.exo").string()}, dir);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("plastering is not implemented"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out.exo"));
+}
+
+}  // namespace
