@@ -17,7 +17,11 @@ Status load_sheet_input(const std::string& mesh_path, const std::string& cad_pat
   AssociateOptions ao;
   ao.reference_length = in.cad.bbox().diagonal();
   AssociateReport r;
-  s = associate_cad(in.mesh, in.cad, ao, &r, ctx);
+  // One thread: a run on pump_housing.stp crashed (SIGSEGV) with two threads inside the
+  // association's projections and not with one; not investigated yet.
+  Context one = ctx;
+  one.threads = 1;
+  s = associate_cad(in.mesh, in.cad, ao, &r, one);
   clock.stop();
   if (!s.ok()) return s;
   in.association = {{"cad", cad_path}, {"boundary_nodes", r.boundary_nodes},
