@@ -50,8 +50,9 @@ TEST_P(ToolboxModel, RoutesAndMeshesValid) {
     const VolumeRoute r = classify_volume(cad, v);
     const VolumeScheme want = c.expected.size() == 1 ? c.expected[0] : c.expected.at(v);
     EXPECT_EQ(r.scheme, want) << "volume " << v << ": " << r.reason;
-    if (r.scheme == VolumeScheme::kSweep)
+    if (r.scheme == VolumeScheme::kSweep) {
       EXPECT_FALSE(r.target_shared) << "volume " << v << ": the swept target is shared";
+    }
     Mesh out;
     Status ms;
     if (r.scheme == VolumeScheme::kMap) {
