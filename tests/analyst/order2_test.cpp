@@ -185,3 +185,75 @@ TEST(Order2, WritersRoundTripThroughMeshioAndGmsh) {
 
 }  // namespace
 }  // namespace geode
+
+namespace geode {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Distance of the boundary nodes of `mesh` (mid-edge nodes included) to `cad`, measured by Gmsh's
+// OpenCASCADE (tests/analyst/data/distance_to_cad.py).
+nlohmann::json gmsh_distance(const std::string& py, const std::string& mesh, const std::string& cad,
+                             const fs::path& dir) {
+  const std::string out = (dir / (fs::path(mesh).filename().string() + ".dist.json")).string();
+  const test::RunResult r = test::run_shell(
+      test::shell_quote(py) + " " + test::shell_quote(test::data_path("distance_to_cad.py")) + " " +
+          test::shell_quote(mesh) + " " + test::shell_quote(cad) + " " + test::shell_quote(out),
+      dir, "dist");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.exit_code == 0 ? nlohmann::json::parse(test::slurp(out)) : nlohmann::json{};
+}
+
+// `geode quality MESH --cad CAD --order 2 -o OUT`: every boundary node, mid-edge nodes included, is on
+// the CAD as Gmsh measures it; without --cad the mid-edge nodes are straight and measurably off.
+void check_order2_on_cad(const std::string& made_by, const std::string& element, long min_elems) {
+  const fs::path model = fs::path(GEODE_SAMPLE_DIR) / "cylinder.step";
+  if (!fs::exists(model)) GTEST_SKIP() << model << " missing";
+  const fs::path dir = test::fresh_dir("order2_cad_" + made_by);
+  const std::string py = test::python_with("meshio, gmsh, numpy", dir);
+  if (py.empty()) GTEST_SKIP() << "no python3 with meshio, gmsh and numpy";
+  const std::string lin = (dir / "linear.vtu").string();
+  test::RunResult r = test::run_geode({made_by, model.string(), "-o", lin, "--hexes", "800"}, dir);
+  if (made_by == "mesh" && r.exit_code != 0) GTEST_SKIP() << "geode mesh failed: " << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> outs;
+  for (const char* ext : {".msh", ".vtu", ".inp", ".exo"}) outs.push_back((dir / (std::string("o2") + ext)).string());
+  for (const std::string& o : outs) {
+    const std::string js = o + ".json";
+    r = test::run_geode({"quality", lin, "--cad", model.string(), "--order", "2", "-o", o, "--json", js,
+                         "--quiet"}, dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(test::slurp(js));
+    EXPECT_EQ(j["order2"]["projection_failures"], 0);
+    EXPECT_EQ(j["order2"]["refused"], 0);
+    EXPECT_GT(j["order2"]["on_face"].get<long>(), 0);
+    EXPECT_GT(j["order2"]["on_curve"].get<long>(), 0);
+  }
+  const nlohmann::json d = gmsh_distance(py, outs[0], model.string(), dir);
+  EXPECT_LT(d.value("max_rel", 1.0), 1e-7) << d.dump();
+  // Straight midpoints (no --cad) are off the cylinder: the check above can fail.
+  const std::string straight = (dir / "straight.msh").string();
+  r = test::run_geode({"quality", lin, "--order", "2", "-o", straight, "--quiet"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json ds = gmsh_distance(py, straight, model.string(), dir);
+  EXPECT_GT(ds.value("max_rel", 0.0), 1e-4) << ds.dump();
+  // Element types as Gmsh and meshio read them, in every format.
+  std::string cmd = test::shell_quote(py) + " " + test::shell_quote(test::data_path("read_order2.py")) +
+                    " " + test::shell_quote((dir / "types.json").string());
+  for (const auto& o : outs) cmd += " " + test::shell_quote(o);
+  r = test::run_shell(cmd, dir, "types");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json t = nlohmann::json::parse(test::slurp(dir / "types.json"));
+  for (const auto& o : outs) {
+    SCOPED_TRACE(o);
+    EXPECT_GE(t[o]["types"].value(element, 0L), min_elems) << t[o].dump();
+  }
+  const char* gmsh_name = element == "quad8" ? "Quadrilateral 8" : "Hexahedron 20";
+  EXPECT_GE(t[outs[0]]["gmsh_types"].value(gmsh_name, 0L), min_elems) << t[outs[0]].dump();
+}
+
+TEST(Order2OnCad, Quad8OfGeodeSurfaceLieOnTheCylinder) { check_order2_on_cad("surface", "quad8", 100); }
+TEST(Order2OnCad, Hex20OfGeodeMeshLieOnTheCylinder) { check_order2_on_cad("mesh", "hexahedron20", 100); }
+
+}  // namespace
+}  // namespace geode

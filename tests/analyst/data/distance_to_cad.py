@@ -3,7 +3,8 @@
 of geode's projection code.
 
 usage: distance_to_cad.py MESH CAD OUT.json
-Writes {"nodes": n, "max": d, "max_rel": d / bbox diagonal, "worst": [x, y, z]}, where d is the
+Measures the nodes of quads (quad, quad8) and of the boundary faces of hexes (hexahedron,
+hexahedron20, VTK node order, so not Exodus files), mid-edge nodes included. Writes {"nodes": n, "max": d, "max_rel": d / bbox diagonal, "worst": [x, y, z]}, where d is the
 distance from each node of MESH (read by meshio) to the nearest face of CAD (gmsh.model
 getClosestPoint on every surface).
 """
@@ -15,9 +16,40 @@ import meshio
 import numpy as np
 
 
+VTK_HEX20 = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4),
+             (0, 4), (1, 5), (2, 6), (3, 7)]
+HEX_FACES = [(0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7), (0, 3, 2, 1), (4, 5, 6, 7)]
+
+
+def boundary_nodes(m):
+    nodes = set()
+    for block in m.cells:
+        c = np.asarray(block.data)
+        if block.type in ("quad", "quad8"):
+            nodes.update(c.reshape(-1).tolist())
+        elif block.type in ("hexahedron", "hexahedron20"):
+            count = {}
+            for h in range(len(c)):
+                for f in HEX_FACES:
+                    key = tuple(sorted(c[h, list(f)]))
+                    count.setdefault(key, []).append((h, f))
+            for inc in count.values():
+                if len(inc) != 1:
+                    continue
+                h, f = inc[0]
+                nodes.update(c[h, list(f)].tolist())
+                if block.type == "hexahedron20":
+                    for k in range(4):
+                        a, b = f[k], f[(k + 1) % 4]
+                        e = VTK_HEX20.index((a, b)) if (a, b) in VTK_HEX20 else VTK_HEX20.index((b, a))
+                        nodes.add(int(c[h, 8 + e]))
+    return sorted(nodes)
+
+
 def main():
     mesh, cad, out = sys.argv[1:4]
-    pts = meshio.read(mesh).points
+    m = meshio.read(mesh)
+    pts = m.points[boundary_nodes(m)]
     gmsh.initialize()
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.model.occ.importShapes(cad)
