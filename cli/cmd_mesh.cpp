@@ -39,27 +39,29 @@ struct MeshArgs {
   int plaster = 0;
   int threads = 1;
   double tet_timeout = 600.0;
+  double necklace_thickness = 1.0;
+  int improve_rounds = 4;
   bool allow_invalid = false;
 };
 
 // Final hex count of Geode at size H: 26 per boundary quad (made at 2H) plus 4 per tet (edge
-// ~2H). Model: quads ~ A / (2H)^2, tets ~ c V / (regular tet of edge 2H); `scale` corrects it
-// after a run.
-double predicted_hexes(double H, double area, double volume, double scale) {
-  const double quads = area / (4 * H * H);
-  const double tet_volume = std::pow(2 * H, 3) / (6 * std::sqrt(2.0));
-  return scale * (26 * quads + 4 * 1.6 * volume / tet_volume);
-}
-
-// H with predicted_hexes(H) = n, by bisection in log H.
-double size_for_hexes(double n, double area, double volume, double scale) {
-  double lo = 1e-9, hi = 1e9;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = std::sqrt(lo * hi);
-    (predicted_hexes(mid, area, volume, scale) > n ? lo : hi) = mid;
+// ~2H). Model: quads ~ sq A / (2H)^2, tets ~ st V / (regular tet of edge 2H); sq and st are 1
+// before a run and then corrected by what the run made.
+struct CountModel {
+  double area = 0, volume = 0, sq = 1.0, st = 1.6;
+  double quads(double H) const { return sq * area / (4 * H * H); }
+  double tets(double H) const { return st * volume * 6 * std::sqrt(2.0) / std::pow(2 * H, 3); }
+  double hexes(double H) const { return 26 * quads(H) + 4 * tets(H); }
+  // H with hexes(H) = n, by bisection in log H.
+  double size_for(double n) const {
+    double lo = 1e-9, hi = 1e9;
+    for (int i = 0; i < 200; ++i) {
+      const double mid = std::sqrt(lo * hi);
+      (hexes(mid) > n ? lo : hi) = mid;
+    }
+    return std::sqrt(lo * hi);
   }
-  return std::sqrt(lo * hi);
-}
+};
 
 std::string dump_path(const std::string& output, const std::string& stage) {
   const std::size_t dot = output.find_last_of('.');
@@ -115,6 +117,7 @@ Status run_geode(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate
     GeodeVolumeOptions go;
     go.tet_edge = 2 * H;
     go.tets.timeout_s = a.tet_timeout;
+    go.necklace.thickness_factor = a.necklace_thickness;
     Mesh part;
     r.volumes.emplace_back();
     s = mesh_volume_geode(vb.mesh, templ, &cad, v, go, part, r.volumes.back(), hook, ctx);
@@ -173,7 +176,7 @@ int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, co
            nlohmann::json& j) {
   clock.start("smoothed");
   ImproveOptions io;
-  io.max_rounds = 8;  // the defaults' 30 rounds cost minutes for little more on these meshes
+  io.max_rounds = a.improve_rounds;
   ImproveReport ir;
   const Status is = improve_hex_mesh(r.mesh, &cad, io, ir, ctx);
   if (a.dump_stage == "smoothed") {
@@ -257,13 +260,13 @@ int run_mesh(const MeshArgs& a) {
   Status s = load_cad(a.input, a.overlap, cad, report, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
   if (cad.num_volumes() == 0) { error_line(a.input + ": no solid to mesh"); return 2; }
-  double area = 0, volume = 0;
+  CountModel model;
   for (const CadVolume& v : cad.volumes()) {
-    volume += v.volume;
-    for (Index f : v.faces) area += cad.faces()[f].area;
+    model.volume += v.volume;
+    for (Index f : v.faces) model.area += cad.faces()[f].area;
   }
   const double target = static_cast<double>(a.size > 0 ? 0 : (a.hexes > 0 ? a.hexes : kDefaultHexes));
-  double H = a.size > 0 ? a.size : size_for_hexes(target, area, volume, 1.0);
+  double H = a.size > 0 ? a.size : model.size_for(target);
   // The embedded bottom-fan template (template.h's transition_template has not landed yet).
   const CanonicalTemplate templ = bottom_fan_template();
   Run r;
@@ -272,9 +275,12 @@ int run_mesh(const MeshArgs& a) {
     if (!s.ok()) { error_line(a.input + ": " + s.message); return exit_code(s); }
     const double got = static_cast<double>(r.mesh.num_hexes());
     if (target <= 0 || std::abs(got / target - 1) <= 0.15 || attempt == 1) break;
-    // One correction: rescale the model by what this run made, solve again.
-    const double scale = got / predicted_hexes(H, area, volume, 1.0);
-    H = size_for_hexes(target, area, volume, scale);
+    // One correction: rescale the quad and tet terms by what this run made, solve again.
+    double q = 0, t = 0;
+    for (const auto& g : r.volumes) { q += g.boundary_quads; t += g.tets; }
+    if (q > 0) model.sq *= q / model.quads(H);
+    if (t > 0) model.st *= t / model.tets(H);
+    H = model.size_for(target);
   }
   nlohmann::json j;
   return finish(a, cad, r, clock, ctx, j);
@@ -307,6 +313,10 @@ void add_mesh(CLI::App& app, Runner& run) {
       ->check(CLI::PositiveNumber);
   c->add_option("--tet-timeout", a->tet_timeout, "Seconds TetGen may run on one void before it "
                 "is stopped and the run fails with exit 3 (default 600)")->check(CLI::PositiveNumber);
+  c->add_option("--necklace-thickness", a->necklace_thickness, "Geode: necklace thickness as a "
+                "fraction of the local boundary quad size (default 1.0)")->check(CLI::PositiveNumber);
+  c->add_option("--improve-rounds", a->improve_rounds, "Rounds of local smoothing/untangling "
+                "(improve.h; default 4)")->check(CLI::NonNegativeNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->add_option("--dump-stage", a->dump_stage, "Write the named stage's result as OUT.<stage>.vtu "
                 "with owner and quality arrays: surface, necklace, tets, diced, smoothed")

@@ -23,7 +23,7 @@ namespace geode {
 
 struct NecklaceLayerOptions {
   OffsetDirectionOptions directions;
-  double thickness_factor = 0.6;     // t = factor * mean incident quad edge length at the node
+  double thickness_factor = 1.0;     // t = factor * mean incident quad edge length at the node
   double proximity_fraction = 0.35;  // t |d| <= fraction * clearance along d
   double gradation = 0.5;            // t_i <= t_j + gradation * |x_i - x_j| for quad neighbours
   double min_scaled_jacobian = 0.05; // a necklace hex below this is shrunk as if invalid
