@@ -92,6 +92,9 @@ Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMes
   IntervalProblem pb;
   Status s = build_interval_problem(cad, size, opt.interval_build, pb, ctx);
   if (!s.ok()) return s;
+  // The caller's constraints first: add_map_sides() leaves faces that already have sides alone,
+  // and the fallback without map sides keeps them.
+  if (opt.extra_constraints) opt.extra_constraints(pb);
   IntervalProblem plain = pb;
   if (opt.map_constraints) rep.mapped_constraints = add_map_sides(cad, size, opt, pb, ctx);
   s = assign_intervals(pb, opt.intervals, rep.intervals, ctx);

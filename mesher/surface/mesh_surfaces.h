@@ -2,6 +2,7 @@
 // program over the model -> curves meshed once -> face boundaries -> every face meshed (mapping or
 // paving, mesh_face.h) -> one conformal quad mesh whose shared curve and vertex nodes are single.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ struct SurfaceMeshOptions {
   // Wall-clock limit per face (seconds), polled by the face mesher between its steps through the
   // face's Context::cancelled; the face then fails with a message saying so. 0 = none.
   double face_time_limit_s = 60.0;
+  // Extra interval constraints from the caller, applied to the program before the map sides
+  // (faces given sides here keep them) and kept when the map sides are dropped: e.g. the volume
+  // toolbox's sweep side faces (mesher/volume/route/sweep_constraints.h). Empty = none.
+  std::function<void(IntervalProblem&)> extra_constraints;
 };
 
 struct FaceFailure {

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "geometry/cad_model.h"
+#include "mesher/volume/route/sweep_constraints.h"
 #include "tests/volume_map/toolbox_fixture.h"
 
 namespace geode {
@@ -76,6 +77,40 @@ TEST(ClassifyVolume, SteppedRevolvedShaftIsNotAOneToOneSweep) {
   // about the axis is not implemented.
   EXPECT_EQ(r.scheme, VolumeScheme::kGeode);
   EXPECT_NE(r.reason.find("not four-sided"), std::string::npos) << r.reason;
+}
+
+// The sweep's side-face constraints reach the interval program through the surface pipeline's
+// hook, and the swept cylinder's lateral face then has equal circles.
+TEST(SweepConstraints, CylinderSideFaceThroughTheHook) {
+  CadModel cad;
+  if (!load("cylinder.brep", cad)) GTEST_SKIP() << "cylinder.brep absent";
+  const std::vector<VolumeRoute> routes{classify_volume(cad, 0)};
+  ASSERT_EQ(routes[0].scheme, VolumeScheme::kSweep);
+  IntervalProblem pb;
+  pb.faces.resize(cad.num_faces());
+  EXPECT_EQ(add_sweep_constraints(cad, routes, pb), 1);
+  const IntervalProblem::Face& side = pb.faces[routes[0].side_faces[0]];
+  ASSERT_TRUE(side.mapped());
+  // Opposite sides: the seam against itself, and the two circles.
+  for (int s = 0; s < 4; ++s) ASSERT_EQ(side.sides[s].size(), 1u);
+  const int seam_pair = side.sides[0] == side.sides[2] ? 0 : 1;
+  EXPECT_EQ(side.sides[seam_pair], side.sides[seam_pair + 2]);
+  const Index c0 = side.sides[1 - seam_pair][0], c1 = side.sides[3 - seam_pair][0];
+  EXPECT_NE(c0, c1);
+  EXPECT_EQ(cad.curves()[c0].type, CurveType::kCircle);
+  EXPECT_EQ(cad.curves()[c1].type, CurveType::kCircle);
+  SurfaceMeshOptions opt;
+  opt.size.size = 20.0;
+  opt.map_constraints = false;  // only the hook's constraint maps the lateral face
+  Index calls = 0;
+  opt.extra_constraints = [&](IntervalProblem& p) { ++calls; add_sweep_constraints(cad, routes, p); };
+  Mesh surface;
+  SurfaceMeshReport rep;
+  Context ctx;
+  ASSERT_TRUE(mesh_surfaces(cad, opt, surface, rep, ctx).ok());
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(rep.intervals.count[c0], rep.intervals.count[c1]);
+  EXPECT_EQ(rep.faces[routes[0].side_faces[0]].scheme, "map");
 }
 
 TEST(ClassifyVolume, LBracketGoesToGeode) {

@@ -1,0 +1,24 @@
+#include "mesher/volume/route/sweep_constraints.h"
+
+namespace geode {
+
+Index add_sweep_constraints(const CadQuery& cad, const std::vector<VolumeRoute>& routes,
+                            IntervalProblem& pb, const RouteOptions& opt) {
+  Index added = 0;
+  for (const VolumeRoute& r : routes) {
+    if (r.scheme != VolumeScheme::kSweep) continue;
+    for (Index f : r.side_faces) {
+      if (f < 0 || f >= static_cast<Index>(pb.faces.size()) || pb.faces[f].mapped()) continue;
+      const route::FaceCorners fc = route::face_corners(cad, f, opt.corners);
+      if (!fc.four_sided()) continue;
+      std::array<std::vector<Index>, 4> sides;
+      for (int s = 0; s < 4; ++s)
+        for (Index u : fc.side_uses(s)) sides[s].push_back(fc.loops[0].uses[u].curve);
+      pb.faces[f].sides = sides;
+      ++added;
+    }
+  }
+  return added;
+}
+
+}  // namespace geode
