@@ -71,13 +71,19 @@ double hex_scaled_jacobian(const Hex8& p) {
 // centre Jacobian from the principal axes (sums of the four parallel edges) and the 8 corner
 // Jacobians, each normalised by its three edge lengths; the minimum of the nine.
 double hex_scaled_jacobian(const Hex8& p, double eps) {
-  double sj = std::numeric_limits<double>::infinity();
+  const std::array<double, 9> t = hex_scaled_jacobian_terms(p, eps);
+  return clamp_unit(*std::min_element(t.begin(), t.end()));  // Hadamard: |det| <= product of
+                                                             // lengths; the clamp removes rounding
+}
+
+std::array<double, 9> hex_scaled_jacobian_terms(const Hex8& p, double eps) {
+  std::array<double, 9> t;
   for (int c = 0; c < 8; ++c) {
     const auto& nb = kHexCornerNeighbours[c];
     const Vec3 e1 = p[nb[0]] - p[c], e2 = p[nb[1]] - p[c], e3 = p[nb[2]] - p[c];
     const double l1 = e1.norm(), l2 = e2.norm(), l3 = e3.norm();
     const bool degenerate = l1 <= eps || l2 <= eps || l3 <= eps;
-    sj = std::min(sj, degenerate ? 0.0 : det3(e1, e2, e3) / (l1 * l2 * l3));
+    t[c] = degenerate ? 0.0 : det3(e1, e2, e3) / (l1 * l2 * l3);
   }
   const HexEdges e = hex_edges(p);
   const Vec3 au = e.u[0] + e.u[1] + e.u[2] + e.u[3];
@@ -85,8 +91,8 @@ double hex_scaled_jacobian(const Hex8& p, double eps) {
   const Vec3 aw = e.w[0] + e.w[1] + e.w[2] + e.w[3];
   const double l = au.norm() * av.norm() * aw.norm();
   const double four_eps = 4 * eps;
-  sj = std::min(sj, l <= four_eps * four_eps * four_eps ? 0.0 : det3(au, av, aw) / l);
-  return clamp_unit(sj);  // Hadamard: |det| <= product of lengths; the clamp removes rounding
+  t[8] = l <= four_eps * four_eps * four_eps ? 0.0 : det3(au, av, aw) / l;
+  return t;
 }
 
 double quad_scaled_jacobian(const std::array<Vec3, 4>& p) {

@@ -22,6 +22,9 @@ namespace geode {
 // diagonal; hex_quality() uses 1e-14 * the mesh's bounding-box diagonal, as hexq.py does.
 double hex_scaled_jacobian(const std::array<Vec3, 8>& p);
 double hex_scaled_jacobian(const std::array<Vec3, 8>& p, double eps);
+// The nine terms whose minimum is the hex scaled Jacobian (corners 0..7, then the centre), not
+// clamped; for optimizers that treat the terms as separate constraints (template_embedding.h).
+std::array<double, 9> hex_scaled_jacobian_terms(const std::array<Vec3, 8>& p, double eps);
 // Verdict's quad scaled Jacobian: the minimum over the 4 corners of the corner area signed by the
 // unit normal of the principal axes, divided by the two edge lengths. A corner with an edge of
 // length <= eps scores 0; the whole quad scores 0 when |normal| <= eps^2 (hexq.py's convention).

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <set>
 
 #include "mesher/core/hex_table.h"
@@ -26,6 +28,20 @@ struct Problem {
   std::vector<Param> nodes;
   const std::vector<std::array<int, 8>>* hexes = nullptr;
   std::vector<std::vector<int>> param_hexes;  // hexes that move with each parameter
+  std::vector<std::pair<int, int>> edges;     // unique hex edges
+
+  double edge_length(const std::vector<double>& q, int e) const {
+    return (point(q, edges[e].first) - point(q, edges[e].second)).norm();
+  }
+  // Lengths below `floor`: the constraint violation kept from growing (0 when every edge is
+  // at least floor long, or no longer than it was in `ref`).
+  bool edges_ok(const std::vector<double>& q, const std::vector<double>& ref, double floor) const {
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const double l = edge_length(q, static_cast<int>(e));
+      if (l < floor && l < edge_length(ref, static_cast<int>(e)) - 1e-15) return false;
+    }
+    return true;
+  }
 
   Vec3 point(const std::vector<double>& q, int i) const {
     Vec3 p = nodes[i].base;
@@ -111,6 +127,10 @@ Problem build(const std::vector<Vec3>& boundary, const std::vector<std::array<in
       s /= static_cast<double>(nbrs[nb + i].size());
       for (int d = 0; d < 3; ++d) q[3 + 3 * i + d] = s[d];
     }
+  std::set<std::pair<int, int>> es;
+  for (const auto& h : hexes)
+    for (const auto& e : kHexEdges) es.insert(std::minmax(h[e[0]], h[e[1]]));
+  pr.edges.assign(es.begin(), es.end());
   pr.param_hexes.resize(q.size());
   for (std::size_t h = 0; h < hexes.size(); ++h)
     for (int c : hexes[h])
@@ -125,7 +145,7 @@ double min_of(const std::vector<double>& t) { return *std::min_element(t.begin()
 
 // One LP step: max z s.t. t_j + g_j . d >= z for the near-active terms, |d_k| <= radius.
 std::vector<double> lp_step(const Problem& pr, std::vector<double> q, const std::vector<double>& t,
-                            double radius, double band) {
+                            double radius, double band, double min_edge) {
   const int n = static_cast<int>(q.size()), m = static_cast<int>(t.size());
   const double cur = min_of(t);
   std::vector<int> rows;
@@ -168,10 +188,30 @@ std::vector<double> lp_step(const Problem& pr, std::vector<double> q, const std:
     ja.push_back(n + 1);
     ar.push_back(-1.0);
   }
+  // Edges near the floor: l + grad l . d >= min(floor, l), so no edge shortens below the floor.
+  for (std::size_t e = 0; e < pr.edges.size(); ++e) {
+    const Vec3 a = pr.point(q, pr.edges[e].first), b = pr.point(q, pr.edges[e].second);
+    const double l = (a - b).norm();
+    if (l > min_edge + radius * 4) continue;
+    const Vec3 u = (a - b) / l;
+    const int r = glp_add_rows(lp, 1);
+    glp_set_row_bnds(lp, r, GLP_LO, std::min(min_edge, l) - l, 0.0);
+    std::map<int, double> g;
+    for (const auto& [k, d] : pr.nodes[pr.edges[e].first].terms) g[k] += u.dot(d);
+    for (const auto& [k, d] : pr.nodes[pr.edges[e].second].terms) g[k] -= u.dot(d);
+    for (const auto& [k, v] : g) {
+      if (v == 0.0) continue;
+      ia.push_back(r);
+      ja.push_back(k + 1);
+      ar.push_back(v);
+    }
+  }
   glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
   glp_smcp parm;
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
+  parm.it_lim = 20000;  // a degenerate LP late in the run must not stall the loop
+  parm.tm_lim = 2000;   // ms
   const bool solved = glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT;
   if (solved)
     for (int k = 0; k < n; ++k) q[k] += glp_get_col_prim(lp, k + 1);
@@ -204,9 +244,9 @@ EmbeddingResult optimize_template_embedding(const std::vector<Vec3>& boundary,
   double radius = opt.start_radius, cur = min_of(t);
   for (res.iterations = 0; res.iterations < opt.max_iterations && radius > opt.min_radius;
        ++res.iterations) {
-    const std::vector<double> qn = lp_step(pr, q, t, radius, opt.active_band);
+    const std::vector<double> qn = lp_step(pr, q, t, radius, opt.active_band, opt.min_edge);
     const std::vector<double> tn = pr.terms(qn);
-    if (min_of(tn) > cur) {
+    if (min_of(tn) > cur && pr.edges_ok(qn, q, opt.min_edge)) {
       q = qn;
       t = tn;
       cur = min_of(t);
@@ -219,6 +259,9 @@ EmbeddingResult optimize_template_embedding(const std::vector<Vec3>& boundary,
   for (std::size_t i = 0; i < pr.nodes.size(); ++i) res.points[i] = pr.point(q, static_cast<int>(i));
   res.min_sj = std::clamp(cur, -1.0, 1.0);
   res.side = {q[0], q[1], q[2]};
+  res.shortest_edge = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < pr.edges.size(); ++e)
+    res.shortest_edge = std::min(res.shortest_edge, pr.edge_length(q, static_cast<int>(e)));
   return res;
 }
 

@@ -21,11 +21,15 @@
 namespace geode {
 
 struct EmbeddingOptions {
-  int max_iterations = 4000;     // LP steps
+  int max_iterations = 1200;     // LP steps (the minimum moves by < 1e-4 after ~600)
   double start_radius = 0.01;    // first trust-region half width (unit-cube units)
   double max_radius = 0.02;      // largest half width
   double min_radius = 1e-9;      // stop when the region is smaller
   double active_band = 0.2;      // terms within this of the minimum enter the LP
+  // Shortest edge allowed (unit-cube units; the shortest prescribed boundary edge is 0.236). Without
+  // it the optimum pushes inside nodes against the top (edges of 0.001): scaled Jacobians do not
+  // see edge ratios, an analyst's solver does.
+  double min_edge = 0.12;
 };
 
 struct EmbeddingResult {
@@ -34,6 +38,7 @@ struct EmbeddingResult {
   double min_sj = 0.0;           // at the end
   int iterations = 0;
   std::array<double, 3> side = {0, 0, 0};  // s, t, t_c of the side inner nodes
+  double shortest_edge = 0.0;
 };
 
 // `boundary`: the 32 boundary nodes (transition_template_boundary numbering, bottom-fan sides);
