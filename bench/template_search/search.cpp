@@ -19,7 +19,11 @@
 // (all moves) / 7 (symmetric) states; the fewest-move-quad mode (0) fails even there, since its
 // only move at a grid quad is a fresh hex (4 new nodes > 1): that mode is not complete.
 //
-// Runs so far (2026-12-13, one core, Release, no filling found, no run exhausted):
+// Runs (2026-12-13, one core, Release):
+//   bottom-fan, all moves, no symmetry, with the cell-complex prune: FOUND the 26-hex filling of
+//     mesher/volume/geode/template_table.cpp (candidate_bottom_fan.txt) in 141,042 states, 50 s.
+//   bottom-fan, all moves, symmetric pairs, with the cell-complex prune: 1505 s, 531,456 states,
+//     deepest 20, nothing (machine heavily loaded). Earlier runs, before that prune:
 //   bottom-fan, all moves, symmetric pairs: 600 s, 965,632 states, deepest 22 hexes, 93,230 dead.
 //   top-fan,    all moves, symmetric pairs: 540 s, 995,328 states, deepest 21 hexes, 109,915 dead.
 //   bottom-fan, all moves, no symmetry: "found" in 41 states / 0.1 s a filling with all the

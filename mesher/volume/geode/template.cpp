@@ -24,9 +24,14 @@
 // - Shelling search (bench/template_search, geode_template_search; after Verhetsel, Pellerin and
 //   Remacle, ACM TOG 38(4) 2019): glues hexes onto the not-yet-filled region's boundary surface,
 //   kept a closed sphere, with exact budgets (26 hexes, 16 new nodes), a flat-corner and an
-//   in-plane-edge prune, and a mirror-canonical memo of dead surfaces. It finds the 2x2x2 grid from
-//   its boundary. On the template it has NOT found a filling yet (2026-12-13, one core): see the
-//   run figures in the tool's header comment; neither pattern was exhausted.
+//   in-plane-edge prune, a cell-complex prune (a new hex meets each placed one in a face, an edge,
+//   a vertex or nothing) and a mirror-canonical memo of dead surfaces. It finds the 2x2x2 grid
+//   from its boundary, and on the bottom-fan template a 26-hex filling in 141,042 states (50 s,
+//   one core): the one in template_table.cpp. It has every published count, an embedding with all
+//   hexes valid by the exact test, and the half-turn symmetry about the vertical axis; it is not
+//   mirror-symmetric through the diagonal's plane (the published template is), and a 1500 s search
+//   restricted to mirror-symmetric shellings found nothing, so the published filling may not be
+//   shellable in the search's sense. No top-fan filling has been found.
 #include "mesher/volume/geode/template.h"
 
 #include <Eigen/Geometry>
