@@ -189,8 +189,7 @@ struct Work {
 
   Work(Mesh& m, const CadQuery* c, const ImproveOptions& o, const Context& x)
       : mesh(m), cad(c), opt(o), ctx(x), threads(std::max(1, x.threads)), optimizer(o.optimizer) {
-    // a node must not stop on quality below the target
-    optimizer.good_enough = std::max(optimizer.good_enough, o.target_min_sj);
+    optimizer.good_enough = o.target_min_sj + o.stop_margin;
   }
   void log(const char* what, const std::string& detail) const {
     if (!ctx.log) return;
@@ -257,7 +256,7 @@ bool run_round(Work& w, int round, ImproveReport& report) {
   w.state.evaluate(w.pts, hexes, patch, w.threads);
   for (Index h : seeds) {  // progress: better than the hex has ever been
     const double k = w.state.key(h);
-    w.stall[h] = k > w.best[h] + 1e-6 ? 0 : w.stall[h] + 1;
+    w.stall[h] = k > w.best[h] + 1e-3 ? 0 : w.stall[h] + 1;
     w.best[h] = std::max(w.best[h], k);
   }
   report.patch_hexes += static_cast<Index>(patch.size());

@@ -16,7 +16,7 @@
 //     (Knupp 2001) on the Bernstein coefficients until every hex of a node's star is valid, then
 //     the minimum scaled Jacobian (pattern search, soft-min tie-break), a move kept only if the
 //     star stays valid by the exact test. A node stops once its hexes are valid with minimum
-//     scaled Jacobian >= max(optimizer.good_enough, target_min_sj). Round 0 starts from the nodes of the bad hexes, later
+//     scaled Jacobian >= target_min_sj + stop_margin. Round 0 starts from the nodes of the bad hexes, later
 //     rounds from every movable node of the patch;
 //  4. a hex that stays bad without progress (no gain in validity or scaled Jacobian) through
 //     `patience` rounds as a seed is given up; the rounds stop when no seed is left.
@@ -31,12 +31,14 @@
 
 namespace geode {
 
-// The optimizer defaults for improve: a node whose hexes are valid with min scaled Jacobian >= 0.6
-// stops (see MinSjOptions::good_enough), 40 sweeps per round.
+// The optimizer defaults for improve: 40 sweeps per round, a node stops when its step is below
+// 1e-3 of its edge length, quality moves must gain 1e-4 (MinSjOptions::good_enough is replaced,
+// see ImproveOptions::stop_margin).
 inline MinSjOptions improve_optimizer_defaults() {
   MinSjOptions o;
   o.max_sweeps = 40;
-  o.good_enough = 0.6;
+  o.min_step = 1e-3;
+  o.min_gain = 1e-4;
   return o;
 }
 
@@ -45,7 +47,10 @@ struct ImproveOptions {
   int rings = 2;               // node rings grown around the bad hexes in round 0 (r + rings later)
   int max_rounds = 30;         // rounds at most
   MinSjOptions optimizer = improve_optimizer_defaults();
-  int patience = 3;            // rounds a seed may stay bad without progress before it is given up
+  int patience = 3;            // rounds a seed may stay bad without progress (a gain of validity
+                               // or of 1e-3 in scaled Jacobian over its best) before it is given up
+  double stop_margin = 0.1;    // a node stops once its hexes are valid with min scaled Jacobian
+                               // >= target_min_sj + stop_margin (replaces optimizer.good_enough)
 };
 
 struct ImproveReport {

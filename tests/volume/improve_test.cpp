@@ -93,7 +93,8 @@ double owner_gap(const Mesh& m, const CadQuery& cad) {
 ImproveOptions demanding() {
   ImproveOptions o;
   o.target_min_sj = 0.95;
-  o.optimizer.good_enough = 2.0;
+  o.stop_margin = 2.0;
+  o.optimizer.min_step = 2e-4;
   o.max_rounds = 6;
   return o;
 }

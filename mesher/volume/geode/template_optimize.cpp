@@ -125,10 +125,10 @@ struct LocalScore {
   double min = 0.0, soft = 0.0;
 };
 
-// The star valid: raise the minimum, or keep it and raise the soft-min.
-bool better_quality(const LocalScore& n, const LocalScore& o) {
-  if (n.min > o.min + 1e-12) return true;
-  return n.min >= o.min && n.soft > o.soft + 1e-12;
+// The star valid: raise the minimum, or keep it and raise the soft-min, by more than gain.
+bool better_quality(const LocalScore& n, const LocalScore& o, double gain) {
+  if (n.min > o.min + gain) return true;
+  return n.min >= o.min && n.soft > o.soft + gain;
 }
 
 struct NodeState {
@@ -250,7 +250,7 @@ class Visitor {
     const LocalScore s = score(tangled_);
     // Tangled: the measure must fall. Valid: the cheap quality check first, then the exact test.
     const bool ok = tangled_ ? s.tangle < cur_.tangle * (1.0 - 1e-9)
-                             : better_quality(s, cur_) && star_valid();
+                             : better_quality(s, cur_, pb_.opt.min_gain) && star_valid();
     if (!ok) { x = old; return false; }
     cur_ = s;
     if (move_.kind == NodeMove::Kind::kSlide) { st_.uv = sp.uv; st_.a = sp.a; st_.b = sp.b; }
@@ -388,12 +388,13 @@ OptimizeNodesResult optimize_nodes(std::vector<Vec3>& points, const std::vector<
         });
       }
       res.visits += m;
-      // Wake the neighbours of the nodes that moved (max is order-independent).
+      // Wake the neighbours of the nodes that moved by more than a few of their floor steps
+      // (smaller moves would keep a whole patch busy for nothing); max is order-independent.
       for (Index k : list) {
         if (moved[k] <= 0.0) continue;
         for (Index j = off[k]; j < off[k + 1]; ++j) {
           NodeState& s = st[nbr[j]];
-          s.step = std::max(s.step, std::min(moved[k], s.max_step));
+          if (moved[k] >= 4.0 * s.floor) s.step = std::max(s.step, std::min(moved[k], s.max_step));
         }
       }
     }

@@ -22,7 +22,7 @@
 // Nodes are visited by colour (greedy colouring by node index, so that nodes of one colour share no
 // hex) and a colour's nodes are optimized in parallel: the result is the same at any thread count.
 // A node stops when its step falls below min_step or its star is valid with minimum >= good_enough;
-// a node that moves by d wakes up its neighbours with a step of at least d.
+// a node that moves by d >= 4 floor steps wakes up its neighbours with a step of at least d.
 #pragma once
 #include <array>
 #include <functional>
@@ -76,6 +76,8 @@ struct MinSjOptions {
   double softmin_beta = 40.0; // sharpness of the log-sum-exp soft-min (scaled Jacobians in [-1,1])
   double good_enough = 2.0;   // a node whose hexes are valid with min scaled Jacobian >= this stops
                               // (the default, above 1, never stops on quality)
+  double min_gain = 1e-12;    // a quality move must raise the minimum or the soft-min by more
+                              // than this (larger values stop the search sooner)
   double tangle_delta = 0.1;  // Knupp's offset beta: Bernstein coefficients below delta * (edge
                               // length)^3 count in the tangle measure of a hex not proven valid
                               // (a large offset keeps untangling away from collapsed hexes)
