@@ -82,9 +82,10 @@ int run_quality(const QualityArgs& a) {
     return 1;
   }
   Mesh mesh;
+  progress.update("read", 0.0);
   Status s = load_mesh(a.mesh, false, mesh, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
-  clock.start("quality");
+  clock.start("quality"); progress.update("quality", 0.0);
   HexQuality hq;
   QuadQuality qq;
   const bool hexes = mesh.num_hexes() > 0;
@@ -92,7 +93,7 @@ int run_quality(const QualityArgs& a) {
   else qq = quad_quality(mesh, ctx);
   clock.stop();
   nlohmann::json j = mesh_summary(a.mesh, mesh, hexes ? &hq : nullptr, hexes ? nullptr : &qq);
-  clock.start("conformity");
+  clock.start("conformity"); progress.update("conformity", 0.0);
   const WatertightReport w = hexes ? check_watertight(mesh, ctx) : check_watertight(mesh.quads);
   j["boundary"] = {{"faces", w.faces}, {"edges", w.edges}, {"open_edges", w.open_edges},
                    {"nonmanifold_edges", w.nonmanifold_edges},
@@ -114,13 +115,14 @@ int run_quality(const QualityArgs& a) {
   CadModel cad;
   if (!a.cad.empty()) {
     ImprintReport ir;
+    progress.update("read_cad", 0.0);
     s = load_cad(a.cad, a.overlap, cad, ir, clock);
     if (!s.ok()) { error_line(s.message); return exit_code(s); }
     add_cad_figures(cad, mesh, hexes ? &hq : nullptr, j, clock, ctx);
   }
   const std::vector<double>& quality = hexes ? hq.scaled_jacobian : qq.scaled_jacobian;
   if (!a.report.empty()) {
-    clock.start("report");
+    clock.start("report"); progress.update("report", 0.0);
     ReportOptions ro;
     ro.quality = &quality;
     ro.threads = a.threads;
@@ -130,6 +132,7 @@ int run_quality(const QualityArgs& a) {
     if (!s.ok()) { error_line(s.message); return exit_code(s); }
   }
   if (!a.output.empty()) {
+    progress.update("write", 0.0);
     s = write_output(a, mesh, a.cad.empty() ? nullptr : &cad, quality, j, clock, ctx);
     if (!s.ok()) { error_line(s.message); return exit_code(s); }
   }
