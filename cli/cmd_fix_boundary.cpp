@@ -19,6 +19,7 @@ struct FixArgs {
   double relative_height = 0.3, min_dihedral = 30, max_dihedral = 150;
   bool only_defect_faces = false;
   int threads = 1;
+  bool no_improve = false;
 };
 
 nlohmann::json defects_json(const BoundaryDefects& d) {
@@ -46,6 +47,11 @@ int run_fix(const FixArgs& a) {
   FixBoundaryReport r;
   s = fix_boundary(in.mesh, in.has_cad ? &in.cad : nullptr, o, out, &r, ctx);
   if (!s.ok()) { error_line(a.mesh + ": " + s.message); return exit_code(s); }
+  nlohmann::json improved;
+  if (!a.no_improve) {
+    clock.start("improve");
+    improved = improve_invalid(out, in.has_cad ? &in.cad : nullptr, kNone, ctx);
+  }
   clock.start("quality");
   const HexQuality hq = hex_quality(out, ctx);
   clock.start("write");
@@ -60,6 +66,7 @@ int run_fix(const FixArgs& a) {
                        {"pillow_quads", r.layers.pillow_quads},
                        {"new_hexes", r.layers.new_hexes}, {"new_nodes", r.layers.new_nodes}};
   if (in.has_cad) j["association"] = in.association;
+  if (!improved.is_null()) j["improve"] = improved;
   add_resources(j, clock);
   if (a.json != "-") std::cerr << summary_text(j);
   if (!emit_json(j, a.json)) return 4;
@@ -82,6 +89,7 @@ void add_fix_boundary(CLI::App& app, Runner& run) {
   c->add_option("--max-dihedral", a->max_dihedral, "Bad above this interior angle, degrees");
   c->add_flag("--only-defect-faces", a->only_defect_faces, "Pillow only the CAD faces that carry "
               "a defect (default: the whole boundary)");
+  c->add_flag("--no-improve", a->no_improve, "Do not run improve_hex_mesh on invalid hexes");
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->callback([a, &run] { run = [a] { return run_fix(*a); }; });

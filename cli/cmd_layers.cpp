@@ -21,6 +21,7 @@ struct LayersArgs {
   int count = 1;
   double first_height = 0, ratio = 1.0;
   int threads = 1;
+  bool no_improve = false;
 };
 
 // The chosen faces: --faces, plus with --cad every face of --face-type.
@@ -58,6 +59,11 @@ int run_layers(const LayersArgs& a) {
   LayerReport r;
   s = insert_layers(in.mesh, sides, o, in.has_cad ? &in.cad : nullptr, out, &r, ctx);
   if (!s.ok()) { error_line(a.mesh + ": " + s.message); return exit_code(s); }
+  nlohmann::json improved;
+  if (!a.no_improve) {
+    clock.start("improve");
+    improved = improve_invalid(out, in.has_cad ? &in.cad : nullptr, in.mesh.nodes.size(), ctx);
+  }
   clock.start("quality");
   const HexQuality hq = hex_quality(out, ctx);
   clock.start("write");
@@ -76,6 +82,7 @@ int run_layers(const LayersArgs& a) {
                                                              std::abs(r.first_max - h)) / h}}},
                  {"deepest", r.total_max}};
   if (in.has_cad) j["association"] = in.association;
+  if (!improved.is_null()) j["improve"] = improved;
   add_resources(j, clock);
   if (a.json != "-") std::cerr << summary_text(j);
   if (!emit_json(j, a.json)) return 4;
@@ -99,6 +106,7 @@ void add_layers(CLI::App& app, Runner& run) {
   c->add_option("--ratio", a->ratio, "Growth ratio of successive layers (default 1)")
       ->check(CLI::PositiveNumber);
   c->add_option("--cad", a->cad, "CAD file the mesh was made from");
+  c->add_flag("--no-improve", a->no_improve, "Do not run improve_hex_mesh on invalid hexes");
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->callback([a, &run] { run = [a] { return run_layers(*a); }; });

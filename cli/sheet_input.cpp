@@ -2,6 +2,8 @@
 
 #include "cli/command.h"
 #include "cli/load.h"
+#include "mesher/core/quality.h"
+#include "mesher/volume/improve.h"
 
 namespace geode::cli {
 
@@ -31,6 +33,27 @@ Status load_sheet_input(const std::string& mesh_path, const std::string& cad_pat
                     {"quads_by_nearest", r.quads_by_nearest},
                     {"max_snap_rel", r.max_snap}, {"worst_node", r.worst_node}};
   return Status::Ok();
+}
+
+nlohmann::json improve_invalid(Mesh& mesh, const CadQuery* cad, Index first_held, const Context& ctx) {
+  Index invalid = 0;
+  for (Index h = 0; h < mesh.num_hexes(); ++h) invalid += !hex_valid_exact(mesh.hex_points(h));
+  if (invalid == 0) return {{"run", false}};
+  std::vector<Owner> saved;
+  if (first_held != kNone)
+    for (Index i = first_held; i < mesh.nodes.size(); ++i) {
+      saved.push_back(mesh.nodes.owner(i));
+      mesh.nodes.owner_dim[i] = OwnerDim::kVertex;  // held: improve keeps vertex nodes fixed
+    }
+  ImproveOptions o;
+  o.target_min_sj = 0.0;  // only the invalid hexes are bad
+  ImproveReport r;
+  Status s = improve_hex_mesh(mesh, cad, o, r, ctx);
+  for (std::size_t k = 0; k < saved.size(); ++k) mesh.nodes.set_owner(first_held + Index(k), saved[k]);
+  return {{"run", true}, {"status", to_string(s.code)}, {"message", s.message},
+          {"invalid_before", r.invalid_before}, {"invalid_after", r.invalid_after},
+          {"min_sj_before", r.min_sj_before}, {"min_sj_after", r.min_sj_after},
+          {"nodes_moved", r.nodes_moved}, {"rounds", r.rounds}};
 }
 
 bool report_invalid(const std::string& output, const HexQuality& hq) {

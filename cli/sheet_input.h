@@ -26,6 +26,11 @@ struct SheetInput {
 Status load_sheet_input(const std::string& mesh_path, const std::string& cad_path,
                         StageClock& clock, const Context& ctx, SheetInput& in);
 
+// Runs improve_hex_mesh (mesher/volume/improve.h) on `mesh` when some hex is invalid by the exact
+// test, with the nodes from `first_held` on held fixed (given a vertex owner for the run and their
+// owners restored after; kNone: none held), and returns its figures for the summary.
+nlohmann::json improve_invalid(Mesh& mesh, const CadQuery* cad, Index first_held, const Context& ctx);
+
 // The invalid and inverted counts of the summary and a message when any hex is invalid.
 bool report_invalid(const std::string& output, const HexQuality& hq);
 
