@@ -145,6 +145,11 @@ struct Problem {
   const std::vector<Index>& nodes;
   const std::vector<NodeMove>& moves;
   const MinSjOptions& opt;
+  // Per hex of the mesh, valid while its nodes keep their positions: the scaled Jacobian (flag 1)
+  // and "proven valid" (flag 2). Only the visit of a node touches the entries of its star, and
+  // nodes of one colour have disjoint stars, so the parallel visits do not race.
+  std::vector<double>& cache_sj;
+  std::vector<char>& cache_flags;
 };
 
 class Visitor {
@@ -161,8 +166,8 @@ class Visitor {
     Vec3& x = pb_.pts[node_];
     const Vec3 start = x;
     // Untangle first (Knupp 2001): while a hex of the star is invalid, only the tangle counts.
-    tangled_ = !star_valid();
-    cur_ = score(tangled_);
+    tangled_ = !star_valid_cached();
+    cur_ = tangled_ ? score(true) : score_cached();
     if (!tangled_ && cur_.min >= pb_.opt.good_enough) { st_.step = 0.0; return 0.0; }
     bool improved = try_point(laplacian());
     for (const Vec3& d : directions()) {
@@ -194,6 +199,34 @@ class Visitor {
     s.min = mn;
     s.soft = mn - std::log(sum) / pb_.opt.softmin_beta;
     return s;
+  }
+
+  // score(false) at the current position, through the cache.
+  LocalScore score_cached() {
+    LocalScore s;
+    double mn = std::numeric_limits<double>::infinity();
+    for (const Index* h = begin_; h != end_; ++h) {
+      if (!(pb_.cache_flags[*h] & 1)) {
+        pb_.cache_sj[*h] = hex_scaled_jacobian(corners(pb_.pts, pb_.hexes[*h]));
+        pb_.cache_flags[*h] |= 1;
+      }
+      sj_[h - begin_] = pb_.cache_sj[*h];
+      mn = std::min(mn, sj_[h - begin_]);
+    }
+    double sum = 0.0;
+    for (double v : sj_) sum += std::exp(-pb_.opt.softmin_beta * (v - mn));
+    s.min = mn;
+    s.soft = mn - std::log(sum) / pb_.opt.softmin_beta;
+    return s;
+  }
+
+  bool star_valid_cached() {
+    for (const Index* h = begin_; h != end_; ++h) {
+      if (pb_.cache_flags[*h] & 2) continue;
+      if (!hex_valid_fast(corners(pb_.pts, pb_.hexes[*h]))) return false;
+      pb_.cache_flags[*h] |= 2;
+    }
+    return true;
   }
 
   bool star_valid() const {
@@ -253,6 +286,10 @@ class Visitor {
                              : better_quality(s, cur_, pb_.opt.min_gain) && star_valid();
     if (!ok) { x = old; return false; }
     cur_ = s;
+    for (const Index* h = begin_; h != end_; ++h) {  // the star's cache at the new position
+      pb_.cache_flags[*h] = tangled_ ? 0 : 3;
+      if (!tangled_) pb_.cache_sj[*h] = sj_[h - begin_];
+    }
     if (move_.kind == NodeMove::Kind::kSlide) { st_.uv = sp.uv; st_.a = sp.a; st_.b = sp.b; }
     return true;
   }
@@ -358,7 +395,9 @@ OptimizeNodesResult optimize_nodes(std::vector<Vec3>& points, const std::vector<
                                    const std::vector<NodeMove>& moves,
                                    const std::vector<char>& active, const MinSjOptions& opt,
                                    int threads) {
-  const Problem pb{points, hexes, star, nodes, moves, opt};
+  std::vector<double> cache_sj(hexes.size(), 0.0);
+  std::vector<char> cache_flags(hexes.size(), 0);
+  const Problem pb{points, hexes, star, nodes, moves, opt, cache_sj, cache_flags};
   OptimizeNodesResult res;
   const Index n = static_cast<Index>(nodes.size());
   std::vector<Index> off, nbr;
