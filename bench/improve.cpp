@@ -104,11 +104,12 @@ int main(int argc, char** argv) {
   const Run a = run(m, 1), b = run(m, threads);
   for (const Run* r : {&a, &b}) {
     const geode::ImproveReport& p = r->rep;
-    std::printf("threads %d: %.3f s wall, %.3f s CPU (%.2f quality passes), %d bad hexes -> %.1f us per bad hex; "
+    std::printf("threads %d: %.3f s wall, %.3f s CPU (%.2f quality passes), %d bad hexes -> %.1f us wall, %.1f us CPU per bad hex; "
                 "invalid %d -> %d, min SJ %.4f -> %.4f, %d rounds, %d patch hexes, %d node visits, "
                 "%d nodes moved; status %s %s\n",
                 r == &a ? 1 : threads, r->seconds, r->cpu, r->seconds / quality_pass, p.bad_before,
-                1e6 * r->seconds / std::max(1, p.bad_before), p.invalid_before, p.invalid_after,
+                1e6 * r->seconds / std::max(1, p.bad_before),
+                1e6 * r->cpu / std::max(1, p.bad_before), p.invalid_before, p.invalid_after,
                 p.min_sj_before, p.min_sj_after, p.rounds, p.patch_hexes, p.visits, p.nodes_moved,
                 geode::to_string(r->status.code), r->status.message.c_str());
   }
