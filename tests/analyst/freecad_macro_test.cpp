@@ -101,14 +101,16 @@ TEST(FreeCadMacro, DefaultMeshCommandMatchesSummaryOrShowsTheError) {
     EXPECT_GT(m.result["volumes"].get<long>(), 0);
   } else {
     EXPECT_EQ(m.run.exit_code, 1);
-    // The line geode printed, passed through unchanged.
+    // geode's exit code and its "geode: ..." message lines, passed through. (The mesh of
+    // FreeCAD's STEP export may differ in detail from that of the original file, so the message
+    // itself is not compared.)
     const test::RunResult direct =
         test::run_geode({"mesh", model("cylinder.step"), "-o", (dir / "x.inp").string(),
                          "--hexes", "500"}, dir);
     ASSERT_NE(direct.exit_code, 0);
-    const std::string first = direct.err.substr(0, direct.err.find('\n'));
-    EXPECT_NE(m.result.value("error", std::string()).find(first.substr(first.rfind(": ") + 2)),
-              std::string::npos) << m.result.dump(1) << "\n" << direct.err;
+    const std::string e = m.result.value("error", std::string());
+    EXPECT_NE(e.find("geode failed (exit " + std::to_string(direct.exit_code) + "): geode: "),
+              std::string::npos) << e << "\n" << direct.err;
   }
 }
 

@@ -213,16 +213,21 @@ void check_order2_on_cad(const std::string& made_by, const std::string& element,
   const std::string py = test::python_with("meshio, gmsh, numpy", dir);
   if (py.empty()) GTEST_SKIP() << "no python3 with meshio, gmsh and numpy";
   const std::string lin = (dir / "linear.vtu").string();
-  test::RunResult r = test::run_geode({made_by, model.string(), "-o", lin, "--hexes", "800"}, dir);
-  if (made_by == "mesh" && r.exit_code != 0) GTEST_SKIP() << "geode mesh failed: " << r.err;
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The volume mesher may still leave some invalid hexes (exit 3 with --allow-invalid): the
+  // mid-edge nodes do not care, and `geode quality` then exits 3 after writing its output too.
+  std::vector<std::string> make{made_by, model.string(), "-o", lin, "--hexes", "800"};
+  if (made_by == "mesh") make.push_back("--allow-invalid");
+  test::RunResult r = test::run_geode(make, dir);
+  const int ok_code = made_by == "mesh" && r.exit_code == 3 ? 3 : 0;
+  if (made_by == "mesh" && !fs::exists(lin)) GTEST_SKIP() << "geode mesh failed: " << r.err;
+  ASSERT_EQ(r.exit_code, ok_code) << r.err;
   std::vector<std::string> outs;
   for (const char* ext : {".msh", ".vtu", ".inp", ".exo"}) outs.push_back((dir / (std::string("o2") + ext)).string());
   for (const std::string& o : outs) {
     const std::string js = o + ".json";
     r = test::run_geode({"quality", lin, "--cad", model.string(), "--order", "2", "-o", o, "--json", js,
                          "--quiet"}, dir);
-    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_EQ(r.exit_code, ok_code) << r.err;
     const nlohmann::json j = nlohmann::json::parse(test::slurp(js));
     EXPECT_EQ(j["order2"]["projection_failures"], 0);
     EXPECT_EQ(j["order2"]["refused"], 0);
@@ -234,7 +239,7 @@ void check_order2_on_cad(const std::string& made_by, const std::string& element,
   // Straight midpoints (no --cad) are off the cylinder: the check above can fail.
   const std::string straight = (dir / "straight.msh").string();
   r = test::run_geode({"quality", lin, "--order", "2", "-o", straight, "--quiet"}, dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.exit_code, ok_code) << r.err;
   const nlohmann::json ds = gmsh_distance(py, straight, model.string(), dir);
   EXPECT_GT(ds.value("max_rel", 0.0), 1e-4) << ds.dump();
   // Element types as Gmsh and meshio read them, in every format.
