@@ -270,11 +270,11 @@ int run_mesh(const MeshArgs& a) {
   // The embedded bottom-fan template (template.h's transition_template has not landed yet).
   const CanonicalTemplate templ = bottom_fan_template();
   Run r;
-  for (int attempt = 0; attempt < 2; ++attempt) {
+  for (int attempt = 0; attempt < 3; ++attempt) {
     s = run_geode(a, cad, templ, H, clock, ctx, r);
     if (!s.ok()) { error_line(a.input + ": " + s.message); return exit_code(s); }
     const double got = static_cast<double>(r.mesh.num_hexes());
-    if (target <= 0 || std::abs(got / target - 1) <= 0.15 || attempt == 1) break;
+    if (target <= 0 || std::abs(got / target - 1) <= 0.15 || attempt == 2) break;
     // One correction: rescale the quad and tet terms by what this run made, solve again.
     double q = 0, t = 0;
     for (const auto& g : r.volumes) { q += g.boundary_quads; t += g.tets; }
