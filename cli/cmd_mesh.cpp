@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <thread>
 
@@ -24,6 +25,7 @@
 #include "mesher/volume/geode/merge_volumes.h"
 #include "mesher/volume/geode/mesh_volume_geode.h"
 #include "mesher/volume/geode/bottom_fan_template.h"
+#include "mesher/volume/geode/template.h"
 #include "mesher/volume/geode/volume_boundary.h"
 #include "mesher/volume/improve.h"
 
@@ -267,8 +269,11 @@ int run_mesh(const MeshArgs& a) {
   }
   const double target = static_cast<double>(a.size > 0 ? 0 : (a.hexes > 0 ? a.hexes : kDefaultHexes));
   double H = a.size > 0 ? a.size : model.size_for(target);
-  // The embedded bottom-fan template (template.h's transition_template has not landed yet).
-  const CanonicalTemplate templ = bottom_fan_template();
+  // The template owner's symmetric 26-hex template (template.h); GEODE_TEMPLATE=bottom_fan selects
+  // the embedded search candidate of bottom_fan_template.h instead (for comparison).
+  const char* which = std::getenv("GEODE_TEMPLATE");
+  const CanonicalTemplate templ = which && std::string(which) == "bottom_fan" ? bottom_fan_template()
+                                                                             : transition_template(0);
   Run r;
   for (int attempt = 0; attempt < 3; ++attempt) {
     s = run_geode(a, cad, templ, H, clock, ctx, r);
