@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mesher/core/quality.h"
+#include "mesher/surface/project_near.h"
 
 namespace geode::surface {
 
@@ -69,7 +70,8 @@ std::vector<std::vector<Index>> add_boundary_loops(const CadQuery& cad, const Fa
 }
 
 bool place_node(const CadQuery& cad, LocalMesh& lm, Index i, const Vec3& target) {
-  const Projection pr = cad.project_to_face(lm.face, target, lm.uv[i]);
+  if (!lm.have_range) { lm.range = cad.face_range(lm.face); lm.have_range = true; }
+  const Projection pr = project_near(cad, lm.face, lm.range, target, lm.uv[i]);
   if (!pr.ok || !std::isfinite(pr.u) || !std::isfinite(pr.v)) return false;
   lm.uv[i] = {pr.u, pr.v};
   lm.p[i] = cad.eval_face(lm.face, pr.u, pr.v).p;

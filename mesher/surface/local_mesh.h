@@ -24,6 +24,9 @@ struct LocalMesh {
   std::vector<std::array<double, 2>> uv; // (u, v) on the face
   std::vector<Index> global;             // Mesh node id of a boundary node; kNone for a new node
   std::vector<LocalQuad> quads;          // a deleted quad has q[0] == kNone
+  // cad.face_range(face), cached by place_node() on first use (project_near.h needs it).
+  bool have_range = false;
+  std::array<ParamRange, 2> range{};
 
   Index size() const { return static_cast<Index>(p.size()); }
   bool fixed(Index i) const { return global[i] != kNone; }
@@ -43,9 +46,10 @@ std::vector<std::vector<Index>> add_boundary_loops(const CadQuery& cad, const Fa
                                                    const Mesh& mesh, bool collapse_degenerate,
                                                    LocalMesh& lm);
 
-// Moves free node i to the face point nearest `target`, warm-started from its (u,v); the point is
-// re-evaluated at the projected (u,v) so the node lies on the face at its parameters. Returns false
-// (node unchanged) when the projection fails.
+// Moves free node i to the face point nearest `target` (project_near.h: Newton from its (u,v),
+// the global projection only when that fails); the point is re-evaluated at the projected (u,v)
+// so the node lies on the face at its parameters. Returns false (node unchanged) when the
+// projection fails.
 bool place_node(const CadQuery& cad, LocalMesh& lm, Index i, const Vec3& target);
 // A new free node at the face point nearest `target`, warm-started from `uv_hint`.
 Index add_free_node(const CadQuery& cad, LocalMesh& lm, const Vec3& target,
