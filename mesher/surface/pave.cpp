@@ -238,6 +238,10 @@ bool Paver::seam(Index l, Index k) {
   r.pop_back();
   r.erase(r.begin());
   r[0] = keep;
+  // `gone` may also be a pinch node of this or another loop (loops split by join() share one):
+  // those entries become `keep` too, or the front would reference a node no quad uses any more.
+  for (Index& i : r) if (i == gone) i = keep;
+  for (FrontLoop& other : loops) for (Index& i : other) if (i == gone) i = keep;
   replace_loop(l, {std::move(r)});
   return true;
 }
@@ -375,6 +379,14 @@ bool Paver::bridge(Index l, Index k) {
       if (m == l) {  // parts [c .. x] and [b, y .. a]: sizes jx and n - jx, even and > 2
         const Index jx = (j - k + n) % n;
         if (jx < 3 || n - jx < 4 || jx % 2 != 0) continue;
+      }
+      const LocalQuad q{b, c, x, y};
+      const double s = sj(q);
+      // The cheap tests first: closable() searches the quadrangulations of the parts, and calling
+      // it for every candidate edge made paving crawl (profiled on the cone test face).
+      if (s <= best) continue;
+      if (m == l) {
+        const Index jx = (j - k + n) % n;
         if (jx <= 10 || n - jx <= 10) {
           FrontLoop rb = rotated(l, k);
           FrontLoop one(rb.begin() + 1, rb.begin() + jx + 1), two{b};
@@ -382,9 +394,7 @@ bool Paver::bridge(Index l, Index k) {
           if (!closable(one) || !closable(two)) continue;
         }
       }
-      const LocalQuad q{b, c, x, y};
-      const double s = sj(q);
-      if (s > best && front_clear(lm, loops, {{c, x}, {y, b}}, q, b, 2 * gap + h)) {
+      if (front_clear(lm, loops, {{c, x}, {y, b}}, q, b, 2 * gap + h)) {
         best = s; bm = m; bj = j;
       }
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <set>
 #include <cstdio>
 #include <cstdlib>
@@ -137,6 +138,7 @@ struct FaceFigures {
   double max_off_surface = 0;   // max |eval(u,v) - node| over the new nodes
   bool owners_ok = true;        // every new node owned by the face
   Index inverted = 0;           // quads with oriented SJ <= 0 about the face normal
+  bool closed = true;           // every edge at a new node is in two quads (no hole inside)
 };
 
 // Figures of the quads of `face` in `mesh`; new nodes are those with id >= first_new.
@@ -162,6 +164,16 @@ inline FaceFigures face_figures(const AnalyticCad& cad, const Mesh& mesh, Index 
     }
   }
   f.mean_sj = f.quads ? sum / f.quads : 0;
+  std::map<std::pair<Index, Index>, int> edges;
+  for (Index q = 0; q < mesh.num_quads(); ++q) {
+    if (mesh.quad_face[q] != face) continue;
+    for (int k = 0; k < 4; ++k) {
+      const Index a = mesh.quads[q][k], b = mesh.quads[q][(k + 1) % 4];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  for (const auto& [e, n] : edges)
+    if (n != 2 && (e.first >= first_new || e.second >= first_new)) f.closed = false;
   Index interior = 0, four = 0;
   for (Index i = first_new; i < mesh.nodes.size(); ++i) {
     if (mesh.nodes.owner_dim[i] != OwnerDim::kSurface || mesh.nodes.owner_id[i] != face)

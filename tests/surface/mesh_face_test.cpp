@@ -153,6 +153,18 @@ TEST(MeshFace, ConeWithApex) {
   EXPECT_EQ(r.report.scheme, "pave");
 }
 
+// A sharp apex (developed angle 2 pi sin(atan(1/4)) = 87 degrees, sharper than cone.brep's 114)
+// with a fine seam: the seam operation there merges nodes that other loops still used (an open
+// quad-shaped hole on cone.brep, fixed in Paver::seam).
+TEST(MeshFace, SharpConeApex) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceBoundary b = cone_face(cad, mesh, 16, 16, 1.0, 4.0);
+  const FaceRun r = run(cad, mesh, b, "sharp cone", std::hypot(1.0, 4.0) / 16);
+  expect_valid(r, 0.2);
+  EXPECT_TRUE(r.fig.closed) << "open edges inside the face";
+}
+
 TEST(MeshFace, Sphere) {
   AnalyticCad cad;
   Mesh mesh;
