@@ -221,7 +221,13 @@ FaceSamples sample_face(const CadQuery& cad, Index f, const SizeOptions& opt, do
       const Projection pr = cad.project_to_face(f, e.p, std::array<double, 2>{u, v});
       if (!pr.ok || pr.distance > tol) continue;
       FaceSample s{e.p, e.normal, H};
-      if (angle > 0.0) {
+      // No curvature at a singular point of the parameterization (cone apex, sphere pole): the
+      // normal curvature of a cone grows without bound towards its apex, which would pull the size
+      // down to the floor there (cone.brep got a 0.3 mm first seam interval at H = 5.4), while the
+      // apex is a point that paving fans around (pave_apex.h), not a curve to resolve.
+      const double scale = std::max(e.du.squaredNorm(), e.dv.squaredNorm());
+      const bool singular = !(e.du.cross(e.dv).norm() > 1e-6 * scale);
+      if (angle > 0.0 && !singular) {
         const auto k = cad.face_curvatures(f, u, v);
         const double kmax = std::max(std::abs(k[0]), std::abs(k[1]));
         if (kmax > 0.0 && std::isfinite(kmax)) s.h = std::min(H, angle / kmax);
