@@ -23,6 +23,13 @@ Index closed_curve_vertex(const CadQuery& cad, Index c, double tol) {
         const double d = (cad.vertex_point(v) - p0).norm();
         if (d <= best_d) { best_d = d; best = v; }
       }
+  if (best != kNone) return best;
+  // Curves that are all closed (a torus: two seam circles through one CAD vertex) bound no curve
+  // with end vertices: any vertex of the model at the start point.
+  for (Index v = 0; v < cad.num_vertices(); ++v) {
+    const double d = (cad.vertex_point(v) - p0).norm();
+    if (d <= best_d) { best_d = d; best = v; }
+  }
   return best;
 }
 
@@ -58,7 +65,15 @@ Status mesh_curves(const CadQuery& cad, const SizeFn& size, const std::vector<In
     lo = lo.cwiseMin(cad.vertex_point(v));
     hi = hi.cwiseMax(cad.vertex_point(v));
   }
-  const double diag = cad.num_vertices() > 0 ? (hi - lo).norm() : 1.0;
+  // Curve mid points too: a torus has one vertex, whose box alone has a zero diagonal (the
+  // matching tolerance was then 0 and its two seam circles got two start nodes at one point).
+  for (Index c = 0; c < nc; ++c) {
+    const ParamRange r = cad.curve_range(c);
+    const Vec3 m = cad.eval_curve(c, 0.5 * (r.lo + r.hi)).p;
+    lo = lo.cwiseMin(m);
+    hi = hi.cwiseMax(m);
+  }
+  const double diag = cad.num_vertices() + nc > 0 ? (hi - lo).norm() : 1.0;
   const double tol = opt.vertex_match_rel * std::max(diag, 1e-300);
 
   // Vertex nodes first, ascending vertex id, only for vertices some curve uses.
@@ -82,6 +97,7 @@ Status mesh_curves(const CadQuery& cad, const SizeFn& size, const std::vector<In
   });
   if (ctx.stop()) return Status::Failed("curve meshing: cancelled");
 
+  std::vector<Index> closed_starts;  // start nodes of closed curves without a CAD vertex
   for (Index c = 0; c < nc; ++c) {
     const ParamRange r = cad.curve_range(c);
     auto v = cad.vertices_of_curve(c);
@@ -95,8 +111,16 @@ Status mesh_curves(const CadQuery& cad, const SizeFn& size, const std::vector<In
       if (start == kNone && cv != kNone) {
         start = out.vertex_node[cv] = nodes.add(cad.vertex_point(cv), {OwnerDim::kVertex, cv, 0.0, 0.0});
       }
-      if (start == kNone)
+      if (start == kNone) {
+        // No CAD vertex: closed curves that start at one point still share the node there.
+        const Vec3 p0 = cad.eval_curve(c, r.lo).p;
+        for (Index s : closed_starts)
+          if ((nodes.point(s) - p0).norm() <= tol) { start = s; break; }
+      }
+      if (start == kNone) {
         start = nodes.add(cad.eval_curve(c, r.lo).p, {OwnerDim::kCurve, c, r.lo, 0.0});
+        closed_starts.push_back(start);
+      }
       end = start;
     } else {
       start = out.vertex_node[v[0]];
