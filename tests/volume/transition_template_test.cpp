@@ -16,6 +16,7 @@
 #include "mesher/volume/geode/template.h"
 #include "mesher/volume/geode/template_embedding.h"
 #include "mesher/volume/geode/template_instantiate.h"
+#include "tests/volume/box_shell.h"
 
 namespace geode {
 namespace {
@@ -195,39 +196,8 @@ TEST(TransitionTemplate, TenThousandRandomHosts) {
 // template: conformal, valid, and its inner boundary is the diced triangulation of the void.
 TEST(TransitionTemplate, NecklaceRingIsConformalAndMeetsTheDicedVoid) {
   const int m = 2;
-  Mesh host;
   std::vector<NecklaceHex> nk;
-  std::map<std::array<int, 4>, Index> ids;  // (layer, i, j, k) on the box grid
-  auto node = [&](int layer, std::array<int, 3> ijk) {
-    const std::array<int, 4> key = {layer, ijk[0], ijk[1], ijk[2]};
-    auto it = ids.find(key);
-    if (it != ids.end()) return it->second;
-    const Vec3 c(1.5, 1.5, 1.5);
-    const Vec3 p(1 + double(ijk[0]) / m, 1 + double(ijk[1]) / m, 1 + double(ijk[2]) / m);
-    return ids[key] = host.nodes.add(c + (layer ? 1.0 : 1.6) * (p - c));
-  };
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side <= m; side += m)
-      for (int a = 0; a < m; ++a)
-        for (int b = 0; b < m; ++b) {
-          std::array<std::array<int, 3>, 4> q;
-          const int uu = (axis + 1) % 3, vv = (axis + 2) % 3;
-          const int du[4] = {0, 1, 1, 0}, dv[4] = {0, 0, 1, 1};
-          for (int k = 0; k < 4; ++k) {
-            q[k][axis] = side;
-            q[k][uu] = a + du[k];
-            q[k][vv] = b + dv[k];
-          }
-          if (side == m) std::swap(q[1], q[3]);
-          Hex h;
-          for (int k = 0; k < 4; ++k) {
-            h[k] = node(0, q[k]);
-            h[4 + k] = node(1, q[k]);
-          }
-          nk.push_back({host.num_hexes(), 5, -1});
-          host.hexes.push_back(h);
-          host.hex_block.push_back(0);
-        }
+  Mesh host = box_shell(m, nk, 1.6);
   choose_void_diagonals(host, nk);
   NecklaceResult r;
   ASSERT_TRUE(fill_necklace(host, nk, transition_template(0), r).ok());
