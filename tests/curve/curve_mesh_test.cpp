@@ -108,6 +108,24 @@ TEST(CurveMesh, ClosedCurvesStartAtTheSeamVertex) {
     EXPECT_NEAR(cm.t[k], 2.0 * M_PI * (k - cm.begin(0)) / 12.0, 1e-10);
 }
 
+// A torus's two seam circles meet at its only vertex: the vertex box has a zero diagonal, which
+// once made the matching tolerance 0 and gave each circle its own start node (8 open edges on
+// torus.brep).
+TEST(CurveMesh, TwoClosedCurvesThroughTheOnlyVertexShareIt) {
+  test::AnalyticCad cad;
+  const double R = 3.0, r = 1.0;
+  const Index v = cad.add_vertex(Vec3(R + r, 1e-13, 0));  // off by rounding, as in the file
+  cad.add_circle(Vec3(0, 0, 0), Vec3::UnitX(), Vec3::UnitY(), R + r);
+  cad.add_circle(Vec3(R, 0, 0), Vec3::UnitX(), Vec3::UnitZ(), r);
+  Nodes nodes;
+  CurveMesh cm;
+  ASSERT_TRUE(mesh_curves(cad, [](const Vec3&) { return 0.5; }, {16, 8}, {}, nodes, cm, {}).ok());
+  EXPECT_EQ(nodes.size(), 1 + 15 + 7);
+  EXPECT_EQ(cm.nodes[cm.begin(0)], cm.vertex_node[v]);
+  EXPECT_EQ(cm.nodes[cm.begin(1)], cm.vertex_node[v]);
+  EXPECT_EQ(cm.nodes[cm.end(1) - 1], cm.vertex_node[v]);
+}
+
 TEST(CurveMesh, RejectsWrongCounts) {
   const auto box = make_box(1, 1, 1);
   Nodes nodes;
