@@ -256,7 +256,14 @@ int run_mesh(const MeshArgs& a) {
     return 3;
   }
   Context ctx;
-  ctx.threads = std::max(1, a.threads);
+  // One thread until the race is fixed: at --threads 2 the sample assembly crashed (SIGSEGV) or
+  // gave nodes 0.1 of the diagonal off the CAD (measured 2026-12-14, likely the shared CAD
+  // projection inside the threaded stages). A wrong mesh is worse than a slow one.
+  ctx.threads = 1;
+  if (a.threads > 1)
+    error_line("--threads " + std::to_string(a.threads) +
+               ": the volume pipeline runs on one thread for now (a data race with more is not "
+               "fixed yet)");
   CadModel cad;
   ImprintReport report;
   Status s = load_cad(a.input, a.overlap, cad, report, clock);
@@ -314,7 +321,7 @@ void add_mesh(CLI::App& app, Runner& run) {
                 "pairs), subtract, keep")->check(CLI::IsMember({"error", "subtract", "keep"}));
   c->add_option("--config", a->config, "TOML file with per-volume scheme, size, source/target "
                 "faces and interval counts (not read yet)")->check(CLI::ExistingFile);
-  c->add_option("--threads", a->threads, "Worker threads (output is identical for any count)")
+  c->add_option("--threads", a->threads, "Worker threads (accepted; the volume pipeline runs on one thread until a race is fixed)")
       ->check(CLI::PositiveNumber);
   c->add_option("--tet-timeout", a->tet_timeout, "Seconds TetGen may run on one void before it "
                 "is stopped and the run fails with exit 3 (default 600)")->check(CLI::PositiveNumber);
