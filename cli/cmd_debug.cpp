@@ -24,11 +24,11 @@ int run_template(const TemplateArgs& a) {
   CanonicalTemplate t = transition_template(a.diagonal);
   nlohmann::json opt_json = nullptr;
   if (a.optimize) {
-    const EmbeddingResult r = optimize_template_embedding(
-        transition_template_boundary(0, SidePattern::kBottomFan).nodes, t.hexes, 16);
-    t.points = r.points;
-    if (a.diagonal == 1)
-      for (Vec3& p : t.points) p = Vec3(1.0 - p.y(), p.x(), p.z());
+    const std::vector<Vec3> boundary =
+        transition_template_boundary(0, SidePattern::kBottomFan).nodes;
+    const int inner = static_cast<int>(t.points.size() - boundary.size());
+    const EmbeddingResult r = optimize_template_embedding(boundary, t.hexes, inner);
+    t.points = turn_to_diagonal(r.points, a.diagonal);
     opt_json = {{"min_sj_start", r.min_sj_start}, {"min_sj", r.min_sj},
                 {"iterations", r.iterations}, {"shortest_edge", r.shortest_edge},
                 {"side", {r.side[0], r.side[1], r.side[2]}}};

@@ -58,6 +58,10 @@ struct CanonicalTemplate {
 // side inner nodes moved to the optimized positions), 32..47 the inside nodes.
 CanonicalTemplate transition_template(int diagonal);
 
+// Points of the diagonal-0 frame moved to `diagonal`'s: unchanged for 0, turned a quarter about
+// the vertical axis, (x, y) -> (1 - y, x), for 1 (a rotation, so hexes keep their orientation).
+std::vector<Vec3> turn_to_diagonal(std::vector<Vec3> points, int diagonal);
+
 // The 26 hexes over that numbering for diagonal 0, as the search found them.
 const std::vector<std::array<int, 8>>& transition_template_hexes();
 

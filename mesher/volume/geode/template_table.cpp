@@ -9,6 +9,8 @@
 
 #include <Eigen/Geometry>
 
+#include <utility>
+
 #include "mesher/volume/geode/template_embedding.h"
 
 namespace geode {
@@ -69,12 +71,15 @@ CanonicalTemplate transition_template(int diagonal) {
   CanonicalTemplate t;
   t.points = place_side_nodes(transition_template_boundary(0, SidePattern::kBottomFan).nodes, side);
   t.points.insert(t.points.end(), inside.begin(), inside.end());
+  t.points = turn_to_diagonal(std::move(t.points), diagonal);
   t.hexes = transition_template_hexes();
-  // Diagonal 1 (corners 5-7) is diagonal 0 (4-6) turned a quarter about the vertical axis,
-  // (x, y) -> (1 - y, x): a rotation, so the hexes keep their orientation.
-  if (diagonal == 1)
-    for (Vec3& p : t.points) p = Vec3(1.0 - p.y(), p.x(), p.z());
   return t;
+}
+
+std::vector<Vec3> turn_to_diagonal(std::vector<Vec3> points, int diagonal) {
+  if (diagonal == 1)
+    for (Vec3& p : points) p = Vec3(1.0 - p.y(), p.x(), p.z());
+  return points;
 }
 
 }  // namespace geode
