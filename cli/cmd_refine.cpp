@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "cli/load.h"
+#include "cli/refine_around.h"
 #include "cli/sheet_input.h"
 #include "cli/summary.h"
 #include "io/mesh_io.h"
@@ -22,6 +23,7 @@ namespace {
 
 struct RefineArgs {
   std::string mesh, output, json, cad, region;
+  std::string around;  // --around (cli/refine_around.h)
   int dice = 0;
   std::vector<Index> sheets;
   int threads = 1;
@@ -56,6 +58,14 @@ Status region_hexes(const std::string& spec, const Mesh& mesh, std::vector<Index
 }
 
 int run_refine(const RefineArgs& a) {
+  if (!a.around.empty()) {  // R-adaptivity: --sheets is then the count per side
+    if (a.sheets.size() > 1 || a.dice > 0 || !a.region.empty()) {
+      error_line("refine --around: give --sheets N alone (no --dice, --region)");
+      return 1;
+    }
+    return run_refine_around({a.mesh, a.output, a.json, a.cad, a.around,
+                              a.sheets.empty() ? 3 : static_cast<int>(a.sheets[0]), a.threads});
+  }
   StageClock clock;
   Context ctx;
   ctx.threads = a.threads;
@@ -134,6 +144,8 @@ void add_refine(CLI::App& app, Runner& run) {
                 "boundary nodes projected onto it");
   c->add_option("--sheets", a->sheets, "Sheet ids to dice, comma separated (as `geode sheets` "
                 "lists them); default all")->delimiter(',');
+  c->add_option("--around", a->around, "Cut by a surface and add --sheets N (default 3) sheets "
+                "on each side: plane:px,py,pz,nx,ny,nz, or face:ID,... with --cad");
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->callback([a, &run] { run = [a] { return run_refine(*a); }; });

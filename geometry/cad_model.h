@@ -141,6 +141,14 @@ class CadModel final : public CadQuery {
   double vertex_parameter_on_curve(Index vertex, Index curve) const override;
   std::vector<Index> curves_of_vertex(Index vertex) const override;
 
+  // geometry/tessellate.cpp: a triangulation of the boundary of `volume` (BRepMesh, linear
+  // deflection in model units, angular 0.35 rad), triangles counter-clockwise about the volume's
+  // outward normal, `face` the CAD face of each triangle. Nodes are per face (not merged). The
+  // display tessellation: for inside tests and nearest-face lookups, not for meshing.
+  Status tessellate_volume(Index volume, double deflection, std::vector<Vec3>& points,
+                           std::vector<std::array<Index, 3>>& triangles,
+                           std::vector<Index>& face) const;
+
   struct Impl;  // OCCT side, defined in geometry/*.cpp only
 
  private:

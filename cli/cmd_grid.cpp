@@ -1,0 +1,236 @@
+// `geode grid INPUT -o OUT [--size H | --hexes N] [--layers K]`: overlay-grid all-hex meshing
+// (mesher/grid/overlay_grid.h): one background grid for all parts, cut by every part's boundary,
+// one block per part, boundary nodes on the true CAD (faces, curves, vertices). Exits 3 when a hex
+// is invalid (no mesh written unless --allow-invalid) or a check fails.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+
+#include "cli/command.h"
+#include "cli/load.h"
+#include "cli/summary.h"
+#include "geometry/cad_model.h"
+#include "io/mesh_io.h"
+#include "io/stl_reader.h"
+#include "mesher/core/quality.h"
+#include "mesher/core/topology.h"
+#include "mesher/core/validate.h"
+#include "mesher/grid/cut_surface.h"
+#include "mesher/grid/overlay_grid.h"
+
+namespace geode::cli {
+namespace {
+
+struct GridArgs {
+  std::string input, output, json, overlap = "error";
+  double size = 0.0;
+  Index hexes = 20000;
+  int layers = 1;
+  int threads = 1;
+  bool allow_invalid = false;
+};
+
+nlohmann::json grid_json(const GridReport& r) {
+  const SkinOwnerReport& s = r.skin;
+  return {{"h", r.h}, {"cells", r.cells}, {"part_cells", r.part_cells},
+          {"manifold_repair", {{"changed", r.repair.changed}, {"passes", r.repair.passes}}},
+          {"pillow_hexes", r.pillow_hexes}, {"interface_quads", r.interface_quads},
+          {"empty_parts", r.empty_parts},
+          {"skin", {{"nodes", s.nodes}, {"on_face", s.on_face}, {"on_curve", s.on_curve},
+                    {"on_vertex", s.on_vertex}, {"unowned", s.unowned},
+                    {"projection_failures", s.projection_failures},
+                    {"cad_vertices", s.vertices}, {"vertices_captured", s.vertices_captured},
+                    {"cad_curves", s.curves}, {"curves_captured", s.curves_captured}}},
+          {"improve", {{"invalid_before", r.improve.invalid_before},
+                       {"invalid_after", r.improve.invalid_after},
+                       {"min_sj_before", r.improve.min_sj_before},
+                       {"min_sj_after", r.improve.min_sj_after},
+                       {"bad_before", r.improve.bad_before}, {"bad_after", r.improve.bad_after},
+                       {"nodes_moved", r.improve.nodes_moved}, {"rounds", r.improve.rounds}}}};
+}
+
+// Conformity, watertightness, distance of the boundary nodes to the CAD and the volume error.
+bool add_checks(const CadModel& cad, const Mesh& mesh, const HexQuality& hq, const Context& ctx,
+                nlohmann::json& j) {
+  const ConformityReport c = check_conformity(mesh, {}, ctx);
+  const WatertightReport w = check_watertight(mesh, ctx);
+  CadCheckOptions co;
+  co.bbox_diagonal = cad.bbox().diagonal();
+  const CadCheckReport d = check_cad(mesh, cad, co, ctx);
+  j["conformity"] = {{"ok", c.ok()}, {"nonmanifold_faces", c.nonmanifold_faces},
+                     {"orientation_mismatch", c.orientation_mismatch},
+                     {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes}};
+  j["boundary"] = {{"closed", w.ok()}, {"faces", w.faces}, {"open_edges", w.open_edges},
+                   {"euler_characteristic", w.euler_characteristic}};
+  j["cad_distance"] = {{"max_rel", d.max_distance}, {"mean_rel", d.mean_distance},
+                       {"max_abs", d.max_distance * d.bbox_diagonal},
+                       {"nodes", d.boundary_nodes}, {"worst_node", d.worst_node},
+                       {"projection_failures", d.projection_failures},
+                       {"owned_nodes", d.owned_nodes}, {"off_owner", d.off_owner},
+                       {"max_owner_error_rel", d.max_owner_error}};
+  double cad_volume = 0.0;
+  for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
+  j["volume"] = {{"mesh", hq.volume}, {"cad", cad_volume},
+                 {"rel_error", cad_volume > 0 ? (hq.volume - cad_volume) / cad_volume : 0.0}};
+  return c.ok() && w.ok() && d.ok() && d.max_distance <= 1e-6;
+}
+
+bool is_stl(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string e = path.substr(path.size() - 4);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == ".stl";
+}
+
+// The checks of a mesh of a triangle surface: every boundary node on the triangles.
+bool add_checks_stl(const TriangulatedPart& part, const Mesh& mesh, const HexQuality& hq,
+                    const Context& ctx, nlohmann::json& j) {
+  const ConformityReport c = check_conformity(mesh, {}, ctx);
+  const WatertightReport w = check_watertight(mesh, ctx);
+  const TriangleSurface ts(part.points, part.triangles);
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (const Vec3& p : part.points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  const double diag = (hi - lo).norm();
+  std::vector<char> seen(mesh.nodes.size(), 0);
+  double max_d = 0.0, sum = 0.0;
+  Index n = 0;
+  for (const Quad& q : boundary_faces(build_faces(mesh.hexes, ctx)).quads)
+    for (Index v : q) {
+      if (seen[v]) continue;
+      seen[v] = 1;
+      const SurfacePoint sp = ts.closest(mesh.nodes.point(v));
+      const double d = (sp.p - mesh.nodes.point(v)).norm() / diag;
+      max_d = std::max(max_d, d);
+      sum += d;
+      ++n;
+    }
+  j["conformity"] = {{"ok", c.ok()}, {"nonmanifold_faces", c.nonmanifold_faces},
+                     {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes}};
+  j["boundary"] = {{"closed", w.ok()}, {"faces", w.faces}, {"open_edges", w.open_edges},
+                   {"euler_characteristic", w.euler_characteristic}};
+  j["triangle_distance"] = {{"max_rel", max_d}, {"mean_rel", n ? sum / n : 0.0},
+                            {"max_abs", max_d * diag}, {"nodes", n}};
+  const double vol = enclosed_volume(part);
+  j["volume"] = {{"mesh", hq.volume}, {"triangles", vol},
+                 {"rel_error", vol > 0 ? (hq.volume - vol) / vol : 0.0}};
+  return c.ok() && w.ok() && max_d <= 1e-6;
+}
+
+// The parts: a CAD file's volumes tessellated, or one STL surface.
+Status load_parts(const GridArgs& a, CadModel& cad, bool& has_cad, std::vector<TriangulatedPart>& parts,
+                  std::vector<Block>& blocks, StageClock& clock) {
+  has_cad = !is_stl(a.input);
+  if (!has_cad) {
+    clock.start("read");
+    parts.resize(1);
+    Status s = read_stl(a.input, parts[0].points, parts[0].triangles);
+    parts[0].triangle_face.assign(parts[0].triangles.size(), kNone);
+    Block b;
+    b.id = 1;
+    b.name = "surface";
+    b.scheme = "grid";
+    blocks = {b};
+    return s;
+  }
+  ImprintReport ir;
+  Status s = load_cad(a.input, a.overlap, cad, ir, clock);
+  if (!s.ok()) return s;
+  if (cad.num_volumes() == 0) return Status::BadInput(a.input + ": no solid to mesh");
+  clock.start("tessellate");
+  parts.resize(cad.num_volumes());
+  for (Index v = 0; v < cad.num_volumes(); ++v) {
+    TriangulatedPart& p = parts[v];
+    s = cad.tessellate_volume(v, 1e-3 * cad.bbox().diagonal(), p.points, p.triangles, p.triangle_face);
+    if (!s.ok()) return Status{s.code, a.input + ": " + s.message};
+    Block b;
+    b.id = v + 1;
+    b.name = cad.volumes()[v].name;
+    b.volume = v;
+    b.scheme = "grid";
+    blocks.push_back(b);
+  }
+  return Status::Ok();
+}
+
+int run_grid(const GridArgs& a) {
+  StageClock clock;
+  if (mesh_format_of(a.output) == MeshFormat::kUnknown) {
+    error_line(a.output + ": unknown output format (use .exo, .e, .vtu, .msh or .inp)");
+    return 1;
+  }
+  Context ctx;
+  ctx.threads = a.threads;
+  CadModel cad;
+  bool has_cad = false;
+  std::vector<TriangulatedPart> parts;
+  std::vector<Block> blocks;
+  Status s = load_parts(a, cad, has_cad, parts, blocks, clock);
+  if (!s.ok()) { error_line(s.message); return exit_code(s); }
+  clock.start("grid");
+  GridOptions go;
+  go.size = a.size;
+  go.target_hexes = a.hexes;
+  go.layers = a.layers;
+  Mesh mesh;
+  GridReport gr;
+  s = overlay_grid_mesh(parts, blocks, has_cad ? &cad : nullptr, go, mesh, &gr, ctx);
+  if (s.code == StatusCode::kBadInput || s.code == StatusCode::kInternal || mesh.num_hexes() == 0) {
+    error_line(a.input + ": " + s.message);
+    return exit_code(s);
+  }
+  clock.start("quality");
+  const HexQuality hq = hex_quality(mesh, ctx);
+  nlohmann::json j = mesh_summary(a.input, mesh, &hq, nullptr);
+  j["scheme"] = "grid";
+  j["grid"] = grid_json(gr);
+  j["grid"]["status"] = s.message;
+  clock.start("checks");
+  const bool checks_ok = has_cad ? add_checks(cad, mesh, hq, ctx, j)
+                                 : add_checks_stl(parts[0], mesh, hq, ctx, j);
+  const bool valid = hq.invalid == 0 && hq.inverted == 0;
+  if (valid || a.allow_invalid) {
+    clock.start("write");
+    WriteOptions wo;
+    wo.cell_quality = hq.scaled_jacobian;
+    const Status ws = write_mesh(a.output, mesh, wo);
+    if (!ws.ok()) { error_line(ws.message); return exit_code(ws); }
+  }
+  clock.stop();
+  add_resources(j, clock);
+  if (a.json != "-") std::cerr << summary_text(j);
+  if (!emit_json(j, a.json)) return 4;
+  if (!valid) {
+    error_line(a.input + ": " + std::to_string(hq.invalid) + " invalid hexes (exact test)" +
+               (a.allow_invalid ? "; written anyway (--allow-invalid)" : "; no mesh written"));
+    return 3;
+  }
+  if (!checks_ok) {
+    error_line(a.input + ": valid, but a conformity, watertightness or CAD-distance check failed "
+               "(see the JSON summary)");
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_grid(CLI::App& app, Runner& run) {
+  auto a = std::make_shared<GridArgs>();
+  CLI::App* c = app.add_subcommand("grid", "All-hex mesh by overlay grid and sheet insertion");
+  c->add_option("input", a->input, "CAD file (.step/.stp, .iges/.igs, .brep) or closed triangle surface (.stl)")->required();
+  c->add_option("-o,--output", a->output, "Output mesh (.exo, .e, .vtu, .msh, .inp)")->required();
+  auto* size = c->add_option("--size", a->size, "Grid cell size H (model units)")
+                   ->check(CLI::PositiveNumber);
+  c->add_option("--hexes", a->hexes, "Target number of grid cells inside the parts (default "
+                "20000), sets H when --size is not given")->check(CLI::PositiveNumber)->excludes(size);
+  c->add_option("--layers", a->layers, "Boundary layers K (the boundary sheet diced in K)")
+      ->check(CLI::Range(1, 16));
+  c->add_option("--overlap", a->overlap, "Overlapping solids: error (default), subtract or keep");
+  c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
+  c->add_flag("--allow-invalid", a->allow_invalid, "Write the mesh even with invalid hexes (exit 3)");
+  c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
+  c->callback([a, &run] { run = [a] { return run_grid(*a); }; });
+}
+
+}  // namespace geode::cli

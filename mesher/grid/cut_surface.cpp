@@ -1,0 +1,256 @@
+#include "mesher/grid/cut_surface.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace geode {
+namespace {
+
+// Two unit vectors completing the unit normal n to a right-handed frame.
+std::array<Vec3, 2> plane_frame(const Vec3& n) {
+  const Vec3 a = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 ex = (a - a.dot(n) * n).normalized();
+  return {ex, n.cross(ex)};
+}
+
+// The nearest point of triangle (a, b, c) to p (Ericson, "Real-Time Collision Detection", 5.1.5).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double den = 1.0 / (va + vb + vc);
+  return a + ab * (vb * den) + ac * (vc * den);
+}
+
+// A CadQuery of a base (or nothing) plus one plane face.
+class PlaneCadQuery : public CadQuery {
+ public:
+  PlaneCadQuery(const CadQuery* base, const Vec3& point, const Vec3& normal)
+      : base_(base), plane_(point, normal), id_(base ? base->num_faces() : 0) {}
+  Index num_vertices() const override { return base_ ? base_->num_vertices() : 0; }
+  Index num_curves() const override { return base_ ? base_->num_curves() : 0; }
+  Index num_faces() const override { return id_ + 1; }
+  Index num_volumes() const override { return base_ ? base_->num_volumes() : 1; }
+  Vec3 vertex_point(Index v) const override { return base_->vertex_point(v); }
+  ParamRange curve_range(Index c) const override { return base_->curve_range(c); }
+  CurveEval eval_curve(Index c, double t) const override { return base_->eval_curve(c, t); }
+  Projection project_to_curve(Index c, const Vec3& p, std::optional<double> t) const override {
+    return base_->project_to_curve(c, p, t);
+  }
+  std::array<ParamRange, 2> face_range(Index f) const override {
+    if (f != id_) return base_->face_range(f);
+    const double big = std::numeric_limits<double>::max() / 4;
+    return {ParamRange{-big, big}, ParamRange{-big, big}};
+  }
+  FaceEval eval_face(Index f, double u, double v) const override {
+    if (f != id_) return base_->eval_face(f, u, v);
+    const auto fr = plane_.frame();
+    FaceEval e;
+    e.p = plane_.point() + u * fr[0] + v * fr[1];
+    e.du = fr[0];
+    e.dv = fr[1];
+    e.duu = e.duv = e.dvv = Vec3::Zero();
+    e.normal = plane_.normal();
+    return e;
+  }
+  Projection project_to_face(Index f, const Vec3& p,
+                             std::optional<std::array<double, 2>> hint) const override {
+    if (f != id_) return base_->project_to_face(f, p, hint);
+    const auto fr = plane_.frame();
+    Projection r;
+    r.ok = true;
+    r.u = (p - plane_.point()).dot(fr[0]);
+    r.v = (p - plane_.point()).dot(fr[1]);
+    r.p = plane_.point() + r.u * fr[0] + r.v * fr[1];
+    r.distance = (r.p - p).norm();
+    r.entity = f;
+    return r;
+  }
+  std::array<double, 2> face_curvatures(Index f, double u, double v) const override {
+    if (f != id_) return base_->face_curvatures(f, u, v);
+    return {0.0, 0.0};
+  }
+  std::vector<Index> curves_of_face(Index f) const override {
+    return f == id_ ? std::vector<Index>{} : base_->curves_of_face(f);
+  }
+  std::vector<Index> faces_of_volume(Index v) const override {
+    return base_ ? base_->faces_of_volume(v) : std::vector<Index>{};
+  }
+  std::vector<Index> faces_of_curve(Index c) const override { return base_->faces_of_curve(c); }
+  std::array<Index, 2> vertices_of_curve(Index c) const override {
+    return base_->vertices_of_curve(c);
+  }
+  std::vector<FaceLoop> face_loops(Index f) const override {
+    return f == id_ ? std::vector<FaceLoop>{} : base_->face_loops(f);
+  }
+  std::vector<Index> curves_of_vertex(Index v) const override { return base_->curves_of_vertex(v); }
+
+ private:
+  const CadQuery* base_;
+  PlaneSurface plane_;
+  Index id_;
+};
+
+}  // namespace
+
+// ---- plane ----
+PlaneSurface::PlaneSurface(const Vec3& point, const Vec3& normal, Index face_id)
+    : o_(point), n_(normal.normalized()), face_(face_id) {
+  const auto f = plane_frame(n_);
+  ex_ = f[0];
+  ey_ = f[1];
+}
+
+double PlaneSurface::signed_distance(const Vec3& p) const { return (p - o_).dot(n_); }
+
+SurfacePoint PlaneSurface::closest(const Vec3& p) const {
+  SurfacePoint s;
+  s.ok = true;
+  s.p = p - signed_distance(p) * n_;
+  s.normal = n_;
+  if (face_ != kNone)
+    s.owner = {OwnerDim::kSurface, face_, (s.p - o_).dot(ex_), (s.p - o_).dot(ey_)};
+  return s;
+}
+
+// ---- CAD faces ----
+CadFacesSurface::CadFacesSurface(const CadQuery& cad, std::vector<Index> faces)
+    : cad_(cad), faces_(std::move(faces)) {}
+
+SurfacePoint CadFacesSurface::closest(const Vec3& p) const {
+  SurfacePoint s;
+  const Projection pr = cad_.project_to_faces(faces_, p);
+  if (!pr.ok) return s;
+  s.ok = true;
+  s.p = pr.p;
+  s.normal = cad_.eval_face(pr.entity, pr.u, pr.v).normal;
+  s.owner = {OwnerDim::kSurface, pr.entity, pr.u, pr.v};
+  return s;
+}
+
+double CadFacesSurface::signed_distance(const Vec3& p) const {
+  const SurfacePoint s = closest(p);
+  if (!s.ok) return std::numeric_limits<double>::quiet_NaN();
+  const double d = (p - s.p).norm();
+  return (p - s.p).dot(s.normal) >= 0 ? d : -d;
+}
+
+// ---- triangles ----
+TriangleSurface::TriangleSurface(std::vector<Vec3> points, std::vector<std::array<Index, 3>> tris)
+    : pts_(std::move(points)), tris_(std::move(tris)) {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (const Vec3& p : pts_) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  if (pts_.empty()) lo = hi = Vec3::Zero();
+  const Vec3 ext = (hi - lo).cwiseMax(1e-12 * std::max(1.0, (hi - lo).norm()));
+  // About 2 triangles per cell, cells as cubic as the box allows.
+  const double per = std::cbrt(std::max<double>(1.0, tris_.size() / 2.0) / (ext.prod() + 1e-300));
+  for (int a = 0; a < 3; ++a) dims_[a] = std::clamp(static_cast<int>(std::ceil(ext[a] * per)), 1, 256);
+  lo_ = lo;
+  for (int a = 0; a < 3; ++a) cell_[a] = ext[a] / dims_[a];
+  const std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+  std::vector<std::pair<Index, Index>> pairs;  // (cell, triangle)
+  for (Index t = 0; t < static_cast<Index>(tris_.size()); ++t) {
+    Vec3 a = pts_[tris_[t][0]], b = a;
+    for (int k = 1; k < 3; ++k) { a = a.cwiseMin(pts_[tris_[t][k]]); b = b.cwiseMax(pts_[tris_[t][k]]); }
+    std::array<int, 3> i0, i1;
+    for (int d = 0; d < 3; ++d) {
+      i0[d] = std::clamp(static_cast<int>(std::floor((a[d] - lo_[d]) / cell_[d])), 0, dims_[d] - 1);
+      i1[d] = std::clamp(static_cast<int>(std::floor((b[d] - lo_[d]) / cell_[d])), 0, dims_[d] - 1);
+    }
+    for (int k = i0[2]; k <= i1[2]; ++k)
+      for (int j = i0[1]; j <= i1[1]; ++j)
+        for (int i = i0[0]; i <= i1[0]; ++i)
+          pairs.push_back({static_cast<Index>(i + dims_[0] * (j + dims_[1] * k)), t});
+  }
+  std::sort(pairs.begin(), pairs.end());
+  bucket_offsets_.assign(ncell + 1, 0);
+  for (const auto& pr : pairs) ++bucket_offsets_[pr.first + 1];
+  for (std::size_t c = 0; c < ncell; ++c) bucket_offsets_[c + 1] += bucket_offsets_[c];
+  bucket_tris_.reserve(pairs.size());
+  for (const auto& pr : pairs) bucket_tris_.push_back(pr.second);
+}
+
+double TriangleSurface::winding_number(const Vec3& p) const {
+  // Solid angle of each triangle seen from p (Van Oosterom and Strackee, 1983), summed / 4 pi.
+  double sum = 0.0;
+  for (const auto& t : tris_) {
+    const Vec3 a = pts_[t[0]] - p, b = pts_[t[1]] - p, c = pts_[t[2]] - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double num = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    sum += 2.0 * std::atan2(num, den);
+  }
+  return sum / (4.0 * std::acos(-1.0));
+}
+
+SurfacePoint TriangleSurface::closest(const Vec3& p) const {
+  SurfacePoint s;
+  if (tris_.empty()) return s;
+  std::array<int, 3> c;
+  for (int d = 0; d < 3; ++d)
+    c[d] = std::clamp(static_cast<int>(std::floor((p[d] - lo_[d]) / cell_[d])), 0, dims_[d] - 1);
+  double best = std::numeric_limits<double>::max();
+  Index best_t = kNone;
+  for (int r = 0;; ++r) {
+    // The cells of the Chebyshev shell r around c.
+    for (int k = c[2] - r; k <= c[2] + r; ++k)
+      for (int j = c[1] - r; j <= c[1] + r; ++j)
+        for (int i = c[0] - r; i <= c[0] + r; ++i) {
+          if (std::max({std::abs(i - c[0]), std::abs(j - c[1]), std::abs(k - c[2])}) != r) continue;
+          if (i < 0 || j < 0 || k < 0 || i >= dims_[0] || j >= dims_[1] || k >= dims_[2]) continue;
+          const Index cell = i + dims_[0] * (j + dims_[1] * k);
+          for (Index q = bucket_offsets_[cell]; q < bucket_offsets_[cell + 1]; ++q) {
+            const auto& t = tris_[bucket_tris_[q]];
+            const Vec3 x = closest_on_triangle(p, pts_[t[0]], pts_[t[1]], pts_[t[2]]);
+            const double d = (x - p).squaredNorm();
+            if (d < best || (d == best && bucket_tris_[q] < best_t)) {
+              best = d; best_t = bucket_tris_[q]; s.p = x;
+            }
+          }
+        }
+    // Every triangle not yet seen lies outside the searched slab of some axis.
+    double bound = std::numeric_limits<double>::max();
+    bool all = true;
+    for (int d = 0; d < 3; ++d) {
+      if (c[d] - r > 0) { all = false; bound = std::min(bound, p[d] - (lo_[d] + (c[d] - r) * cell_[d])); }
+      if (c[d] + r < dims_[d] - 1) {
+        all = false; bound = std::min(bound, lo_[d] + (c[d] + r + 1) * cell_[d] - p[d]);
+      }
+    }
+    if (all || (best_t != kNone && bound > 0 && bound * bound >= best)) break;
+  }
+  const auto& t = tris_[best_t];
+  s.ok = true;
+  s.triangle = best_t;
+  s.normal = (pts_[t[1]] - pts_[t[0]]).cross(pts_[t[2]] - pts_[t[0]]).normalized();
+  return s;
+}
+
+double TriangleSurface::signed_distance(const Vec3& p) const {
+  const SurfacePoint s = closest(p);
+  if (!s.ok) return std::numeric_limits<double>::quiet_NaN();
+  const double d = (p - s.p).norm();
+  return winding_number(p) > 0.5 ? -d : d;
+}
+
+std::unique_ptr<CadQuery> plane_cad_query(const CadQuery* base, const Vec3& point,
+                                          const Vec3& normal) {
+  return std::make_unique<PlaneCadQuery>(base, point, normal);
+}
+
+}  // namespace geode

@@ -1,0 +1,188 @@
+#include "mesher/grid/grid_labels.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace geode {
+
+GridSpec grid_around(const std::vector<TriangulatedPart>& parts, double h, int pad) {
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (const TriangulatedPart& p : parts)
+    for (const Vec3& x : p.points) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  GridSpec g;
+  g.h = h;
+  // 1/sqrt(2) - 1/2 and friends: irrational shifts per axis.
+  const Vec3 shift(0.2071067811865475, 0.1180339887498949, 0.0773502691896258);
+  g.origin = lo - (pad + shift.array()).matrix() * h;
+  for (int a = 0; a < 3; ++a)
+    g.cells[a] = static_cast<int>(std::ceil((hi[a] - g.origin[a]) / h)) + pad;
+  return g;
+}
+
+std::vector<char> cells_inside(const GridSpec& g, const TriangulatedPart& part) {
+  const int ny = g.cells[1], nz = g.cells[2];
+  // Hits per row (j, k): abscissa and sign (+1 entering: outward normal towards -x).
+  std::vector<std::vector<std::pair<double, int>>> hits(static_cast<std::size_t>(ny) * nz);
+  for (const auto& t : part.triangles) {
+    const Vec3 &a = part.points[t[0]], &b = part.points[t[1]], &c = part.points[t[2]];
+    const double y0 = std::min({a.y(), b.y(), c.y()}), y1 = std::max({a.y(), b.y(), c.y()});
+    const double z0 = std::min({a.z(), b.z(), c.z()}), z1 = std::max({a.z(), b.z(), c.z()});
+    const int j0 = std::max(0, static_cast<int>(std::ceil((y0 - g.origin.y()) / g.h - 0.5)));
+    const int j1 = std::min(ny - 1, static_cast<int>(std::floor((y1 - g.origin.y()) / g.h - 0.5)));
+    const int k0 = std::max(0, static_cast<int>(std::ceil((z0 - g.origin.z()) / g.h - 0.5)));
+    const int k1 = std::min(nz - 1, static_cast<int>(std::floor((z1 - g.origin.z()) / g.h - 0.5)));
+    const double nx = (b - a).cross(c - a).x();
+    if (nx == 0) continue;
+    for (int k = k0; k <= k1; ++k)
+      for (int j = j0; j <= j1; ++j) {
+        const double y = g.origin.y() + (j + 0.5) * g.h, z = g.origin.z() + (k + 0.5) * g.h;
+        // Signed areas of the (y, z) projection: the row passes inside when all agree.
+        auto area = [&](const Vec3& p, const Vec3& q) {
+          return (q.y() - p.y()) * (z - p.z()) - (q.z() - p.z()) * (y - p.y());
+        };
+        const double wa = area(b, c), wb = area(c, a), wc = area(a, b);
+        if (!((wa >= 0 && wb >= 0 && wc >= 0) || (wa <= 0 && wb <= 0 && wc <= 0))) continue;
+        const double s = wa + wb + wc;
+        if (s == 0) continue;
+        const double x = (wa * a.x() + wb * b.x() + wc * c.x()) / s;
+        hits[j + static_cast<std::size_t>(ny) * k].push_back({x, nx < 0 ? 1 : -1});
+      }
+  }
+  std::vector<char> in(g.num_cells(), 0);
+  const double tol = 1e-9 * g.h;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      auto& row = hits[j + static_cast<std::size_t>(ny) * k];
+      std::sort(row.begin(), row.end());
+      std::vector<std::pair<double, int>> merged;
+      for (const auto& hp : row)
+        if (merged.empty() || hp.first - merged.back().first > tol || hp.second != merged.back().second)
+          merged.push_back(hp);
+      int wind = 0;
+      std::size_t at = 0;
+      for (int i = 0; i < g.cells[0]; ++i) {
+        const double x = g.origin.x() + (i + 0.5) * g.h;
+        while (at < merged.size() && merged[at].first < x) wind += merged[at++].second;
+        in[g.cell(i, j, k)] = wind > 0;
+      }
+    }
+  return in;
+}
+
+std::vector<int> label_cells(const GridSpec& g, const std::vector<TriangulatedPart>& parts) {
+  std::vector<int> label(g.num_cells(), -1);
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const std::vector<char> in = cells_inside(g, parts[p]);
+    for (Index c = 0; c < g.num_cells(); ++c)
+      if (in[c] && label[c] < 0) label[c] = static_cast<int>(p);
+  }
+  return label;
+}
+
+namespace {
+
+// Components of `mask` (bits of the 8 cells of a node star, bit dx + 2 dy + 4 dz) under face
+// adjacency (cells differing in one bit).
+int components8(int mask) {
+  int seen = 0, count = 0;
+  for (int s = 0; s < 8; ++s) {
+    if (!(mask >> s & 1) || (seen >> s & 1)) continue;
+    ++count;
+    int stack[8], top = 0;
+    stack[top++] = s;
+    seen |= 1 << s;
+    while (top) {
+      const int c = stack[--top];
+      for (int b = 0; b < 3; ++b) {
+        const int d = c ^ (1 << b);
+        if ((mask >> d & 1) && !(seen >> d & 1)) { seen |= 1 << d; stack[top++] = d; }
+      }
+    }
+  }
+  return count;
+}
+
+// In a star of `n` cells with face adjacency `adj` (bit masks), the cell not labelled L with the
+// most neighbours labelled L (first on ties), or -1 if the star has no violation for any label.
+int star_fix(const int* lab, int n, const int* adj, int& label_out) {
+  for (int s = 0; s < n; ++s) {
+    const int L = lab[s];
+    if (L < 0) continue;
+    int mask = 0;
+    for (int t = 0; t < n; ++t) mask |= (lab[t] == L) << t;
+    const int full = (1 << n) - 1;
+    bool bad;
+    if (n == 8) {
+      bad = components8(mask) > 1 || (mask != full && components8(full & ~mask) > 1);
+    } else {  // the 4 cells round an edge, in cyclic order
+      bad = mask == 0b0101 || mask == 0b1010;
+    }
+    if (!bad) continue;
+    int best = -1, best_n = -1;
+    for (int t = 0; t < n; ++t) {
+      if (mask >> t & 1) continue;
+      const int k = __builtin_popcount(adj[t] & mask);
+      if (k > best_n) { best_n = k; best = t; }
+    }
+    label_out = L;
+    return best;
+  }
+  return -1;
+}
+
+}  // namespace
+
+Status repair_manifold(const GridSpec& g, std::vector<int>& label, ManifoldRepair* report) {
+  ManifoldRepair local;
+  ManifoldRepair& rep = report ? *report : local;
+  rep = {};
+  int adj8[8], adj4[4] = {0b1010, 0b0101, 0b1010, 0b0101};
+  for (int s = 0; s < 8; ++s) adj8[s] = (1 << (s ^ 1)) | (1 << (s ^ 2)) | (1 << (s ^ 4));
+  const auto& n = g.cells;
+  for (rep.passes = 1; rep.passes <= 64; ++rep.passes) {
+    Index changed = 0;
+    // Node stars.
+    for (int k = 1; k < n[2]; ++k)
+      for (int j = 1; j < n[1]; ++j)
+        for (int i = 1; i < n[0]; ++i) {
+          Index ids[8];
+          int lab[8];
+          for (int s = 0; s < 8; ++s) {
+            ids[s] = g.cell(i - 1 + (s & 1), j - 1 + (s >> 1 & 1), k - 1 + (s >> 2 & 1));
+            lab[s] = label[ids[s]];
+          }
+          int L;
+          const int t = star_fix(lab, 8, adj8, L);
+          if (t >= 0) { label[ids[t]] = L; ++changed; }
+        }
+    // Edge stars along each axis a: the 4 cells round the edge, cyclic.
+    for (int a = 0; a < 3; ++a) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      std::array<int, 3> x;
+      for (x[a] = 0; x[a] < n[a]; ++x[a])
+        for (x[c] = 1; x[c] < n[c]; ++x[c])
+          for (x[b] = 1; x[b] < n[b]; ++x[b]) {
+            static const int db[4] = {-1, 0, 0, -1}, dc[4] = {-1, -1, 0, 0};
+            Index ids[4];
+            int lab[4];
+            for (int s = 0; s < 4; ++s) {
+              std::array<int, 3> y = x;
+              y[b] += db[s];
+              y[c] += dc[s];
+              ids[s] = g.cell(y[0], y[1], y[2]);
+              lab[s] = label[ids[s]];
+            }
+            int L;
+            const int t = star_fix(lab, 4, adj4, L);
+            if (t >= 0) { label[ids[t]] = L; ++changed; }
+          }
+    }
+    rep.changed += changed;
+    if (changed == 0) return Status::Ok();
+  }
+  return Status::Failed("grid: the part labels did not become manifold in 64 passes");
+}
+
+}  // namespace geode

@@ -1,0 +1,56 @@
+// The background grid of overlay-grid meshing (seed sheet-insertion.txt, "Mesh Generation": "a
+// rectilinear mesh sized such that the bounding box was slightly larger than the skull") and the
+// labelling of its cells by the part containing their centre.
+//  - Inside tests cast one ray along +x per row of cell centres through each part's closed,
+//    outward triangulation and count signed crossings (the winding number along the ray; hits of
+//    one sign at the same abscissa, a ray through a shared edge, count once).
+//  - Labels are then repaired so that every part's region and its complement meet in a manifold
+//    surface: around every grid edge no part holds exactly two diagonal cells, and around every
+//    grid node a part's cells and the others are each face-connected (otherwise pillowing would
+//    pinch: a boundary edge of four quads or a node whose quads form two fans). A violation is
+//    repaired by giving the part the cell of the star with the most face neighbours of that part.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "mesher/core/mesh.h"
+#include "mesher/core/status.h"
+
+namespace geode {
+
+struct GridSpec {
+  Vec3 origin = Vec3::Zero();        // corner of cell (0, 0, 0)
+  double h = 1.0;                    // cell edge length
+  std::array<int, 3> cells{{1, 1, 1}};
+  Index cell(int i, int j, int k) const { return i + cells[0] * (j + static_cast<Index>(cells[1]) * k); }
+  Index node(int i, int j, int k) const {
+    return i + (cells[0] + 1) * (j + static_cast<Index>(cells[1] + 1) * k);
+  }
+  Index num_cells() const { return static_cast<Index>(cells[0]) * cells[1] * cells[2]; }
+};
+
+// A closed triangulated part, triangles counter-clockwise about the outward normal.
+struct TriangulatedPart {
+  std::vector<Vec3> points;
+  std::vector<std::array<Index, 3>> triangles;
+  std::vector<Index> triangle_face;  // CAD face per triangle (kNone without a CAD)
+};
+
+// The grid around the parts' points with `h`, padded by `pad` cells on every side; the origin is
+// shifted by an irrational fraction of h so that rays rarely meet triangle edges.
+GridSpec grid_around(const std::vector<TriangulatedPart>& parts, double h, int pad = 2);
+
+// Per cell: 1 when its centre is inside `part`.
+std::vector<char> cells_inside(const GridSpec& grid, const TriangulatedPart& part);
+
+// Per cell: the lowest-index part containing its centre, -1 for none.
+std::vector<int> label_cells(const GridSpec& grid, const std::vector<TriangulatedPart>& parts);
+
+struct ManifoldRepair {
+  Index changed = 0;   // cells relabelled
+  int passes = 0;
+};
+// Repairs `labels` (see the header comment). kFailed when 64 passes do not settle.
+Status repair_manifold(const GridSpec& grid, std::vector<int>& labels, ManifoldRepair* report = nullptr);
+
+}  // namespace geode

@@ -1,0 +1,228 @@
+#include "mesher/grid/overlay_grid.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "mesher/core/hex_table.h"
+#include "mesher/core/quality.h"
+#include "mesher/core/topology.h"
+#include "mesher/grid/cut_surface.h"
+#include "mesher/sheet/associate.h"
+#include "mesher/sheet/dice.h"
+#include "mesher/sheet/pillow.h"
+
+namespace geode {
+namespace {
+
+// The hexes of the labelled cells, nodes numbered in grid order over the used ones.
+Mesh grid_hex_mesh(const GridSpec& g, const std::vector<int>& label, const std::vector<Block>& blocks) {
+  Mesh m;
+  m.blocks = blocks;
+  const Index nnodes = static_cast<Index>(g.cells[0] + 1) * (g.cells[1] + 1) * (g.cells[2] + 1);
+  std::vector<Index> id(nnodes, kNone);
+  for (int k = 0; k < g.cells[2]; ++k)
+    for (int j = 0; j < g.cells[1]; ++j)
+      for (int i = 0; i < g.cells[0]; ++i) {
+        const int L = label[g.cell(i, j, k)];
+        if (L < 0) continue;
+        Hex h;
+        for (int c = 0; c < 8; ++c) {
+          const int a = i + kHexCornerRef[c][0], b = j + kHexCornerRef[c][1], d = k + kHexCornerRef[c][2];
+          Index& n = id[g.node(a, b, d)];
+          if (n == kNone)
+            n = m.nodes.add(g.origin + g.h * Vec3(a, b, d), {OwnerDim::kVolume, blocks[L].volume, 0, 0});
+          h[c] = n;
+        }
+        m.hexes.push_back(h);
+        m.hex_block.push_back(L);
+      }
+  return m;
+}
+
+struct PillowRange { Index first = 0, last = 0; int part = -1; };
+
+// Pillows each part's hexes in turn (the whole boundary of the part, interfaces included).
+Status pillow_parts(Mesh& mesh, int nparts, std::vector<PillowRange>& ranges, const Context& ctx) {
+  PillowOptions po;
+  po.at_boundary = true;
+  po.smoothing_passes = 0;
+  for (int p = 0; p < nparts; ++p) {
+    std::vector<Index> shrink;
+    for (Index h = 0; h < mesh.num_hexes(); ++h)
+      if (mesh.hex_block[h] == p) shrink.push_back(h);
+    if (shrink.empty()) continue;
+    Mesh out;
+    const Index n0 = mesh.nodes.size();
+    const Status s = pillow(mesh, shrink, po, out, ctx);
+    if (!s.ok()) return s;
+    ranges.push_back({mesh.num_hexes(), out.num_hexes(), p});
+    for (Index v = n0; v < out.nodes.size(); ++v)
+      out.nodes.set_owner(v, {OwnerDim::kVolume, mesh.blocks[p].volume, 0, 0});
+    mesh = std::move(out);
+  }
+  return Status::Ok();
+}
+
+// The top quads (corners 4..7, outward of the part) of the pillow hexes; a quad met from two
+// parts is one interface quad.
+std::vector<SkinQuad> collect_skin(const Mesh& mesh, const std::vector<PillowRange>& ranges) {
+  struct Item { std::array<Index, 4> key; SkinQuad s; };
+  std::vector<Item> items;
+  for (const PillowRange& r : ranges)
+    for (Index h = r.first; h < r.last; ++h) {
+      Item it;
+      for (int c = 0; c < 4; ++c) it.s.q[c] = mesh.hexes[h][kHexFaces[5][c]];
+      it.s.part = r.part;
+      it.key = it.s.q;
+      std::sort(it.key.begin(), it.key.end());
+      items.push_back(it);
+    }
+  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    return a.key != b.key ? a.key < b.key : a.s.part < b.s.part;
+  });
+  std::vector<SkinQuad> skin;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i + 1 < items.size() && items[i + 1].key == items[i].key) {
+      SkinQuad s = items[i].s;
+      s.other = items[i + 1].s.part;
+      skin.push_back(s);
+      ++i;
+    } else {
+      skin.push_back(items[i].s);
+    }
+  }
+  return skin;
+}
+
+// Inner nodes of each pillow sheet: depth below the skin along the mean outward normal of the
+// part's pillow-hex tops at the node.
+void place_inner_nodes(Mesh& mesh, const std::vector<PillowRange>& ranges, double depth) {
+  std::vector<Vec3> normal(mesh.nodes.size(), Vec3::Zero());
+  std::vector<Index> top(mesh.nodes.size(), kNone);
+  for (const PillowRange& r : ranges)
+    for (Index h = r.first; h < r.last; ++h) {
+      const Hex& x = mesh.hexes[h];
+      const Vec3 n = (mesh.nodes.point(x[6]) - mesh.nodes.point(x[4]))
+                         .cross(mesh.nodes.point(x[7]) - mesh.nodes.point(x[5]));
+      for (int c = 0; c < 4; ++c) { normal[x[c]] += n; top[x[c]] = x[c + 4]; }
+    }
+  for (Index v = 0; v < mesh.nodes.size(); ++v)
+    if (top[v] != kNone && normal[v].norm() > 0)
+      mesh.nodes.set_point(v, mesh.nodes.point(top[v]) - depth * normal[v].normalized());
+}
+
+// Without a CAD: every skin node onto the nearest point of its part's triangles.
+void project_skin_on_triangles(Mesh& mesh, const std::vector<SkinQuad>& skin,
+                               const std::vector<TriangulatedPart>& parts, std::vector<char>& held) {
+  std::vector<std::unique_ptr<TriangleSurface>> surf(parts.size());
+  for (const SkinQuad& s : skin)
+    for (Index v : s.q) {
+      if (held[v]) continue;
+      auto& ts = surf[s.part];
+      if (!ts) ts = std::make_unique<TriangleSurface>(parts[s.part].points, parts[s.part].triangles);
+      const SurfacePoint sp = ts->closest(mesh.nodes.point(v));
+      if (sp.ok) mesh.nodes.set_point(v, sp.p);
+      held[v] = 1;
+    }
+}
+
+// improve_hex_mesh with the `held` nodes fixed (a vertex owner for the run).
+Status improve_holding(Mesh& mesh, const CadQuery* cad, const std::vector<char>& held,
+                       const ImproveOptions& opt, ImproveReport& rep, const Context& ctx) {
+  std::vector<Owner> saved;
+  for (Index n = 0; n < mesh.nodes.size(); ++n)
+    if (held[n]) { saved.push_back(mesh.nodes.owner(n)); mesh.nodes.set_owner(n, {OwnerDim::kVertex, 0, 0, 0}); }
+  const Status s = improve_hex_mesh(mesh, cad, opt, rep, ctx);
+  std::size_t k = 0;
+  for (Index n = 0; n < mesh.nodes.size(); ++n)
+    if (held[n]) mesh.nodes.set_owner(n, saved[k++]);
+  return s;
+}
+
+Status dice_layers(Mesh& mesh, const std::vector<PillowRange>& ranges, int layers,
+                   const CadQuery* cad, const Context& ctx) {
+  const DiceTopology topo = build_dice_topology(mesh, ctx);
+  DiceOptions d;
+  d.copies = layers;
+  for (const PillowRange& r : ranges)
+    for (Index h = r.first; h < r.last; ++h) d.sheets.push_back(topo.sheets.hex_sheet[3 * h + 2]);
+  std::sort(d.sheets.begin(), d.sheets.end());
+  d.sheets.erase(std::unique(d.sheets.begin(), d.sheets.end()), d.sheets.end());
+  Mesh out;
+  const Status s = dice(mesh, topo, d, cad, out, ctx);
+  if (s.ok()) mesh = std::move(out);
+  return s;
+}
+
+}  // namespace
+
+double enclosed_volume(const TriangulatedPart& part) {
+  double v = 0.0;
+  for (const auto& t : part.triangles)
+    v += part.points[t[0]].dot(part.points[t[1]].cross(part.points[t[2]]));
+  return v / 6.0;
+}
+
+Status overlay_grid_mesh(const std::vector<TriangulatedPart>& parts, const std::vector<Block>& blocks,
+                         const CadQuery* cad, const GridOptions& opt, Mesh& out,
+                         GridReport* report, const Context& ctx) {
+  GridReport local;
+  GridReport& rep = report ? *report : local;
+  rep = {};
+  if (parts.empty() || blocks.size() != parts.size()) return Status::BadInput("grid: no parts");
+  double vol = 0.0;
+  for (const TriangulatedPart& p : parts) vol += enclosed_volume(p);
+  rep.h = opt.size > 0 ? opt.size : std::cbrt(vol / std::max<Index>(1, opt.target_hexes));
+  if (!(rep.h > 0) || opt.layers < 1) return Status::BadInput("grid: cell size or layers not positive");
+  const GridSpec g = grid_around(parts, rep.h);
+  rep.cells = g.cells;
+  if (static_cast<double>(g.num_cells()) > 2e8) return Status::BadInput("grid: more than 2e8 cells");
+  std::vector<int> label = label_cells(g, parts);
+  Status s = repair_manifold(g, label, &rep.repair);
+  if (!s.ok()) return s;
+  out = grid_hex_mesh(g, label, blocks);
+  rep.part_cells = out.num_hexes();
+  if (out.num_hexes() == 0) return Status::Failed("grid: no cell centre inside the parts; use a smaller --size");
+  for (int p = 0; p < static_cast<int>(parts.size()); ++p)
+    if (std::find(out.hex_block.begin(), out.hex_block.end(), p) == out.hex_block.end()) rep.empty_parts.push_back(p);
+  std::vector<PillowRange> ranges;
+  s = pillow_parts(out, static_cast<int>(parts.size()), ranges, ctx);
+  if (!s.ok()) return s;
+  for (const PillowRange& r : ranges) rep.pillow_hexes += r.last - r.first;
+  std::vector<SkinQuad> skin = collect_skin(out, ranges);
+  for (const SkinQuad& q : skin) rep.interface_quads += q.other >= 0;
+  std::vector<char> held(out.nodes.size(), 0);
+  if (cad) {
+    std::vector<Index> part_volume;
+    for (const Block& b : blocks) part_volume.push_back(b.volume);
+    label_skin_quads(out, parts, *cad, part_volume, skin);
+    own_skin_nodes(out, skin, *cad, rep.h, rep.skin);
+  } else {
+    project_skin_on_triangles(out, skin, parts, held);
+  }
+  place_inner_nodes(out, ranges, opt.depth * rep.h);
+  out.quads.clear();
+  out.quad_face.clear();
+  for (const SkinQuad& q : skin)
+    if (q.other < 0) { out.quads.push_back(q.q); out.quad_face.push_back(q.face); }
+  s = improve_holding(out, cad, held, opt.improve, rep.improve, ctx);
+  if (s.code == StatusCode::kBadInput || s.code == StatusCode::kInternal) return s;
+  if (opt.layers > 1) {
+    s = dice_layers(out, ranges, opt.layers, cad, ctx);
+    if (!s.ok()) return s;
+  }
+  const BoundaryFaces bf = boundary_faces(build_faces(out.hexes, ctx));
+  out.quads = bf.quads;
+  out.quad_face = cad ? boundary_cad_faces(out, bf.quads) : std::vector<Index>(bf.quads.size(), kNone);
+  const HexQuality hq = hex_quality(out, ctx);
+  rep.invalid = static_cast<Index>(hq.invalid);
+  if (hq.invalid > 0)
+    return Status::Failed("grid: " + std::to_string(hq.invalid) + " hexes invalid after improvement");
+  if (hq.sj.min < opt.improve.target_min_sj || !rep.empty_parts.empty())
+    return Status::Warning("grid: min scaled Jacobian " + std::to_string(hq.sj.min) +
+                           (rep.empty_parts.empty() ? "" : "; some part got no cell"));
+  return Status::Ok();
+}
+
+}  // namespace geode

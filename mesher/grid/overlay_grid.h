@@ -1,0 +1,63 @@
+// Overlay-grid all-hex meshing by sheet insertion (seed sheet-insertion.txt, "Mesh Generation":
+// the hand and skull meshes; mesh cutting after Borden, Shepherd and Benzley 2002):
+//  1. a background grid of cubes of size h around the parts (grid_labels.h); every cell is
+//     labelled by the part holding its centre, the labels repaired to a manifold staircase, the
+//     cells of no part removed;
+//  2. each part's cells are pillowed (mesher/sheet/pillow.h, the whole part as the shrink set, its
+//     outer boundary and its interfaces with the other parts as the pillow surface), so every
+//     part gets its own boundary sheet and parts stay conformal across their shared faces;
+//  3. the skin nodes (the originals of the pillow surfaces) are given CAD owners and moved onto
+//     them (skin_owners.h): faces, the sharp curves between faces, the corners;
+//  4. the inner nodes of each pillow sheet are placed `depth` h below the skin along the mean
+//     outward normal of the part's skin quads;
+//  5. improve_hex_mesh untangles and smooths with skin nodes sliding on their entities;
+//  6. with layers K > 1 each pillow sheet is diced into K (mesher/sheet/dice.h).
+// Without a CAD (a triangle-surface input) the skin nodes go to the nearest point of the part's
+// triangles and stay there through the improvement.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "mesher/core/cad_query.h"
+#include "mesher/core/context.h"
+#include "mesher/core/mesh.h"
+#include "mesher/core/status.h"
+#include "mesher/grid/grid_labels.h"
+#include "mesher/grid/skin_owners.h"
+#include "mesher/volume/improve.h"
+
+namespace geode {
+
+struct GridOptions {
+  double size = 0.0;          // cell size h (model units); 0: from target_hexes
+  Index target_hexes = 20000; // with size 0: h = cbrt(total part volume / target_hexes)
+  int layers = 1;             // K >= 1 boundary layers
+  double depth = 0.5;         // inner nodes of the boundary sheet this many h below the skin
+  ImproveOptions improve;
+};
+
+struct GridReport {
+  double h = 0.0;
+  std::array<int, 3> cells{{0, 0, 0}};
+  Index part_cells = 0;        // cells kept (labelled with a part)
+  ManifoldRepair repair;
+  Index pillow_hexes = 0;      // hexes of the boundary sheets (before dicing into layers)
+  Index interface_quads = 0;   // skin quads between two parts
+  SkinOwnerReport skin;
+  ImproveReport improve;
+  Index invalid = 0;           // hexes not valid by the exact test at the end
+  std::vector<Index> empty_parts;  // parts that got no cell (thinner than the grid)
+};
+
+// Meshes `parts` (closed outward triangulations; part p becomes block p of `blocks`, whose
+// `volume` is the CAD volume when `cad` is given) into `out`. kBadInput when h or the parts are
+// unusable; kFailed when a hex is invalid at the end (out is still filled, for inspection);
+// kWarning when valid but below the improvement target or a part got no cell.
+Status overlay_grid_mesh(const std::vector<TriangulatedPart>& parts, const std::vector<Block>& blocks,
+                         const CadQuery* cad, const GridOptions& options, Mesh& out,
+                         GridReport* report = nullptr, const Context& ctx = {});
+
+// The volume enclosed by a closed outward triangulation (divergence theorem).
+double enclosed_volume(const TriangulatedPart& part);
+
+}  // namespace geode

@@ -1,0 +1,194 @@
+#include "mesher/grid/skin_owners.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+
+#include "mesher/grid/cut_surface.h"
+
+namespace geode {
+namespace {
+
+Vec3 quad_centre(const Mesh& m, const Quad& q) {
+  return 0.25 * (m.nodes.point(q[0]) + m.nodes.point(q[1]) + m.nodes.point(q[2]) + m.nodes.point(q[3]));
+}
+
+// The triangles of `part` whose face is in `faces` (all when empty), as a searchable surface.
+std::unique_ptr<TriangleSurface> sub_surface(const TriangulatedPart& part,
+                                             const std::vector<Index>& faces,
+                                             std::vector<Index>& tri_face) {
+  std::vector<std::array<Index, 3>> tris;
+  tri_face.clear();
+  for (std::size_t t = 0; t < part.triangles.size(); ++t)
+    if (faces.empty() || std::binary_search(faces.begin(), faces.end(), part.triangle_face[t])) {
+      tris.push_back(part.triangles[t]);
+      tri_face.push_back(part.triangle_face[t]);
+    }
+  if (tris.empty()) return nullptr;
+  return std::make_unique<TriangleSurface>(part.points, std::move(tris));
+}
+
+struct Candidate { Owner owner; Vec3 p; double d; };
+
+Candidate project(const CadQuery& cad, OwnerDim dim, Index id, const Vec3& x) {
+  Candidate c{{dim, id, 0, 0}, x, 1e300};
+  if (dim == OwnerDim::kVertex) {
+    c.p = cad.vertex_point(id);
+    c.d = (c.p - x).norm();
+    return c;
+  }
+  const Projection pr = dim == OwnerDim::kCurve ? cad.project_to_curve(id, x) : cad.project_to_face(id, x);
+  if (!pr.ok) return c;
+  c.owner.u = pr.u;
+  c.owner.v = pr.v;
+  c.p = pr.p;
+  c.d = pr.distance;
+  return c;
+}
+
+// The owner of a skin node at x whose quads carry the CAD faces `faces` (sorted, unique).
+Candidate node_owner(const CadQuery& cad, const std::vector<Index>& faces, const Vec3& x, double h) {
+  std::map<Index, int> curve_count, vertex_count;
+  for (Index f : faces) {
+    std::vector<Index> cs = cad.curves_of_face(f);
+    std::sort(cs.begin(), cs.end());
+    cs.erase(std::unique(cs.begin(), cs.end()), cs.end());
+    std::vector<Index> vs;
+    for (Index c : cs) {
+      ++curve_count[c];
+      for (Index v : cad.vertices_of_curve(c))
+        if (v != kNone) vs.push_back(v);
+    }
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    for (Index v : vs) ++vertex_count[v];
+  }
+  Candidate best{{}, x, 1e300};
+  if (faces.size() >= 3)
+    for (const auto& [v, n] : vertex_count)
+      if (n >= 3) {
+        const Candidate c = project(cad, OwnerDim::kVertex, v, x);
+        if (c.d <= h && c.d < best.d) best = c;
+      }
+  if (best.owner.dim != OwnerDim::kNone) return best;
+  if (faces.size() >= 2)
+    for (const auto& [c, n] : curve_count)
+      if (n >= 2) {
+        const Candidate k = project(cad, OwnerDim::kCurve, c, x);
+        if (k.d < best.d) best = k;
+      }
+  if (best.owner.dim != OwnerDim::kNone) return best;
+  for (Index f : faces) {
+    const Candidate k = project(cad, OwnerDim::kSurface, f, x);
+    if (k.d < best.d) best = k;
+  }
+  return best;
+}
+
+}  // namespace
+
+void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& parts,
+                      const CadQuery& cad, const std::vector<Index>& part_volume,
+                      std::vector<SkinQuad>& skin) {
+  // One searchable surface per (part, other part or -1), built when first needed.
+  std::map<std::pair<int, int>, std::pair<std::unique_ptr<TriangleSurface>, std::vector<Index>>> surf;
+  for (SkinQuad& s : skin) {
+    const auto key = std::make_pair(s.part, s.other);
+    auto it = surf.find(key);
+    if (it == surf.end()) {
+      std::vector<Index> faces;
+      if (s.other >= 0) {
+        for (Index f : cad.faces_of_volume(part_volume[s.part])) {
+          const std::vector<Index> g = cad.faces_of_volume(part_volume[s.other]);
+          if (std::find(g.begin(), g.end(), f) != g.end()) faces.push_back(f);
+        }
+        std::sort(faces.begin(), faces.end());
+      }
+      std::vector<Index> tf;
+      auto ts = sub_surface(parts[s.part], faces, tf);
+      if (!ts) ts = sub_surface(parts[s.part], {}, tf);
+      it = surf.emplace(key, std::make_pair(std::move(ts), std::move(tf))).first;
+    }
+    const SurfacePoint sp = it->second.first->closest(quad_centre(mesh, s.q));
+    s.face = sp.ok ? it->second.second[sp.triangle] : kNone;
+  }
+}
+
+void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,
+                    SkinOwnerReport& rep) {
+  std::vector<std::pair<Index, Index>> nf;  // (node, face)
+  for (const SkinQuad& s : skin)
+    if (s.face != kNone)
+      for (Index v : s.q) nf.push_back({v, s.face});
+  std::sort(nf.begin(), nf.end());
+  nf.erase(std::unique(nf.begin(), nf.end()), nf.end());
+  std::vector<Index> all_faces;
+  std::map<Index, std::vector<Index>> curve_nodes;  // curve -> nodes owning it
+  for (std::size_t i = 0; i < nf.size();) {
+    std::size_t j = i;
+    std::vector<Index> faces;
+    while (j < nf.size() && nf[j].first == nf[i].first) faces.push_back(nf[j++].second);
+    const Index v = nf[i].first;
+    all_faces.insert(all_faces.end(), faces.begin(), faces.end());
+    const Candidate c = node_owner(cad, faces, mesh.nodes.point(v), h);
+    ++rep.nodes;
+    if (c.owner.dim == OwnerDim::kNone) { ++rep.projection_failures; i = j; continue; }
+    mesh.nodes.set_point(v, c.p);
+    mesh.nodes.set_owner(v, c.owner);
+    if (c.owner.dim == OwnerDim::kCurve) curve_nodes[c.owner.id].push_back(v);
+    i = j;
+  }
+  // CAD vertices of the labelled faces that no node holds: the nearest node of one of its curves.
+  std::sort(all_faces.begin(), all_faces.end());
+  all_faces.erase(std::unique(all_faces.begin(), all_faces.end()), all_faces.end());
+  std::vector<Index> curves, verts;
+  for (Index f : all_faces)
+    for (Index c : cad.curves_of_face(f)) curves.push_back(c);
+  std::sort(curves.begin(), curves.end());
+  curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
+  for (Index c : curves)
+    for (Index v : cad.vertices_of_curve(c))
+      if (v != kNone) verts.push_back(v);
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  std::vector<char> held(cad.num_vertices(), 0);
+  for (Index v = 0; v < mesh.nodes.size(); ++v)
+    if (mesh.nodes.owner_dim[v] == OwnerDim::kVertex && mesh.nodes.owner_id[v] >= 0) held[mesh.nodes.owner_id[v]] = 1;
+  for (Index vx : verts) {
+    if (held[vx]) continue;
+    const Vec3 p = cad.vertex_point(vx);
+    Index best = kNone;
+    double bd = 1.5 * h;
+    for (Index c : cad.curves_of_vertex(vx))
+      for (Index n : curve_nodes[c]) {
+        if (mesh.nodes.owner_dim[n] != OwnerDim::kCurve) continue;
+        const double d = (mesh.nodes.point(n) - p).norm();
+        if (d < bd || (d == bd && n < best)) { bd = d; best = n; }
+      }
+    if (best == kNone) continue;
+    mesh.nodes.set_point(best, p);
+    mesh.nodes.set_owner(best, {OwnerDim::kVertex, vx, 0, 0});
+    held[vx] = 1;
+  }
+  rep.vertices = static_cast<Index>(verts.size());
+  for (Index vx : verts) rep.vertices_captured += held[vx];
+  rep.curves = static_cast<Index>(curves.size());
+  std::vector<char> owned(cad.num_curves(), 0);
+  for (Index v = 0; v < mesh.nodes.size(); ++v) {
+    const OwnerDim d = mesh.nodes.owner_dim[v];
+    if (d == OwnerDim::kCurve) owned[mesh.nodes.owner_id[v]] = 1;
+  }
+  for (Index c : curves) rep.curves_captured += owned[c];
+  for (const auto& [v, f] : nf) (void)f;
+  for (std::size_t i = 0; i < nf.size(); ++i) {
+    if (i > 0 && nf[i].first == nf[i - 1].first) continue;
+    switch (mesh.nodes.owner_dim[nf[i].first]) {
+      case OwnerDim::kVertex: ++rep.on_vertex; break;
+      case OwnerDim::kCurve: ++rep.on_curve; break;
+      case OwnerDim::kSurface: ++rep.on_face; break;
+      default: ++rep.unowned;
+    }
+  }
+}
+
+}  // namespace geode

@@ -1,0 +1,44 @@
+// Capturing the CAD on the skin of an overlay-grid mesh: the quads of the pillowed part boundaries
+// (outer boundary and the interfaces between parts) are labelled with the CAD face nearest their
+// centre (through the parts' triangulations), and each skin node takes its owner from the labels of
+// its quads, as mesher/sheet/associate.h does for nodes already on the CAD: one face -> that face;
+// two or more -> the curve two of them share nearest the node; three or more with a vertex they
+// share within a cell of the node -> the vertex. A CAD vertex no node captured then takes the
+// nearest node owned by one of its curves. Sharp curves and corners are thereby held by nodes
+// (every node on the chain between two labelled regions owns the curve), not rounded off.
+#pragma once
+#include <vector>
+
+#include "mesher/core/cad_query.h"
+#include "mesher/core/mesh.h"
+#include "mesher/grid/grid_labels.h"
+
+namespace geode {
+
+struct SkinQuad {
+  Quad q;              // outward of part `part`
+  int part = -1;
+  int other = -1;      // the part across an interface quad, -1 on the outer boundary
+  Index face = kNone;  // the CAD face label
+};
+
+struct SkinOwnerReport {
+  Index nodes = 0, on_face = 0, on_curve = 0, on_vertex = 0, unowned = 0;
+  Index projection_failures = 0;
+  Index vertices = 0, vertices_captured = 0;   // CAD vertices of the labelled faces
+  Index curves = 0, curves_captured = 0;       // CAD curves of the labelled faces, owned by a node
+};
+
+// Labels every skin quad (its centre as the mesh nodes now are) with a CAD face: for an outer quad
+// the face of the nearest triangle of its part, for an interface quad the nearest among the faces
+// its two parts share (the part's nearest when they share none).
+void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& parts,
+                      const CadQuery& cad, const std::vector<Index>& part_volume,
+                      std::vector<SkinQuad>& skin);
+
+// Gives every node of the skin quads an owner by the rule above and moves it onto the owner
+// (vertex point, curve or face projection from its current position). `h` is the cell size.
+void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,
+                    SkinOwnerReport& report);
+
+}  // namespace geode
