@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
@@ -57,9 +58,8 @@ Status pillow_and_split(const Mesh& mesh, const std::vector<Index>& shrink, Mesh
   for (const Hex& h : out.hexes)
     for (const auto& e : kHexEdges) {
       Index a = h[e[0]], b = h[e[1]];
-      if (a < n1 && b < n1) continue;
+      if ((a < n1) == (b < n1)) continue;  // not a half of a pillow edge
       if (a >= n1) std::swap(a, b);
-      if (a >= n1) return Status::Internal("cut: a diced hex edge joins two new nodes");
       const Index v = a < nn ? a : orig_of[a];
       if (v == kNone) return Status::Internal("cut: a new node off the pillow edges");
       mid_of[v] = b;
@@ -120,9 +120,17 @@ Status cut_mesh(const Mesh& mesh, const CutSurface& surface, const CadQuery* cad
                   report, ctx);
 }
 
-Status cut_mesh(const Mesh& mesh, const std::vector<Index>& shrink, const CutSurface& surface,
-                const CadQuery* cad, const CutOptions& options, Mesh& out, CutReport* report,
+Status cut_mesh(const Mesh& input, const std::vector<Index>& shrink, const CutSurface& surface,
+                const CadQuery* base_cad, const CutOptions& options, Mesh& out, CutReport* report,
                 const Context& ctx) {
+  PlanarCad planar(base_cad);
+  Mesh mesh = input;
+  own_flat_boundary(mesh, planar, options.flat_angle_deg);
+  const CadQuery* cad = &planar;
+  // A cutting plane meets a flat boundary face in a line the cut nodes there may slide on.
+  const auto* cut_plane = dynamic_cast<const PlaneSurface*>(&surface);
+  const Index plane_face = cut_plane ? planar.add_plane(cut_plane->point(), cut_plane->normal()) : kNone;
+  std::map<Index, Index> face_line;
   CutReport local;
   CutReport& rep = report ? *report : local;
   rep = {};
@@ -154,11 +162,26 @@ Status cut_mesh(const Mesh& mesh, const std::vector<Index>& shrink, const CutSur
     } else {
       out.nodes.set_owner(m, {OwnerDim::kVolume, vol, 0, 0});
       held[m] = interior;  // on the surface but without an owner to slide on
+      const Owner ao = mesh.nodes.owner(a);
+      if (!interior && plane_face != kNone && ao.dim == OwnerDim::kSurface && ao.id >= planar.base_faces()) {
+        const Vec3 dir = planar.eval_face(ao.id, 0, 0).normal.cross(cut_plane->normal());
+        if (dir.norm() > 1e-6) {
+          auto it = face_line.find(ao.id);
+          if (it == face_line.end()) it = face_line.emplace(ao.id, planar.add_line(*mp, dir, ao.id, plane_face)).first;
+          const Projection pr = planar.project_to_curve(it->second, *mp, std::nullopt);
+          out.nodes.set_point(m, pr.p);
+          out.nodes.set_owner(m, {OwnerDim::kCurve, it->second, pr.u, 0});
+        }
+      }
     }
+    // Each side keeps the old position when it is deep enough on its own side, else goes to
+    // the offset height.
     const double d = options.offset * len[a];
-    if (const auto cp = placer.place(a, *mp - d * sp.normal, nullptr)) out.nodes.set_point(ac, *cp);
+    const double side = (mesh.nodes.point(a) - *mp).dot(sp.normal);
+    const Vec3 below = side <= -d ? mesh.nodes.point(a) : Vec3(*mp - d * sp.normal);
+    if (const auto cp = placer.place(a, below, nullptr)) out.nodes.set_point(ac, *cp);
     out.nodes.set_owner(ac, placer.owner_at(a, out.nodes.point(ac)));
-    if ((mesh.nodes.point(a) - *mp).dot(sp.normal) < d) {
+    if (side < d) {
       if (const auto up = placer.place(a, *mp + d * sp.normal, nullptr)) {
         out.nodes.set_point(a, *up);
         out.nodes.set_owner(a, placer.owner_at(a, *up));
@@ -182,6 +205,7 @@ Status cut_mesh(const Mesh& mesh, const std::vector<Index>& shrink, const CutSur
       if (held[n]) out.nodes.set_owner(n, saved[k++]);
     if (s.code == StatusCode::kBadInput || s.code == StatusCode::kInternal) return s;
   }
+  drop_planar_owners(out, planar, base_cad ? base_cad->num_faces() : 0);
   for (Index n = 0; n < out.nodes.size(); ++n)
     if (is_cut[n])
       rep.max_surface_distance =

@@ -11,7 +11,8 @@
 //     original node on the positive side to the same height above it unless it is already farther;
 //  4. improve_hex_mesh (mesher/volume/improve.h) untangles and smooths around the bad hexes, with
 //     the cut-layer nodes sliding on their CAD face (or held where the surface has no CAD owner)
-//     and boundary nodes kept on their entities.
+//     and boundary nodes kept on their entities; boundary nodes without a CAD owner slide on the
+//     flat faces of the mesh boundary (planar_cad.h own_flat_boundary), their owners dropped after.
 // The cut layer is returned as the side set "cut" (faces of the negative-side hexes) and the node
 // set "cut".
 #pragma once
@@ -22,6 +23,7 @@
 #include "mesher/core/mesh.h"
 #include "mesher/core/status.h"
 #include "mesher/grid/cut_surface.h"
+#include "mesher/grid/planar_cad.h"
 #include "mesher/volume/improve.h"
 
 namespace geode {

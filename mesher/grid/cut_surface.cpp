@@ -37,75 +37,6 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   return a + ab * (vb * den) + ac * (vc * den);
 }
 
-// A CadQuery of a base (or nothing) plus one plane face.
-class PlaneCadQuery : public CadQuery {
- public:
-  PlaneCadQuery(const CadQuery* base, const Vec3& point, const Vec3& normal)
-      : base_(base), plane_(point, normal), id_(base ? base->num_faces() : 0) {}
-  Index num_vertices() const override { return base_ ? base_->num_vertices() : 0; }
-  Index num_curves() const override { return base_ ? base_->num_curves() : 0; }
-  Index num_faces() const override { return id_ + 1; }
-  Index num_volumes() const override { return base_ ? base_->num_volumes() : 1; }
-  Vec3 vertex_point(Index v) const override { return base_->vertex_point(v); }
-  ParamRange curve_range(Index c) const override { return base_->curve_range(c); }
-  CurveEval eval_curve(Index c, double t) const override { return base_->eval_curve(c, t); }
-  Projection project_to_curve(Index c, const Vec3& p, std::optional<double> t) const override {
-    return base_->project_to_curve(c, p, t);
-  }
-  std::array<ParamRange, 2> face_range(Index f) const override {
-    if (f != id_) return base_->face_range(f);
-    const double big = std::numeric_limits<double>::max() / 4;
-    return {ParamRange{-big, big}, ParamRange{-big, big}};
-  }
-  FaceEval eval_face(Index f, double u, double v) const override {
-    if (f != id_) return base_->eval_face(f, u, v);
-    const auto fr = plane_.frame();
-    FaceEval e;
-    e.p = plane_.point() + u * fr[0] + v * fr[1];
-    e.du = fr[0];
-    e.dv = fr[1];
-    e.duu = e.duv = e.dvv = Vec3::Zero();
-    e.normal = plane_.normal();
-    return e;
-  }
-  Projection project_to_face(Index f, const Vec3& p,
-                             std::optional<std::array<double, 2>> hint) const override {
-    if (f != id_) return base_->project_to_face(f, p, hint);
-    const auto fr = plane_.frame();
-    Projection r;
-    r.ok = true;
-    r.u = (p - plane_.point()).dot(fr[0]);
-    r.v = (p - plane_.point()).dot(fr[1]);
-    r.p = plane_.point() + r.u * fr[0] + r.v * fr[1];
-    r.distance = (r.p - p).norm();
-    r.entity = f;
-    return r;
-  }
-  std::array<double, 2> face_curvatures(Index f, double u, double v) const override {
-    if (f != id_) return base_->face_curvatures(f, u, v);
-    return {0.0, 0.0};
-  }
-  std::vector<Index> curves_of_face(Index f) const override {
-    return f == id_ ? std::vector<Index>{} : base_->curves_of_face(f);
-  }
-  std::vector<Index> faces_of_volume(Index v) const override {
-    return base_ ? base_->faces_of_volume(v) : std::vector<Index>{};
-  }
-  std::vector<Index> faces_of_curve(Index c) const override { return base_->faces_of_curve(c); }
-  std::array<Index, 2> vertices_of_curve(Index c) const override {
-    return base_->vertices_of_curve(c);
-  }
-  std::vector<FaceLoop> face_loops(Index f) const override {
-    return f == id_ ? std::vector<FaceLoop>{} : base_->face_loops(f);
-  }
-  std::vector<Index> curves_of_vertex(Index v) const override { return base_->curves_of_vertex(v); }
-
- private:
-  const CadQuery* base_;
-  PlaneSurface plane_;
-  Index id_;
-};
-
 }  // namespace
 
 // ---- plane ----
@@ -246,11 +177,6 @@ double TriangleSurface::signed_distance(const Vec3& p) const {
   if (!s.ok) return std::numeric_limits<double>::quiet_NaN();
   const double d = (p - s.p).norm();
   return winding_number(p) > 0.5 ? -d : d;
-}
-
-std::unique_ptr<CadQuery> plane_cad_query(const CadQuery* base, const Vec3& point,
-                                          const Vec3& normal) {
-  return std::make_unique<PlaneCadQuery>(base, point, normal);
 }
 
 }  // namespace geode

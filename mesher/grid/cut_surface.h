@@ -81,9 +81,4 @@ class TriangleSurface : public CutSurface {
   std::vector<Index> bucket_offsets_, bucket_tris_;  // CSR over grid cells
 };
 
-// A CadQuery that is `base` (may be null) plus one planar face, id base->num_faces() (0 without a
-// base), for the plane of `plane`: so improve_hex_mesh can slide nodes on a cutting plane.
-// Topology queries of the extra face are empty; everything else forwards to the base.
-std::unique_ptr<CadQuery> plane_cad_query(const CadQuery* base, const Vec3& point, const Vec3& normal);
-
 }  // namespace geode
