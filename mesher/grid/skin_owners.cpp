@@ -114,6 +114,59 @@ void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& par
   }
 }
 
+namespace {
+
+// True when node v lies on curve c: owned by it, or by one of its end vertices.
+bool on_curve(const Mesh& m, const CadQuery& cad, Index v, Index c) {
+  const OwnerDim d = m.nodes.owner_dim[v];
+  if (d == OwnerDim::kCurve) return m.nodes.owner_id[v] == c;
+  if (d != OwnerDim::kVertex) return false;
+  const auto ends = cad.vertices_of_curve(c);
+  return ends[0] == m.nodes.owner_id[v] || ends[1] == m.nodes.owner_id[v];
+}
+
+// A skin quad with two consecutive edges on one curve (corners a, b, c on it) is flat at b: b is
+// moved off the curve onto the curve's other face (the quad then bends over the edge, as the
+// neighbouring quads on that face expect), pushed 0.3 of its quad edges into that face, and
+// held there. Returns the nodes moved.
+Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
+                            std::vector<Index>& held) {
+  Index moved = 0;
+  for (const SkinQuad& s : skin) {
+    if (s.face == kNone) continue;
+    for (int k = 0; k < 4; ++k) {
+      const Index b = s.q[k];
+      if (mesh.nodes.owner_dim[b] != OwnerDim::kCurve) continue;
+      const Index c = mesh.nodes.owner_id[b];
+      if (!on_curve(mesh, cad, s.q[(k + 1) % 4], c) || !on_curve(mesh, cad, s.q[(k + 3) % 4], c)) continue;
+      Index other = kNone;
+      for (Index f : cad.faces_of_curve(c))
+        if (f != s.face) other = f;
+      if (other == kNone) continue;
+      // Into the other face: of the two pushes along the quad's face normal, the one whose
+      // projection onto the (trimmed) other face leaves the edge.
+      const Vec3 p = mesh.nodes.point(b);
+      const Projection ps = cad.project_to_face(s.face, p);
+      if (!ps.ok) continue;
+      const Vec3 n = cad.eval_face(s.face, ps.u, ps.v).normal;
+      const double len = 0.3 * ((mesh.nodes.point(s.q[(k + 1) % 4]) - p).norm() +
+                                (mesh.nodes.point(s.q[(k + 3) % 4]) - p).norm()) / 2;
+      const Projection a1 = cad.project_to_face(other, p - len * n);
+      const Projection a2 = cad.project_to_face(other, p + len * n);
+      const double d1 = a1.ok ? (a1.p - p).norm() : -1, d2 = a2.ok ? (a2.p - p).norm() : -1;
+      const Projection& pr = d1 >= d2 ? a1 : a2;
+      if (!pr.ok) continue;
+      mesh.nodes.set_point(b, pr.p);
+      mesh.nodes.set_owner(b, {OwnerDim::kSurface, other, pr.u, pr.v});
+      held.push_back(b);
+      ++moved;
+    }
+  }
+  return moved;
+}
+
+}  // namespace
+
 void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,
                     SkinOwnerReport& rep) {
   std::vector<std::pair<Index, Index>> nf;  // (node, face)
@@ -170,6 +223,7 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
     mesh.nodes.set_owner(best, {OwnerDim::kVertex, vx, 0, 0});
     held[vx] = 1;
   }
+  rep.demoted = demote_folded_corners(mesh, skin, cad, rep.held);
   rep.vertices = static_cast<Index>(verts.size());
   for (Index vx : verts) rep.vertices_captured += held[vx];
   rep.curves = static_cast<Index>(curves.size());
@@ -179,7 +233,6 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
     if (d == OwnerDim::kCurve) owned[mesh.nodes.owner_id[v]] = 1;
   }
   for (Index c : curves) rep.curves_captured += owned[c];
-  for (const auto& [v, f] : nf) (void)f;
   for (std::size_t i = 0; i < nf.size(); ++i) {
     if (i > 0 && nf[i].first == nf[i - 1].first) continue;
     switch (mesh.nodes.owner_dim[nf[i].first]) {

@@ -4,7 +4,8 @@
 // its quads, as mesher/sheet/associate.h does for nodes already on the CAD: one face -> that face;
 // two or more -> the curve two of them share nearest the node; three or more with a vertex they
 // share within a cell of the node -> the vertex. A CAD vertex no node captured then takes the
-// nearest node owned by one of its curves. Sharp curves and corners are thereby held by nodes
+// nearest node owned by one of its curves. A curve node whose quad has two edges on the curve (the
+// quad would be flat there) is moved onto the curve's other face and held. Sharp curves and corners are thereby held by nodes
 // (every node on the chain between two labelled regions owns the curve), not rounded off.
 #pragma once
 #include <vector>
@@ -25,6 +26,8 @@ struct SkinQuad {
 struct SkinOwnerReport {
   Index nodes = 0, on_face = 0, on_curve = 0, on_vertex = 0, unowned = 0;
   Index projection_failures = 0;
+  Index demoted = 0;  // curve nodes moved onto a face: a quad had two edges on their curve
+  std::vector<Index> held;  // those nodes, to be held where they are by the improvement
   Index vertices = 0, vertices_captured = 0;   // CAD vertices of the labelled faces
   Index curves = 0, curves_captured = 0;       // CAD curves of the labelled faces, owned by a node
 };

@@ -1,0 +1,117 @@
+#include "mesher/grid/overlay_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mesher/core/quality.h"
+#include "mesher/core/topology.h"
+#include "mesher/core/validate.h"
+#include "mesher/grid/cut_surface.h"
+#include "tests/curve/analytic_cad.h"
+
+namespace geode {
+namespace {
+
+// The 6 faces of test::make_box as 12 triangles (face 2 axis + side), outward.
+TriangulatedPart box_triangles(const test::AnalyticCad& cad) {
+  TriangulatedPart p;
+  p.points = cad.verts;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      const int b1 = 1 << ((axis + 1) % 3), b2 = 1 << ((axis + 2) % 3), base = side ? 1 << axis : 0;
+      std::array<Index, 4> c{base, base | b1, base | b1 | b2, base | b2};
+      Vec3 n = Vec3::Zero();
+      n[axis] = side ? 1.0 : -1.0;
+      if ((p.points[c[1]] - p.points[c[0]]).cross(p.points[c[3]] - p.points[c[0]]).dot(n) < 0)
+        std::swap(c[1], c[3]);
+      p.triangles.push_back({c[0], c[1], c[2]});
+      p.triangles.push_back({c[0], c[2], c[3]});
+      p.triangle_face.push_back(2 * axis + side);
+      p.triangle_face.push_back(2 * axis + side);
+    }
+  return p;
+}
+
+// The cylinder of test::make_cylinder as a triangle fan / band (faces 0 bottom, 1 top, 2 lateral).
+TriangulatedPart cylinder_triangles(double r, double h, int n) {
+  TriangulatedPart p;
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 2; ++k)
+      p.points.emplace_back(r * std::cos(2 * pi * i / n), r * std::sin(2 * pi * i / n), k * h);
+  const Index c0 = static_cast<Index>(p.points.size());
+  p.points.emplace_back(0, 0, 0);
+  p.points.emplace_back(0, 0, h);
+  for (int i = 0; i < n; ++i) {
+    const Index a = 2 * i, b = 2 * ((i + 1) % n);
+    p.triangles.push_back({a, b, b + 1});
+    p.triangles.push_back({a, b + 1, a + 1});
+    p.triangle_face.push_back(2);
+    p.triangle_face.push_back(2);
+    p.triangles.push_back({c0, b, a});
+    p.triangle_face.push_back(0);
+    p.triangles.push_back({c0 + 1, a + 1, b + 1});
+    p.triangle_face.push_back(1);
+  }
+  return p;
+}
+
+void expect_valid(const Mesh& m) {
+  const HexQuality q = hex_quality(m);
+  EXPECT_EQ(q.invalid, 0u);
+  EXPECT_TRUE(check_conformity(m).ok());
+  EXPECT_TRUE(check_watertight(m).ok());
+}
+
+TEST(Grid, EnclosedVolumeOfABox) {
+  const test::AnalyticCad cad = test::make_box(3.3, 2.7, 2.1);
+  EXPECT_NEAR(enclosed_volume(box_triangles(cad)), 3.3 * 2.7 * 2.1, 1e-12);
+}
+
+TEST(Grid, BoxCornersAndEdgesCaptured) {
+  const test::AnalyticCad cad = test::make_box(3.3, 2.7, 2.1);
+  Block b;
+  b.id = 1;
+  b.volume = 0;
+  GridOptions o;
+  o.size = 0.5;
+  Mesh m;
+  GridReport r;
+  const Status s = overlay_grid_mesh({box_triangles(cad)}, {b}, &cad, o, m, &r);
+  ASSERT_TRUE(s.ok()) << s.message;
+  expect_valid(m);
+  EXPECT_EQ(r.skin.vertices_captured, 8);
+  EXPECT_EQ(r.skin.curves_captured, 12);
+  EXPECT_EQ(r.skin.projection_failures, 0);
+  // The boundary quads lie in the box faces; the edge nodes moved off a flat corner of a quad
+  // (skin_owners.h) cut the edges slightly.
+  EXPECT_NEAR(hex_quality(m).volume, 3.3 * 2.7 * 2.1, 1e-3 * 3.3 * 2.7 * 2.1);
+  CadCheckOptions co;
+  co.bbox_diagonal = std::sqrt(3.3 * 3.3 + 2.7 * 2.7 + 2.1 * 2.1);
+  const CadCheckReport d = check_cad(m, cad, co);
+  EXPECT_LT(d.max_distance, 1e-9);
+  EXPECT_EQ(d.off_owner, 0);
+}
+
+TEST(Grid, TriangleSurfaceWithoutCad) {
+  Block b;
+  b.id = 1;
+  GridOptions o;
+  o.size = 0.3;
+  const TriangulatedPart cyl = cylinder_triangles(1.2, 2.0, 48);
+  TriangulatedPart part = cyl;
+  part.triangle_face.assign(part.triangles.size(), kNone);
+  Mesh m;
+  GridReport r;
+  const Status s = overlay_grid_mesh({part}, {b}, nullptr, o, m, &r);
+  ASSERT_TRUE(s.code != StatusCode::kFailed && s.code != StatusCode::kBadInput) << s.message;
+  expect_valid(m);
+  const TriangleSurface ts(part.points, part.triangles);
+  const BoundaryFaces bf = boundary_faces(build_faces(m.hexes));
+  for (const Quad& q : bf.quads)
+    for (Index n : q) EXPECT_LT(std::abs(ts.signed_distance(m.nodes.point(n))), 1e-9) << n;
+}
+
+}  // namespace
+}  // namespace geode
