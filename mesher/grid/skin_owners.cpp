@@ -47,7 +47,8 @@ Candidate project(const CadQuery& cad, OwnerDim dim, Index id, const Vec3& x) {
 }
 
 // The owner of a skin node at x whose quads carry the CAD faces `faces` (sorted, unique).
-Candidate node_owner(const CadQuery& cad, const std::vector<Index>& faces, const Vec3& x, double h) {
+Candidate node_owner(const CadQuery& cad, const std::vector<Index>& faces, const Vec3& x, double h,
+                     bool allow_vertex = true) {
   std::map<Index, int> curve_count, vertex_count;
   for (Index f : faces) {
     std::vector<Index> cs = cad.curves_of_face(f);
@@ -64,7 +65,7 @@ Candidate node_owner(const CadQuery& cad, const std::vector<Index>& faces, const
     for (Index v : vs) ++vertex_count[v];
   }
   Candidate best{{}, x, 1e300};
-  if (faces.size() >= 3)
+  if (faces.size() >= 3 && allow_vertex)
     for (const auto& [v, n] : vertex_count)
       if (n >= 3) {
         const Candidate c = project(cad, OwnerDim::kVertex, v, x);
@@ -177,19 +178,33 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
   nf.erase(std::unique(nf.begin(), nf.end()), nf.end());
   std::vector<Index> all_faces;
   std::map<Index, std::vector<Index>> curve_nodes;  // curve -> nodes owning it
+  struct Pick { Index node; std::vector<Index> faces; Candidate c; };
+  std::vector<Pick> picks;
   for (std::size_t i = 0; i < nf.size();) {
     std::size_t j = i;
-    std::vector<Index> faces;
-    while (j < nf.size() && nf[j].first == nf[i].first) faces.push_back(nf[j++].second);
-    const Index v = nf[i].first;
-    all_faces.insert(all_faces.end(), faces.begin(), faces.end());
-    const Candidate c = node_owner(cad, faces, mesh.nodes.point(v), h);
-    ++rep.nodes;
-    if (c.owner.dim == OwnerDim::kNone) { ++rep.projection_failures; i = j; continue; }
-    mesh.nodes.set_point(v, c.p);
-    mesh.nodes.set_owner(v, c.owner);
-    if (c.owner.dim == OwnerDim::kCurve) curve_nodes[c.owner.id].push_back(v);
+    Pick pk{nf[i].first, {}, {}};
+    while (j < nf.size() && nf[j].first == nf[i].first) pk.faces.push_back(nf[j++].second);
+    all_faces.insert(all_faces.end(), pk.faces.begin(), pk.faces.end());
+    pk.c = node_owner(cad, pk.faces, mesh.nodes.point(pk.node), h);
+    picks.push_back(std::move(pk));
     i = j;
+  }
+  // One node per CAD vertex: the nearest keeps it, the others take their curve or face.
+  std::map<Index, std::size_t> vertex_pick;
+  for (std::size_t k = 0; k < picks.size(); ++k) {
+    if (picks[k].c.owner.dim != OwnerDim::kVertex) continue;
+    auto [it, fresh] = vertex_pick.emplace(picks[k].c.owner.id, k);
+    if (fresh) continue;
+    std::size_t lose = k;
+    if (picks[k].c.d < picks[it->second].c.d) { lose = it->second; it->second = k; }
+    picks[lose].c = node_owner(cad, picks[lose].faces, mesh.nodes.point(picks[lose].node), h, false);
+  }
+  for (const Pick& pk : picks) {
+    ++rep.nodes;
+    if (pk.c.owner.dim == OwnerDim::kNone) { ++rep.projection_failures; continue; }
+    mesh.nodes.set_point(pk.node, pk.c.p);
+    mesh.nodes.set_owner(pk.node, pk.c.owner);
+    if (pk.c.owner.dim == OwnerDim::kCurve) curve_nodes[pk.c.owner.id].push_back(pk.node);
   }
   // CAD vertices of the labelled faces that no node holds: the nearest node of one of its curves.
   std::sort(all_faces.begin(), all_faces.end());
