@@ -130,37 +130,55 @@ bool on_curve(const Mesh& m, const CadQuery& cad, Index v, Index c) {
 // moved off the curve onto the curve's other face (the quad then bends over the edge, as the
 // neighbouring quads on that face expect), pushed 0.3 of its quad edges into that face, and
 // held there. Returns the nodes moved.
+// Moves node b (on curve c, a corner of skin quad s whose neighbours in s are prev and next) onto
+// the face of c other than s's, 0.3 of its quad edges in. False when there is no such face.
+bool demote(Mesh& mesh, const SkinQuad& s, Index b, Index prev, Index next, Index c,
+            const CadQuery& cad) {
+  Index other = kNone;
+  for (Index f : cad.faces_of_curve(c))
+    if (f != s.face) other = f;
+  if (other == kNone) return false;
+  // Into the other face: of the two pushes along the quad's face normal, the one whose projection
+  // onto the (trimmed) other face leaves the edge.
+  const Vec3 p = mesh.nodes.point(b);
+  const Projection ps = cad.project_to_face(s.face, p);
+  if (!ps.ok) return false;
+  const Vec3 n = cad.eval_face(s.face, ps.u, ps.v).normal;
+  const double len = 0.3 * ((mesh.nodes.point(next) - p).norm() + (mesh.nodes.point(prev) - p).norm()) / 2;
+  const Projection a1 = cad.project_to_face(other, p - len * n);
+  const Projection a2 = cad.project_to_face(other, p + len * n);
+  const double d1 = a1.ok ? (a1.p - p).norm() : -1, d2 = a2.ok ? (a2.p - p).norm() : -1;
+  const Projection& pr = d1 >= d2 ? a1 : a2;
+  if (!pr.ok) return false;
+  mesh.nodes.set_point(b, pr.p);
+  mesh.nodes.set_owner(b, {OwnerDim::kSurface, other, pr.u, pr.v});
+  return true;
+}
+
+// A skin quad with two consecutive edges on one curve is flat at their common corner: (a) a curve
+// node between two nodes of its curve is moved off it; (b) at a CAD vertex whose two quad
+// neighbours lie on one curve (the chain doubles back), the farther of them is. The moved nodes
+// go onto the curve's other face (the quad then bends over the edge, as the neighbouring quads on
+// that face expect) and are held there. Returns the nodes moved.
 Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
                             std::vector<Index>& held) {
   Index moved = 0;
   for (const SkinQuad& s : skin) {
     if (s.face == kNone) continue;
     for (int k = 0; k < 4; ++k) {
-      const Index b = s.q[k];
-      if (mesh.nodes.owner_dim[b] != OwnerDim::kCurve) continue;
-      const Index c = mesh.nodes.owner_id[b];
-      if (!on_curve(mesh, cad, s.q[(k + 1) % 4], c) || !on_curve(mesh, cad, s.q[(k + 3) % 4], c)) continue;
-      Index other = kNone;
-      for (Index f : cad.faces_of_curve(c))
-        if (f != s.face) other = f;
-      if (other == kNone) continue;
-      // Into the other face: of the two pushes along the quad's face normal, the one whose
-      // projection onto the (trimmed) other face leaves the edge.
-      const Vec3 p = mesh.nodes.point(b);
-      const Projection ps = cad.project_to_face(s.face, p);
-      if (!ps.ok) continue;
-      const Vec3 n = cad.eval_face(s.face, ps.u, ps.v).normal;
-      const double len = 0.3 * ((mesh.nodes.point(s.q[(k + 1) % 4]) - p).norm() +
-                                (mesh.nodes.point(s.q[(k + 3) % 4]) - p).norm()) / 2;
-      const Projection a1 = cad.project_to_face(other, p - len * n);
-      const Projection a2 = cad.project_to_face(other, p + len * n);
-      const double d1 = a1.ok ? (a1.p - p).norm() : -1, d2 = a2.ok ? (a2.p - p).norm() : -1;
-      const Projection& pr = d1 >= d2 ? a1 : a2;
-      if (!pr.ok) continue;
-      mesh.nodes.set_point(b, pr.p);
-      mesh.nodes.set_owner(b, {OwnerDim::kSurface, other, pr.u, pr.v});
-      held.push_back(b);
-      ++moved;
+      const Index a = s.q[(k + 3) % 4], b = s.q[k], c = s.q[(k + 1) % 4];
+      const auto& od = mesh.nodes.owner_dim;
+      const auto& oi = mesh.nodes.owner_id;
+      if (od[b] == OwnerDim::kCurve && on_curve(mesh, cad, a, oi[b]) && on_curve(mesh, cad, c, oi[b])) {
+        if (demote(mesh, s, b, a, c, oi[b], cad)) { held.push_back(b); ++moved; }
+      } else if (od[b] == OwnerDim::kVertex && od[a] == OwnerDim::kCurve && od[c] == OwnerDim::kCurve &&
+                 oi[a] == oi[c]) {
+        const Vec3 v = mesh.nodes.point(b);
+        const bool far_a = (mesh.nodes.point(a) - v).norm() >= (mesh.nodes.point(c) - v).norm();
+        const Index x = far_a ? a : c;
+        const Index curve = oi[x];
+        if (demote(mesh, s, x, b, s.q[(k + 2) % 4], curve, cad)) { held.push_back(x); ++moved; }
+      }
     }
   }
   return moved;
