@@ -24,7 +24,6 @@
 #include "mesher/surface/mesh_surfaces.h"
 #include "mesher/volume/geode/merge_volumes.h"
 #include "mesher/volume/geode/mesh_volume_geode.h"
-#include "mesher/volume/geode/bottom_fan_template.h"
 #include "mesher/volume/geode/template.h"
 #include "mesher/volume/geode/volume_boundary.h"
 #include "mesher/volume/improve.h"
@@ -256,14 +255,7 @@ int run_mesh(const MeshArgs& a) {
     return 3;
   }
   Context ctx;
-  // One thread until the race is fixed: at --threads 2 the sample assembly crashed (SIGSEGV) or
-  // gave nodes 0.1 of the diagonal off the CAD (measured 2026-12-14, likely the shared CAD
-  // projection inside the threaded stages). A wrong mesh is worse than a slow one.
-  ctx.threads = 1;
-  if (a.threads > 1)
-    error_line("--threads " + std::to_string(a.threads) +
-               ": the volume pipeline runs on one thread for now (a data race with more is not "
-               "fixed yet)");
+  ctx.threads = a.threads;
   CadModel cad;
   ImprintReport report;
   Status s = load_cad(a.input, a.overlap, cad, report, clock);
@@ -276,11 +268,8 @@ int run_mesh(const MeshArgs& a) {
   }
   const double target = static_cast<double>(a.size > 0 ? 0 : (a.hexes > 0 ? a.hexes : kDefaultHexes));
   double H = a.size > 0 ? a.size : model.size_for(target);
-  // The template owner's symmetric 26-hex template (template.h); GEODE_TEMPLATE=bottom_fan selects
-  // the embedded search candidate of bottom_fan_template.h instead (for comparison).
-  const char* which = std::getenv("GEODE_TEMPLATE");
-  const CanonicalTemplate templ = which && std::string(which) == "bottom_fan" ? bottom_fan_template()
-                                                                             : transition_template(0);
+  // The 26-hex transition template (template.h).
+  const CanonicalTemplate templ = transition_template(0);
   Run r;
   for (int attempt = 0; attempt < 3; ++attempt) {
     s = run_geode(a, cad, templ, H, clock, ctx, r);
@@ -321,7 +310,7 @@ void add_mesh(CLI::App& app, Runner& run) {
                 "pairs), subtract, keep")->check(CLI::IsMember({"error", "subtract", "keep"}));
   c->add_option("--config", a->config, "TOML file with per-volume scheme, size, source/target "
                 "faces and interval counts (not read yet)")->check(CLI::ExistingFile);
-  c->add_option("--threads", a->threads, "Worker threads (accepted; the volume pipeline runs on one thread until a race is fixed)")
+  c->add_option("--threads", a->threads, "Worker threads (default 1); the output is byte-identical at any count")
       ->check(CLI::PositiveNumber);
   c->add_option("--tet-timeout", a->tet_timeout, "Seconds TetGen may run on one void before it "
                 "is stopped and the run fails with exit 3 (default 600)")->check(CLI::PositiveNumber);

@@ -1,6 +1,7 @@
 // Private to geometry/: the OCCT side of CadModel. Holds the final shape, its 1-based OCCT maps
 // (our 0-based id = map index - 1) and per-entity evaluation data prepared once, so the const
-// CadQuery methods only read shared state (thread-safe: every adaptor is built per call).
+// CadQuery methods only read shared state (thread-safe: every adaptor is built per call, and the
+// face classifiers are per thread, see classifier()).
 #pragma once
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <Geom2d_Curve.hxx>
@@ -14,8 +15,8 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
+#include <cstdint>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -58,11 +59,13 @@ struct CadModel::Impl {
 
   std::vector<EdgeGeom> egeom;
   std::vector<FaceGeom> fgeom;
-  // Lazily built point-in-face classifiers, one per face (std::call_once keeps it thread-safe).
-  mutable std::unique_ptr<std::once_flag[]> class_once;
-  mutable std::vector<std::unique_ptr<BRepTopAdaptor_FClass2d>> classifiers;
+  // Identifies this indexing of this model (a process-wide counter, set by index_model), so that
+  // per-thread caches of OCCT objects (classifier()) know when they are stale.
+  std::uint64_t uid = 0;
 
   ~Impl();
+  // The point-in-face classifier of `face`, built lazily on a copy of the face, one per thread:
+  // no OCCT object is shared by two threads (thread safety of the const CadQuery methods).
   const BRepTopAdaptor_FClass2d& classifier(Index face) const;
 };
 

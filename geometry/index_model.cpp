@@ -1,6 +1,7 @@
 // Ids, adjacency and properties of a CadModel from its OCCT shape. Ids are the 1-based indices of
 // TopExp::MapShapes minus one, so they depend only on the shape's own order (deterministic).
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
@@ -16,6 +17,7 @@
 #include <TopoDS_Vertex.hxx>
 
 #include <algorithm>
+#include <atomic>
 
 #include "geometry/cad_model_impl.h"
 
@@ -180,13 +182,31 @@ void index_volumes(CadModel::Impl& m) {
 
 CadModel::Impl::~Impl() = default;
 
+// One classifier per thread and face, on the thread's own copy of the face (BRepBuilderAPI_Copy,
+// geometry copied too). With one classifier per face shared by the workers, `geode mesh
+// --threads 2` on the sample assembly gave boundary nodes 0.1 of the diagonal "off" a face they lie
+// on (the check's projection of them, run in parallel, landed on the face's inner loop), or
+// crashed; per thread no BRepTopAdaptor_FClass2d, TopoDS_TShape or Geom curve behind it is touched
+// by two threads. A cache is dropped when its thread meets another model (uid).
 const BRepTopAdaptor_FClass2d& CadModel::Impl::classifier(Index face) const {
-  std::call_once(class_once[face], [&] {
-    const FaceGeom& g = fgeom[face];
+  struct PerThread {
+    std::uint64_t model = 0;
+    std::vector<std::unique_ptr<BRepTopAdaptor_FClass2d>> cls;
+  };
+  thread_local PerThread cache;
+  if (cache.model != uid) {
+    cache.cls.clear();
+    cache.model = uid;
+  }
+  if (cache.cls.size() != fgeom.size()) cache.cls.resize(fgeom.size());
+  std::unique_ptr<BRepTopAdaptor_FClass2d>& c = cache.cls[face];
+  if (!c) {
+    BRepBuilderAPI_Copy copy(fgeom[face].face, true, false);
+    const TopoDS_Face own = TopoDS::Face(copy.Shape());
     // Tolerance in parameter space as OCCT's own callers use it (BRepClass3d uses 1e-7 too).
-    classifiers[face] = std::make_unique<BRepTopAdaptor_FClass2d>(g.face, 1e-7);
-  });
-  return *classifiers[face];
+    c = std::make_unique<BRepTopAdaptor_FClass2d>(own, 1e-7);
+  }
+  return *c;
 }
 
 void index_model(CadModel::Impl& m) {
@@ -205,10 +225,8 @@ void index_model(CadModel::Impl& m) {
   index_faces(m);
   index_volumes(m);
   m.box = shape_box(m.shape);
-  const int nf = m.fmap.Extent();
-  m.class_once.reset(new std::once_flag[nf]);
-  m.classifiers.clear();
-  m.classifiers.resize(nf);
+  static std::atomic<std::uint64_t> next_uid{1};
+  m.uid = next_uid.fetch_add(1);
 }
 
 }  // namespace geode

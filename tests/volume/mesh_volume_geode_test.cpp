@@ -7,7 +7,7 @@
 
 #include "mesher/core/quality.h"
 #include "mesher/core/validate.h"
-#include "mesher/volume/geode/bottom_fan_template.h"
+#include "mesher/volume/geode/template.h"
 #include "mesher/volume/improve.h"
 #include "tests/volume/box_surface.h"
 
@@ -21,7 +21,7 @@ TEST(MeshVolumeGeode, BoxIsConformalValidAndFillsTheBox) {
   std::vector<std::string> stages;
   GeodeStageHook hook;
   hook.done = [&](const std::string& s, const Mesh*, const TetMeshOutput*) { stages.push_back(s); };
-  const Status s = mesh_volume_geode(b, bottom_fan_template(), nullptr, 0, {}, out, rep, hook);
+  const Status s = mesh_volume_geode(b, transition_template(0), nullptr, 0, {}, out, rep, hook);
   ASSERT_TRUE(s.ok()) << s.message;
   EXPECT_EQ(stages, (std::vector<std::string>{"necklace", "tets", "diced"}));
   EXPECT_EQ(out.num_hexes(), 26 * b.num_quads() + 4 * rep.tets);

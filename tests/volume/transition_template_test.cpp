@@ -12,6 +12,7 @@
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
+#include "mesher/core/validate.h"
 #include "mesher/volume/geode/necklace.h"
 #include "mesher/volume/geode/template.h"
 #include "mesher/volume/geode/template_embedding.h"
@@ -249,6 +250,32 @@ TEST(TransitionTemplate, NecklaceRingIsConformalAndMeetsTheDicedVoid) {
     EXPECT_EQ(c, 1);
     EXPECT_EQ(directed.count({e.second, e.first}), 1u);
   }
+}
+
+// Two hosts sharing a side get the same nodes on it whatever their diagonals (moved here from the
+// removed bottom_fan_template test, which embedded a second copy of this connectivity).
+TEST(TransitionTemplate, NeighbouringHostsWithEitherDiagonalAreConformal) {
+  // Two unit hosts side by side along x; each diagonal combination.
+  for (int da : {4, 5})
+    for (int db : {4, 5}) {
+      Mesh host;
+      for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 2; ++j)
+          for (int i = 0; i < 3; ++i) host.nodes.add({double(i), double(j), double(k)});
+      auto id = [](int i, int j, int k) { return i + 3 * j + 6 * k; };
+      for (int i = 0; i < 2; ++i)
+        host.hexes.push_back({id(i, 0, 0), id(i + 1, 0, 0), id(i + 1, 1, 0), id(i, 1, 0),
+                              id(i, 0, 1), id(i + 1, 0, 1), id(i + 1, 1, 1), id(i, 1, 1)});
+      std::vector<NecklaceHex> n = {{0, 5, da}, {1, 5, db}};
+      NecklaceResult out;
+      ASSERT_TRUE(fill_necklace(host, n, transition_template(0), out).ok());
+      EXPECT_EQ(out.mesh.num_hexes(), 52);
+      EXPECT_EQ(out.mesh.nodes.size(), 48 * 2 - 9) << da << " " << db;  // the shared side once
+      const ConformityReport c = check_conformity(out.mesh);
+      EXPECT_TRUE(c.ok()) << da << " " << db;
+      for (Index h = 0; h < out.mesh.num_hexes(); ++h)
+        EXPECT_TRUE(hex_valid_exact(out.mesh.hex_points(h)));
+    }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/owner_rule.h"
+#include "mesher/volume/geode/trilinear.h"
 
 namespace geode {
 namespace {
@@ -43,15 +44,6 @@ std::array<int, 8> frame_of(int from) {
     f[j] = f[4 + j] - 4;
   }
   return f;
-}
-
-std::array<double, 8> trilinear_weights(const Vec3& p) {
-  std::array<double, 8> w;
-  for (int c = 0; c < 8; ++c) {
-    const auto& r = kHexCornerRef[c];
-    w[c] = (r[0] ? p.x() : 1 - p.x()) * (r[1] ? p.y() : 1 - p.y()) * (r[2] ? p.z() : 1 - p.z());
-  }
-  return w;
 }
 
 // Where a top point (z = 1) of the diagonal-0 template sits: the canonical top corners (4..7)

@@ -23,8 +23,9 @@ Status mesh_volume_geode(const Mesh& boundary, const CanonicalTemplate& templ, c
   nopt.volume = volume;
   NecklaceLayer layer;
   Status s = build_necklace_layer(boundary, nopt, layer, rep.necklace, ctx);
+  // Dumped also when it failed: the invalid layer is what there is to look at.
+  if (!layer.host.hexes.empty()) done("necklace", &layer.host, nullptr);
   if (!s.ok()) return s;
-  done("necklace", &layer.host, nullptr);
   if (ctx.stop()) return Status::Failed("geode: cancelled");
 
   begin("tets");

@@ -7,21 +7,13 @@
 #include <string>
 
 #include "mesher/core/hex_table.h"
+#include "mesher/volume/geode/trilinear.h"
 
 namespace geode {
 namespace {
 
 // A node's name: sorted (global corner id, weight in millionths) pairs with non-zero weight.
 using NodeName = std::vector<std::pair<Index, long long>>;
-
-std::array<double, 8> trilinear_weights(const Vec3& p) {
-  std::array<double, 8> w;
-  for (int c = 0; c < 8; ++c) {
-    const auto& r = kHexCornerRef[c];
-    w[c] = (r[0] ? p.x() : 1 - p.x()) * (r[1] ? p.y() : 1 - p.y()) * (r[2] ? p.z() : 1 - p.z());
-  }
-  return w;
-}
 
 // The rotation of the reference cube taking canonical corner k to host-local corner frame[k], with
 // canonical top (side 5) onto `top_side` and canonical corner 4 onto host corner `start`.

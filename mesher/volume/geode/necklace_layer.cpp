@@ -42,6 +42,38 @@ void grade(const Mesh& m, double g, std::vector<double>& t) {
   }
 }
 
+// Edge and corner handling: along every quad edge and diagonal (i, j), e = x_j - x_i, the offset
+// keeps at least `keep` of the bottom length along e, t_i d_i.e - t_j d_j.e <= (1 - keep) |e|^2,
+// so the top face of a necklace hex cannot fold over its bottom where a direction leans towards a
+// neighbour (the long bisector at a sharp convex edge, a corner's diagonal) more than the
+// neighbour moves away. A violation scales both thicknesses by one factor (their ratio, so the
+// shape of the offset, is kept). Returns the number of nodes reduced; bounded passes, in quad order.
+Index limit_edge_advance(const Mesh& m, const std::vector<Vec3>& dir, double keep,
+                         std::vector<double>& t) {
+  static constexpr int kPairs[6][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 2}, {1, 3}};
+  std::vector<char> reduced(t.size(), 0);
+  for (int pass = 0; pass < 50; ++pass) {
+    bool changed = false;
+    for (const Quad& q : m.quads)
+      for (const auto& pr : kPairs) {
+        const Index i = q[pr[0]], j = q[pr[1]];
+        const Vec3 e = m.nodes.point(j) - m.nodes.point(i);
+        const double slack = (1 - keep) * e.squaredNorm();
+        const double adv = t[i] * dir[i].dot(e) - t[j] * dir[j].dot(e);  // closing of i and j
+        if (!(adv > slack * (1 + 1e-12))) continue;
+        const double f = slack / adv;
+        t[i] *= f;
+        t[j] *= f;
+        reduced[i] = reduced[j] = 1;
+        changed = true;
+      }
+    if (!changed) break;
+  }
+  Index n = 0;
+  for (char r : reduced) n += r;
+  return n;
+}
+
 // Mean inward unit normal of the quads at each node.
 std::vector<Vec3> mean_normals(const Mesh& m) {
   std::vector<Vec3> n(m.nodes.size(), Vec3::Zero());
@@ -106,6 +138,7 @@ Status build_necklace_layer(const Mesh& b, const NecklaceLayerOptions& opt, Neck
     }
   }
   grade(b, opt.gradation, t);
+  rep.edge_limited = limit_edge_advance(b, dir, opt.edge_keep, t);
 
   out.host.nodes = b.nodes;
   out.offset_node.assign(nb, kNone);
@@ -138,6 +171,8 @@ Status build_necklace_layer(const Mesh& b, const NecklaceLayerOptions& opt, Neck
       // A direction that thinning does not fix (pointing out of a quad) is pulled to the normal.
       if (++strikes[i] >= 3) dir[i] = 0.5 * dir[i] + 0.5 * mean_n[i] * std::max(1.0, dir[i].norm());
     }
+    // Shrinking one side of an edge can reopen the fold the limit closed: apply it again.
+    limit_edge_advance(b, dir, opt.edge_keep, t);
     place_offsets(b, dir, t, out);
   }
   const std::vector<Index> bad = failing_hexes(out, opt, rep);

@@ -7,8 +7,11 @@
 // by the same distance, so the layer keeps its thickness at sharp convex and concave edges and
 // corners), t graded to the local quad size, limited by the clearance to the opposite boundary
 // (ray_clearance: fronts take at most `proximity_fraction` of the gap each, so they do not cross)
-// and by a gradation bound between neighbours. Every necklace hex is then checked with the exact
-// validity test (quality.h) and, where one fails or scores below min_scaled_jacobian, the
+// by a gradation bound between neighbours, and by an edge-advance bound (along each quad edge
+// and diagonal the offset keeps a fraction of the bottom length, so a node whose direction leans
+// towards a neighbour, as at a sharp wedge or corner, cannot fold the top face). Every necklace
+// hex is then checked with the exact validity test (quality.h) and, where one fails or scores
+// below min_scaled_jacobian, the
 // thickness at its nodes is shrunk and the direction pulled toward the mean normal, until all
 // pass or max_rounds is reached.
 #pragma once
@@ -27,6 +30,8 @@ struct NecklaceLayerOptions {
   double proximity_fraction = 0.35;  // t |d| <= fraction * clearance along d
   double gradation = 0.5;            // t_i <= t_j + gradation * |x_i - x_j| for quad neighbours
   double min_scaled_jacobian = 0.05; // a necklace hex below this is shrunk as if invalid
+  double edge_keep = 0.25;           // along each quad edge and diagonal the offset keeps this
+                                     // fraction of the bottom length (no fold at sharp edges)
   double shrink = 0.75;              // thickness factor per round at the nodes of a failing hex
   int max_rounds = 20;
   Index volume = kNone;              // CAD volume id given to the offset nodes' owner
@@ -46,6 +51,7 @@ struct NecklaceLayerReport {
   int rounds = 0;                   // validity rounds that shrank something
   Index shrunk_nodes = 0;           // nodes whose thickness was reduced by the validity loop
   Index proximity_limited = 0;      // nodes whose thickness the clearance bound reduced
+  Index edge_limited = 0;           // nodes whose thickness the edge-advance bound reduced
   double min_thickness = 0, max_thickness = 0;  // relative to the local quad size
   double min_scaled_jacobian = 0;   // of the necklace hexes at the end
   Index invalid = 0;                // necklace hexes still failing at the end

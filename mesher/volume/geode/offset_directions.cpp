@@ -33,13 +33,28 @@ Vec3 solve_direction(const std::vector<Vec3>& normals, const std::vector<double>
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(a);
   const double lmax = es.eigenvalues().maxCoeff();
   if (!(lmax > 0)) return Vec3::Zero();
-  Vec3 d = Vec3::Zero();
-  for (int k = 0; k < 3; ++k) {
-    const double l = es.eigenvalues()[k];
-    if (l <= opt.rank_tolerance * lmax) continue;
-    const Vec3 e = es.eigenvectors().col(k);
-    d += (e.dot(b) / l) * e;
-  }
+  auto solve = [&](double tol) {
+    Vec3 d = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const double l = es.eigenvalues()[k];
+      if (l <= tol * lmax) continue;
+      const Vec3 e = es.eigenvectors().col(k);
+      d += (e.dot(b) / l) * e;
+    }
+    return d;
+  };
+  auto least_offset = [&](const Vec3& d) {
+    double m = INFINITY;
+    for (const Vec3& n : normals) m = std::min(m, n.dot(d));
+    return m;
+  };
+  Vec3 d = solve(opt.rank_tolerance);
+  // Dropping small eigenvalues is right for nearly parallel normals (a smooth face: the small one
+  // is across their difference). At a sharp wedge the normals are nearly opposite and the small
+  // eigenvalue is along their sum, the bisector: dropping it leaves a direction that leaves the
+  // solid through one of the faces (measured on square_duct.brep's 31-degree edge). Keep the full
+  // rank when some face would not be offset inward by at least half.
+  if (least_offset(d) < 0.5) d = solve(1e-9);
   const double len = d.norm();
   if (len > opt.max_length) d *= opt.max_length / len;
   return d;

@@ -6,18 +6,10 @@
 #include <cmath>
 
 #include "mesher/core/hex_table.h"
+#include "mesher/volume/geode/trilinear.h"
 
 namespace geode {
 namespace {
-
-Vec3 trilinear(const std::array<Vec3, 8>& h, const Vec3& s) {
-  Vec3 x = Vec3::Zero();
-  for (int c = 0; c < 8; ++c) {
-    const auto& r = kHexCornerRef[c];
-    x += (r[0] ? s.x() : 1 - s.x()) * (r[1] ? s.y() : 1 - s.y()) * (r[2] ? s.z() : 1 - s.z()) * h[c];
-  }
-  return x;
-}
 
 bool at(double v, double w) { return std::abs(v - w) < 1e-12; }
 
@@ -47,7 +39,7 @@ InstantiateResult instantiate_template(const std::array<Vec3, 8>& host,
   std::vector<NodeMove> moves(n);
   for (int i = 0; i < n; ++i) {
     const Vec3& s = templ.points[i];
-    r.points[i] = trilinear(host, s);
+    r.points[i] = trilinear_point(host, s);
     std::vector<int> sides;  // host sides the canonical point lies on
     for (int f = 0; f < 6; ++f) {
       const int axis = kHexFaceAxis[f];
