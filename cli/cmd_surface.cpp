@@ -28,6 +28,7 @@ struct SurfaceArgs {
   long hexes = 0;
   double face_time_limit = 60.0;
   int threads = 0;  // 0: every hardware thread
+  std::vector<Index> faces;  // --faces: mesh only these (diagnosis; the mesh is then open)
   bool allow_invalid = false;
 };
 
@@ -93,14 +94,23 @@ nlohmann::json pipeline_json(const CadModel& cad, const SurfaceMeshReport& r) {
   nlohmann::json fails = nlohmann::json::array();
   for (const FaceFailure& f : r.failures) fails.push_back({{"face", f.face}, {"surface", to_string(cad.faces()[f.face].type)},
                      {"message", f.message}});
-  return {{"base_size", r.base_size}, {"size_sources", r.size_sources},
+  nlohmann::json per_face = nlohmann::json::array();
+  for (std::size_t f = 0; f < r.faces.size(); ++f) {
+    const FaceMeshReport& m = r.faces[f];
+    per_face.push_back({{"face", f}, {"surface", to_string(cad.faces()[f].type)},
+                        {"scheme", m.scheme}, {"quads", m.quads}, {"min_sj", m.min_sj},
+                        {"mean_sj", m.mean_sj},
+                        {"seconds", f < r.face_seconds.size() ? r.face_seconds[f] : 0.0}});
+  }
+  return {{"base_size", r.base_size}, {"size_sources", r.size_sources}, {"faces", per_face},
           {"intervals", {{"objective", r.intervals.objective},
                          {"lower_bound", r.intervals.lower_bound},
                          {"max_rel_deviation", r.intervals.max_rel_deviation},
                          {"components", r.intervals.components},
                          {"optimal", r.intervals.optimal},
                          {"mapped_faces", r.mapped_constraints},
-                         {"map_constraints_dropped", r.map_constraints_dropped}}},
+                         {"map_constraints_dropped", r.map_constraints_dropped},
+                         {"loop_parity_dropped", r.loop_parity_dropped}}},
           {"schemes", schemes}, {"failed_faces", fails}};
 }
 
@@ -124,6 +134,8 @@ int run_surface(const SurfaceArgs& a) {
   opt.size.target_hexes = static_cast<double>(a.size > 0 || a.hexes > 0 ? a.hexes : kDefaultHexes);
   for (const CadVolume& v : cad.volumes()) opt.size.volume += v.volume;
   opt.face_time_limit_s = a.face_time_limit;
+  opt.only_faces = a.faces;
+  std::sort(opt.only_faces.begin(), opt.only_faces.end());
   Mesh mesh;
   SurfaceMeshReport rep;
   const Status ms = mesh_surfaces(cad, opt, mesh, rep, ctx);
@@ -179,12 +191,14 @@ void add_surface(CLI::App& app, Runner& run) {
   c->add_option("--threads", a->threads,
                 "Worker threads (default: all; output is identical for any count)")
       ->check(CLI::NonNegativeNumber);
-  c->add_option("--face-time-limit", a->face_time_limit, "Seconds per face before its mesher "
+  c->add_option("--face-time-limit", a->face_time_limit, "CPU seconds per face before its mesher "
                 "is stopped and the face reported failed (default 60; 0 = none)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->add_flag("--allow-invalid", a->allow_invalid, "Write the mesh even if a face failed or a "
               "quad is inverted (still exits 3)");
+  c->add_option("--faces", a->faces, "Mesh only these face ids (diagnosis: the mesh is open, so "
+                "the command exits 3)")->delimiter(',');
   c->callback([a, &run] { run = [a] { return run_surface(*a); }; });
 }
 

@@ -48,6 +48,15 @@ Status build_interval_problem(const CadQuery& cad, const SizeFn& size,
                              " (and maybe others); its curves are counted once each");
     }
   }
+  if (!opt.even_loops) return st;
+  for (Index f = 0; f < cad.num_faces(); ++f) {
+    const std::vector<FaceLoop> loops = cad.face_loops(f);
+    for (std::size_t l = 1; l < loops.size(); ++l) {
+      IntervalProblem::Face row;
+      for (const FaceLoop::Use& u : loops[l].uses) row.uses.push_back(u.curve);
+      out.faces.push_back(std::move(row));
+    }
+  }
   return st;
 }
 

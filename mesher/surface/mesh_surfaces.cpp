@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <unordered_map>
 
 #include "mesher/curve/face_boundaries.h"
@@ -17,6 +18,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 // Counts for the trial curve mesh that map_sides() measures corner angles on: the goals rounded,
@@ -103,6 +110,14 @@ Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMes
     ctx.info("intervals: infeasible with mapping constraints (" + s.message + "); retrying without");
     s = assign_intervals(plain, opt.intervals, rep.intervals, ctx);
   }
+  // Hole-loop parity rows (after the faces, interval_problem.h) are a help to paving, not a
+  // need: dropped when the program is infeasible with them.
+  if (!s.ok() && static_cast<Index>(plain.faces.size()) > cad.num_faces()) {
+    rep.loop_parity_dropped = true;
+    ctx.info("intervals: infeasible with even hole loops (" + s.message + "); retrying without");
+    plain.faces.resize(cad.num_faces());
+    s = assign_intervals(plain, opt.intervals, rep.intervals, ctx);
+  }
   if (!s.ok()) return s;
   count = rep.intervals.count;
   return s;
@@ -115,6 +130,8 @@ struct LocalFace {
   std::vector<Index> boundary;  // local id -> global node id, for the first k local nodes
   Mesh mesh;
   FaceMeshReport report;
+  bool skipped = false;  // not in SurfaceMeshOptions::only_faces
+  double seconds = 0.0;
 };
 
 void mesh_local(const CadQuery& cad, const FaceBoundary& b, const Nodes& nodes, const SizeFn& size,
@@ -134,24 +151,26 @@ void mesh_local(const CadQuery& cad, const FaceBoundary& b, const Nodes& nodes, 
   // Single-threaded and silent (the pipeline reports per face), stopped by the outer cancel flag
   // or the per-face time limit.
   Context fctx;
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(opt.face_time_limit_s));
+  // CPU time of this thread (a face is meshed on one thread): a loaded machine does not make a
+  // face fail that would pass on an idle one.
+  const double deadline = thread_cpu_seconds() + opt.face_time_limit_s;
   bool timed_out = false;
   fctx.cancelled = [&] {
     if (ctx.stop()) return true;
-    if (opt.face_time_limit_s > 0 && Clock::now() > deadline) timed_out = true;
+    if (opt.face_time_limit_s > 0 && thread_cpu_seconds() > deadline) timed_out = true;
     return timed_out;
   };
   out.status = mesh_face(cad, lb, size, opt.face, out.mesh, fctx, &out.report);
   if (!out.status.ok() && timed_out)
     out.status = Status::Failed("time limit of " + std::to_string(opt.face_time_limit_s) +
-                                " s exceeded (" + out.status.message + ")");
+                                " s (CPU) exceeded (" + out.status.message + ")");
 }
 
 // Appends the local faces in face-id order: new nodes after everything already in `mesh`.
 void assemble(std::vector<LocalFace>& faces, Mesh& mesh, SurfaceMeshReport& rep) {
   for (Index f = 0; f < static_cast<Index>(faces.size()); ++f) {
     LocalFace& lf = faces[f];
+    if (lf.skipped) continue;
     if (!lf.status.ok()) {
       rep.failures.push_back({f, lf.status.message});
       continue;
@@ -205,13 +224,22 @@ Status mesh_surfaces(const CadQuery& cad, const SurfaceMeshOptions& opt, Mesh& o
   tbb::task_arena arena(std::max(1, ctx.threads));
   arena.execute([&] {
     tbb::parallel_for(Index(0), nf, [&](Index f) {
+      if (!opt.only_faces.empty() &&
+          !std::binary_search(opt.only_faces.begin(), opt.only_faces.end(), f)) {
+        local[f].skipped = true;
+        return;
+      }
+      const auto tf = Clock::now();
       if (ctx.stop()) { local[f].status = Status::Failed("cancelled"); return; }
       Status bs = face_boundary(cad, cm, out.nodes, f, bounds[f]);
       if (!bs.ok()) { local[f].status = bs; return; }
       mesh_local(cad, bounds[f], out.nodes, size, opt, ctx, local[f]);
+      local[f].seconds = since(tf);
     });
   });
   rep.faces.assign(nf, FaceMeshReport{});
+  rep.face_seconds.assign(nf, 0.0);
+  for (Index f = 0; f < nf; ++f) rep.face_seconds[f] = local[f].seconds;
   assemble(local, out, rep);
   rep.seconds_faces = since(t0);
   if (!rep.failures.empty())

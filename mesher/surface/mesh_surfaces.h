@@ -27,13 +27,17 @@ struct SurfaceMeshOptions {
   // Faces that map_sides() finds four-sided get equal opposite sides in the interval program
   // (Mitchell 1997). If the program is then infeasible it is solved again without them.
   bool map_constraints = true;
-  // Wall-clock limit per face (seconds), polled by the face mesher between its steps through the
-  // face's Context::cancelled; the face then fails with a message saying so. 0 = none.
+  // Limit per face (seconds of CPU time of the thread meshing it, so that a loaded machine does
+  // not change the result), polled by the face mesher between its steps through the face's
+  // Context::cancelled; the face then fails with a message saying so. 0 = none.
   double face_time_limit_s = 60.0;
   // Extra interval constraints from the caller, applied to the program before the map sides
   // (faces given sides here keep them) and kept when the map sides are dropped: e.g. the volume
   // toolbox's sweep side faces (mesher/volume/route/sweep_constraints.h). Empty = none.
   std::function<void(IntervalProblem&)> extra_constraints;
+  // Mesh only these faces (ascending ids; the curves of every face are still meshed, so the
+  // result is the same as in a full run restricted to them). Empty = every face. For diagnosis.
+  std::vector<Index> only_faces;
 };
 
 struct FaceFailure {
@@ -47,7 +51,9 @@ struct SurfaceMeshReport {
   IntervalResult intervals;
   Index mapped_constraints = 0;   // faces given equal-opposite-side constraints
   bool map_constraints_dropped = false;
+  bool loop_parity_dropped = false;  // the hole loops' parity rows made the program infeasible
   std::vector<FaceMeshReport> faces;  // per face id (scheme empty for a failed face)
+  std::vector<double> face_seconds;   // per face id: wall time of its boundary and mesher
   std::vector<FaceFailure> failures;  // ascending face id
   double seconds_size = 0, seconds_intervals = 0, seconds_curves = 0, seconds_faces = 0;
 };
