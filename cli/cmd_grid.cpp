@@ -112,7 +112,7 @@ bool add_checks_stl(const TriangulatedPart& part, const Mesh& mesh, const HexQua
   j["triangle_distance"] = {{"max_rel", max_d}, {"mean_rel", n ? sum / n : 0.0},
                             {"max_abs", max_d * diag}, {"nodes", n}};
   const double vol = enclosed_volume(part);
-  j["volume"] = {{"mesh", hq.volume}, {"triangles", vol},
+  j["volume"] = {{"mesh", hq.volume}, {"cad", vol}, {"reference", "triangles"},
                  {"rel_error", vol > 0 ? (hq.volume - vol) / vol : 0.0}};
   return c.ok() && w.ok() && max_d <= 1e-6;
 }
