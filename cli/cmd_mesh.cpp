@@ -15,6 +15,7 @@
 
 #include "cli/command.h"
 #include "cli/load.h"
+#include "cli/output_options.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
@@ -43,6 +44,7 @@ struct MeshArgs {
   double necklace_thickness = 1.0;
   int improve_rounds = 4;
   bool allow_invalid = false;
+  OutputOptions out;  // --report, --order, --quiet
 };
 
 // Final hex count of Geode at size H: 26 per boundary quad (made at 2H) plus 4 per tet (edge
@@ -174,7 +176,7 @@ double children_peak_rss_mb() {
 
 // Improvement, quality, checks, write and summary, once the mesh exists.
 int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, const Context& ctx,
-           nlohmann::json& j) {
+           OutputRun& out, nlohmann::json& j) {
   clock.start("smoothed");
   ImproveOptions io;
   io.max_rounds = a.improve_rounds;
@@ -209,17 +211,19 @@ int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, co
   const nlohmann::json checks = checks_json(cad, r.mesh, ctx, checks_ok);
   for (const auto& [k, v] : checks.items()) j[k] = v;
   const bool valid = hq.invalid == 0 && hq.inverted == 0;
+  // The report also of an invalid mesh (it locates the invalid hexes); it is not a mesh file.
+  Status s = out.report(r.mesh, j, &hq.scaled_jacobian, ctx.threads);
+  if (!s.ok()) { error_line(s.message); return exit_code(s); }
   if (valid || a.allow_invalid) {
-    clock.start("write");
     WriteOptions wo;
     wo.cell_quality = hq.scaled_jacobian;
-    const Status s = write_mesh(a.output, r.mesh, wo);
+    s = out.write(a.output, r.mesh, &cad, wo, j, ctx);
     if (!s.ok()) { error_line(s.message); return exit_code(s); }
   }
   clock.stop();
   add_resources(j, clock);
   j["tetgen_child_peak_rss_mb"] = children_peak_rss_mb();
-  if (a.json != "-") std::cerr << summary_text(j);
+  out.print_end(j);
   if (!emit_json(j, a.json)) return 4;
   if (!valid) {
     Vec3 c = Vec3::Zero();
@@ -256,6 +260,7 @@ int run_mesh(const MeshArgs& a) {
   }
   Context ctx;
   ctx.threads = a.threads;
+  OutputRun out(a.out, clock, ctx);  // progress from here on; --report and --order in finish()
   CadModel cad;
   ImprintReport report;
   Status s = load_cad(a.input, a.overlap, cad, report, clock);
@@ -284,7 +289,7 @@ int run_mesh(const MeshArgs& a) {
     H = model.size_for(target);
   }
   nlohmann::json j;
-  return finish(a, cad, r, clock, ctx, j);
+  return finish(a, cad, r, clock, ctx, out, j);
 }
 
 }  // namespace
@@ -324,6 +329,7 @@ void add_mesh(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"surface", "necklace", "tets", "diced", "smoothed"}));
   c->add_flag("--allow-invalid", a->allow_invalid, "Write the mesh even if some hex is invalid "
               "(still exits 3)");
+  add_output_options(c, a->out);
   c->callback([a, &run] { run = [a] { return run_mesh(*a); }; });
 }
 

@@ -9,9 +9,7 @@
 
 #include "cli/command.h"
 #include "cli/load.h"
-#include "cli/order2_output.h"
-#include "cli/progress.h"
-#include "cli/report.h"
+#include "cli/output_options.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
@@ -22,10 +20,9 @@ namespace geode::cli {
 namespace {
 
 struct QualityArgs {
-  std::string mesh, cad, json, overlap = "keep", report, output;
+  std::string mesh, cad, json, overlap = "keep", output;
   int threads = 1;
-  int order = 1;
-  bool quiet = false;
+  OutputOptions out;  // --report, --order, --quiet
 };
 
 // Distance to the CAD of the mesh's boundary nodes, relative to the CAD bounding-box diagonal;
@@ -52,40 +49,19 @@ void add_cad_figures(const CadModel& cad, const Mesh& mesh, const HexQuality* hq
   clock.stop();
 }
 
-// -o OUT: the mesh again, second order with --order 2 (mid-edge nodes on the CAD when loaded).
-Status write_output(const QualityArgs& a, Mesh& mesh, const CadModel* cad,
-                    const std::vector<double>& quality, nlohmann::json& j, StageClock& clock,
-                    const Context& ctx) {
-  WriteOptions wo;
-  wo.cell_quality = quality;
-  Order2Output o2;
-  if (a.order == 2) {
-    clock.start("order2");
-    const Status s = apply_order(a.order, mesh, cad, o2, wo, j, ctx);
-    if (!s.ok()) return s;
-    if (s.code == StatusCode::kWarning) error_line(a.mesh + ": --order 2: " + s.message);
-  }
-  clock.start("write");
-  const Status s = write_mesh(a.output, mesh, wo);
-  clock.stop();
-  return s;
-}
-
 int run_quality(const QualityArgs& a) {
   StageClock clock;
-  Progress progress(a.quiet);
   Context ctx;
   ctx.threads = a.threads;
-  ctx.progress = progress.callback();
+  OutputRun run(a.out, clock, ctx);
   if (!a.output.empty() && mesh_format_of(a.output) == MeshFormat::kUnknown) {
     error_line(a.output + ": unknown output format (use .exo, .e, .vtu, .msh or .inp)");
     return 1;
   }
   Mesh mesh;
-  progress.update("read", 0.0);
   Status s = load_mesh(a.mesh, false, mesh, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
-  clock.start("quality"); progress.update("quality", 0.0);
+  clock.start("quality");
   HexQuality hq;
   QuadQuality qq;
   const bool hexes = mesh.num_hexes() > 0;
@@ -93,7 +69,7 @@ int run_quality(const QualityArgs& a) {
   else qq = quad_quality(mesh, ctx);
   clock.stop();
   nlohmann::json j = mesh_summary(a.mesh, mesh, hexes ? &hq : nullptr, hexes ? nullptr : &qq);
-  clock.start("conformity"); progress.update("conformity", 0.0);
+  clock.start("conformity");
   const WatertightReport w = hexes ? check_watertight(mesh, ctx) : check_watertight(mesh.quads);
   j["boundary"] = {{"faces", w.faces}, {"edges", w.edges}, {"open_edges", w.open_edges},
                    {"nonmanifold_edges", w.nonmanifold_edges},
@@ -115,31 +91,21 @@ int run_quality(const QualityArgs& a) {
   CadModel cad;
   if (!a.cad.empty()) {
     ImprintReport ir;
-    progress.update("read_cad", 0.0);
     s = load_cad(a.cad, a.overlap, cad, ir, clock);
     if (!s.ok()) { error_line(s.message); return exit_code(s); }
     add_cad_figures(cad, mesh, hexes ? &hq : nullptr, j, clock, ctx);
   }
   const std::vector<double>& quality = hexes ? hq.scaled_jacobian : qq.scaled_jacobian;
-  if (!a.report.empty()) {
-    clock.start("report"); progress.update("report", 0.0);
-    ReportOptions ro;
-    ro.quality = &quality;
-    ro.threads = a.threads;
-    add_resources(j, clock);  // the page shows the times so far
-    s = write_html_report(a.report, mesh, j, ro);
-    clock.stop();
-    if (!s.ok()) { error_line(s.message); return exit_code(s); }
-  }
+  s = run.report(mesh, j, &quality, a.threads);
+  if (!s.ok()) { error_line(s.message); return exit_code(s); }
   if (!a.output.empty()) {
-    progress.update("write", 0.0);
-    s = write_output(a, mesh, a.cad.empty() ? nullptr : &cad, quality, j, clock, ctx);
+    WriteOptions wo;
+    wo.cell_quality = quality;
+    s = run.write(a.output, mesh, a.cad.empty() ? nullptr : &cad, wo, j, ctx);
     if (!s.ok()) { error_line(s.message); return exit_code(s); }
   }
   add_resources(j, clock);
-  progress.finish();
-  if (a.json != "-" && !a.quiet) std::cerr << summary_text(j);
-  if (a.json != "-") progress.print(quality_table(j) + stage_table(j));
+  run.print_end(j);
   if (!emit_json(j, a.json)) return 4;
   const bool bad = hexes ? (hq.inverted > 0 || hq.invalid > 0) : qq.inverted > 0;
   if (bad) {
@@ -165,14 +131,11 @@ void add_quality(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"error", "subtract", "keep"}));
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
-  c->add_option("--report", a->report, "Write a self-contained HTML report (summary, histograms "
-                "per block, worst elements, 3D view of the boundary coloured by quality)");
   c->add_option("-o,--output", a->output, "Write the mesh again (.exo/.e, .vtu, .msh, .inp), with "
                 "the scaled Jacobian per element in VTU");
-  add_order_option(c, a->order);
-  c->add_flag("-q,--quiet", a->quiet, "No progress, summary or tables on stderr (errors only)");
+  add_output_options(c, a->out);
   c->callback([a, &run] {
-    if (a->order == 2 && a->output.empty()) throw CLI::ValidationError("--order", "needs -o OUT");
+    if (a->out.order == 2 && a->output.empty()) throw CLI::ValidationError("--order", "needs -o OUT");
     run = [a] { return run_quality(*a); };
   });
 }

@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "cli/load.h"
+#include "cli/output_options.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
@@ -30,6 +31,7 @@ struct SurfaceArgs {
   int threads = 0;  // 0: every hardware thread
   std::vector<Index> faces;  // --faces: mesh only these (diagnosis; the mesh is then open)
   bool allow_invalid = false;
+  OutputOptions out;  // --report, --order, --quiet
 };
 
 // Histogram of the number of quads at each node owned by a face (interior of a CAD face).
@@ -123,6 +125,7 @@ int run_surface(const SurfaceArgs& a) {
   Context ctx;
   ctx.threads = a.threads > 0 ? a.threads
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  OutputRun out(a.out, clock, ctx);
   CadModel cad;
   ImprintReport ir;
   Status s = load_cad(a.input, a.overlap, cad, ir, clock);
@@ -154,16 +157,17 @@ int run_surface(const SurfaceArgs& a) {
   clock.start("cad_distance");
   j["cad_distance"] = cad_distance_json(cad, mesh, ctx);
   const bool bad = !ms.ok() || qq.inverted > 0 || !tight;
+  s = out.report(mesh, j, &qq.scaled_jacobian, ctx.threads);  // also of a bad mesh: it shows where
+  if (!s.ok()) { error_line(s.message); return exit_code(s); }
   if (!bad || a.allow_invalid) {
-    clock.start("write");
     WriteOptions wo;
     wo.cell_quality = qq.scaled_jacobian;
-    s = write_mesh(a.output, mesh, wo);
+    s = out.write(a.output, mesh, &cad, wo, j, ctx);
     if (!s.ok()) { error_line(s.message); return exit_code(s); }
   }
   clock.stop();
   add_resources(j, clock);
-  if (a.json != "-") std::cerr << summary_text(j);
+  out.print_end(j);
   if (!emit_json(j, a.json)) return 4;
   if (!ms.ok()) { error_line(a.input + ": " + ms.message); return 3; }
   if (qq.inverted > 0) {
@@ -199,6 +203,7 @@ void add_surface(CLI::App& app, Runner& run) {
               "quad is inverted (still exits 3)");
   c->add_option("--faces", a->faces, "Mesh only these face ids (diagnosis: the mesh is open, so "
                 "the command exits 3)")->delimiter(',');
+  add_output_options(c, a->out);
   c->callback([a, &run] { run = [a] { return run_surface(*a); }; });
 }
 

@@ -30,5 +30,7 @@ bool emit_json(const nlohmann::json& j, const std::string& dest);
 
 // One line on stderr, "geode: <message>".
 void error_line(const std::string& message);
+// Called by error_line before it writes (the live progress line ends there first); {} to clear.
+void set_error_line_hook(std::function<void()> hook);
 
 }  // namespace geode::cli

@@ -8,7 +8,19 @@
 
 namespace geode::cli {
 
-void error_line(const std::string& message) { std::cerr << "geode: " << message << "\n"; }
+namespace {
+std::function<void()>& error_line_hook() {
+  static std::function<void()> hook;  // one process, one command: set by OutputRun
+  return hook;
+}
+}  // namespace
+
+void set_error_line_hook(std::function<void()> hook) { error_line_hook() = std::move(hook); }
+
+void error_line(const std::string& message) {
+  if (error_line_hook()) error_line_hook()();
+  std::cerr << "geode: " << message << "\n";
+}
 
 bool emit_json(const nlohmann::json& j, const std::string& dest) {
   if (dest.empty()) return true;

@@ -17,26 +17,42 @@ Progress::Progress(bool quiet, bool force)
 
 Progress::~Progress() { finish(); }
 
+void Progress::draw(Clock::time_point now) {
+  const double s = std::chrono::duration<double>(now - stage_begin_).count();
+  char buf[160];
+  if (fraction_ >= 0.0)
+    std::snprintf(buf, sizeof buf, "\r  %-32.32s %3d%% %8.1f s", stage_.c_str(),
+                  static_cast<int>(std::floor(100.0 * fraction_)), s);
+  else  // a stage that reports no fraction: its elapsed time only
+    std::snprintf(buf, sizeof buf, "\r  %-32.32s      %8.1f s", stage_.c_str(), s);
+  sink(buf);
+  last_draw_ = now;
+  open_line_ = true;
+}
+
 void Progress::update(std::string_view stage, double fraction) {
   if (!enabled_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   const Clock::time_point now = Clock::now();
-  const bool new_stage = stage != stage_;
-  if (new_stage) {
-    if (open_line_) sink("\n");
+  const double f = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0);
+  if (stage != stage_) {
+    end_line(now);
     stage_ = std::string(stage);
     stage_begin_ = now;
-  } else if (fraction > 0.0 && fraction < 1.0 && now - last_draw_ < std::chrono::milliseconds(100)) {
+    fraction_ = f > 0.0 ? f : -1.0;
+    draw(now);
     return;
   }
-  last_draw_ = now;
-  const double f = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0);
-  const double s = std::chrono::duration<double>(now - stage_begin_).count();
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "\r  %-24.24s %3d%% %7.1f s", stage_.c_str(),
-                static_cast<int>(std::floor(100.0 * f)), s);
-  sink(buf);
-  open_line_ = true;
+  if (f > 0.0) fraction_ = f;
+  if (f > 0.0 && f < 1.0 && now - last_draw_ < std::chrono::milliseconds(100)) return;
+  draw(now);
+}
+
+void Progress::end_line(Clock::time_point now) {
+  if (!open_line_) return;
+  draw(now);  // the stage's final elapsed time
+  sink("\n");
+  open_line_ = false;
 }
 
 std::function<void(std::string_view, double)> Progress::callback() {
@@ -46,8 +62,7 @@ std::function<void(std::string_view, double)> Progress::callback() {
 
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (open_line_) sink("\n");
-  open_line_ = false;
+  end_line(Clock::now());
   stage_.clear();
 }
 
@@ -57,15 +72,22 @@ void Progress::print(const std::string& text) {
   std::cerr << text << std::flush;
 }
 
-std::string stage_table(const nlohmann::json& summary) {
+std::string stage_table(const nlohmann::json& summary) { return stage_table(summary, {}); }
+
+std::string stage_table(const nlohmann::json& summary, const std::vector<std::string>& order) {
   if (!summary.contains("time_s") || !summary["time_s"].is_object()) return {};
   const nlohmann::json& t = summary["time_s"];
   const double total = t.value("total", 0.0);
+  std::vector<std::string> names;
+  for (const std::string& n : order)
+    if (t.contains(n)) names.push_back(n);
+  for (const auto& item : t.items())  // the rest in the JSON's (alphabetical) order
+    if (std::find(names.begin(), names.end(), item.key()) == names.end()) names.push_back(item.key());
   std::string o = "  stage                      time (s)   share\n";
   char buf[128];
-  for (const auto& [name, v] : t.items()) {
-    if (name == "total" || !v.is_number()) continue;
-    const double s = v.get<double>();
+  for (const std::string& name : names) {
+    if (name == "total" || !t[name].is_number()) continue;
+    const double s = t[name].get<double>();
     std::snprintf(buf, sizeof buf, "  %-24.24s %10.3f %6.1f%%\n", name.c_str(), s,
                   total > 0 ? 100.0 * s / total : 0.0);
     o += buf;

@@ -16,6 +16,7 @@
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -32,7 +33,8 @@ class Progress {
   bool enabled() const { return enabled_; }
   bool quiet() const { return quiet_; }
   // Reports `fraction` of `stage` done. Redraws at most every 100 ms (and at 0 and 1) as
-  // "\r  <stage> 42% 1.3 s"; a new stage name ends the previous line. Thread-safe.
+  // "\r  <stage> 42% 1.3 s" (no percentage while the stage has reported only 0); a new stage name
+  // ends the previous line, redrawn with its final elapsed time. Thread-safe.
   void update(std::string_view stage, double fraction);
   // A callback for Context::progress that forwards to update() (the Progress must outlive it).
   std::function<void(std::string_view, double)> callback();
@@ -46,7 +48,10 @@ class Progress {
 
  private:
   using Clock = std::chrono::steady_clock;
+  void draw(Clock::time_point now);      // the current stage's line; mutex_ held
+  void end_line(Clock::time_point now);  // final redraw and newline, if a line is open
   bool quiet_ = false, enabled_ = false, open_line_ = false;
+  double fraction_ = -1.0;               // last fraction > 0 of the stage, -1 before any
   std::string stage_;
   Clock::time_point stage_begin_, last_draw_;
   std::mutex mutex_;
@@ -54,6 +59,8 @@ class Progress {
 
 // The summary's "time_s" as an aligned table, one stage a line with its share of the total.
 std::string stage_table(const nlohmann::json& summary);
+// The same with the stages named in `order` first, in that order (StageClock::stage_names()).
+std::string stage_table(const nlohmann::json& summary, const std::vector<std::string>& order);
 // The summary's scaled-Jacobian histogram as a table like Gmsh's "Statistics" window: one line per
 // bin of 0.1 with the count and a bar, then min/mean/max and the inverted and invalid counts.
 std::string quality_table(const nlohmann::json& summary);

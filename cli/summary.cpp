@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -19,6 +20,7 @@ void StageClock::start(std::string name) {
   stop();
   running_ = std::move(name);
   stage_begin_ = Clock::now();
+  if (on_start) on_start(running_);
 }
 
 void StageClock::stop() {
@@ -31,9 +33,17 @@ void StageClock::stop() {
 
 nlohmann::json StageClock::time_json() const {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [name, s] : seconds_) j[name] = s;
+  for (const auto& [name, s] : seconds_) j[name] = j.value(name, 0.0) + s;
   j["total"] = std::chrono::duration<double>(Clock::now() - begin_).count();
   return j;
+}
+
+std::vector<std::string> StageClock::stage_names() const {
+  std::vector<std::string> names;
+  for (const auto& stage : seconds_)
+    if (std::find(names.begin(), names.end(), stage.first) == names.end())
+      names.push_back(stage.first);
+  return names;
 }
 
 nlohmann::json StageClock::memory_json() const {

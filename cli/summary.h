@@ -1,6 +1,7 @@
 // The one JSON summary schema of every command that makes or reads a mesh (README "JSON summary").
 #pragma once
 #include <chrono>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,8 +19,11 @@ class StageClock {
   StageClock();
   void start(std::string name);  // ends the running stage, if any
   void stop();
-  nlohmann::json time_json() const;    // {"read": s, ..., "total": s}
+  nlohmann::json time_json() const;    // {"read": s, ..., "total": s}; a repeated stage summed
+  std::vector<std::string> stage_names() const;  // each stage once, in the order it first ran
   nlohmann::json memory_json() const;  // {"read": MB, ...} peak RSS after each stage
+  // Called with the stage name by every start() (the progress line hooks in here); may be empty.
+  std::function<void(const std::string&)> on_start;
 
  private:
   using Clock = std::chrono::steady_clock;

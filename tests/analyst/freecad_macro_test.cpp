@@ -93,7 +93,8 @@ TEST(FreeCadMacro, DefaultMeshCommandMatchesSummaryOrShowsTheError) {
   if (test::find_program("freecadcmd").empty()) GTEST_SKIP() << "freecadcmd not installed";
   if (!fs::exists(model("cylinder.step"))) GTEST_SKIP() << "sample models missing";
   const fs::path dir = test::fresh_dir("freecad_mesh");
-  const MacroRun m = run_macro(dir, model("cylinder.step"), "mesh", "--hexes 500");
+  const MacroRun m =
+      run_macro(dir, model("cylinder.step"), "mesh", "--hexes 500 --improve-rounds 1");
   ASSERT_TRUE(m.result.is_object()) << m.run.out << m.run.err;
   if (m.result.value("ok", false)) {
     EXPECT_EQ(m.result["nodes"], m.result["summary"]["nodes"]);
@@ -106,7 +107,7 @@ TEST(FreeCadMacro, DefaultMeshCommandMatchesSummaryOrShowsTheError) {
     // itself is not compared.)
     const test::RunResult direct =
         test::run_geode({"mesh", model("cylinder.step"), "-o", (dir / "x.inp").string(),
-                         "--hexes", "500"}, dir);
+                         "--hexes", "500", "--improve-rounds", "1"}, dir);
     ASSERT_NE(direct.exit_code, 0);
     const std::string e = m.result.value("error", std::string());
     EXPECT_NE(e.find("geode failed (exit " + std::to_string(direct.exit_code) + "): geode: "),

@@ -258,7 +258,7 @@ void check_order2_on_cad(const std::string& made_by, const std::string& element,
 }
 
 TEST(Order2OnCad, Quad8OfGeodeSurfaceLieOnTheCylinder) { check_order2_on_cad("surface", "quad8", 100); }
-TEST(Order2OnCad, Hex20OfGeodeMeshLieOnTheCylinder) { check_order2_on_cad("mesh", "hexahedron20", 100); }
+// hex20 straight from `geode mesh --order 2`: tests/analyst/command_outputs_test.cpp.
 
 }  // namespace
 }  // namespace geode

@@ -88,44 +88,17 @@ TEST(Report, IsSelfContainedWithHistogramsPerBlockAndTheWorstHexFirst) {
 }
 
 TEST(Report, RendersInHeadlessChromiumWithoutConsoleErrors) {
-  std::string chromium = test::find_program("chromium");
-  if (chromium.empty()) chromium = test::find_program("chromium-browser");
+  const std::string chromium = test::find_chromium();
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/deps.sh installs it)";
   const Fixture f = make_report("report_chromium");
-  const std::string shot = (f.dir / "shot.png").string();
-  const std::string cmd = "timeout 120 " + shell_quote(chromium) +
-                          " --headless --no-sandbox --hide-scrollbars --window-size=1200,900"
-                          " --virtual-time-budget=10000 --enable-logging=stderr --v=0"
-                          " --enable-unsafe-swiftshader"  // software WebGL without a deprecation warning
-                          " --user-data-dir=" + shell_quote((f.dir / "profile").string()) +
-                          " --screenshot=" + shell_quote(shot) + " " +
-                          shell_quote("file://" + f.html);
-  const test::RunResult r = test::run_shell(cmd, f.dir, "chromium");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  ASSERT_TRUE(fs::exists(shot)) << r.err;
-  // Every console message is logged on a line with ":CONSOLE"; the page logs exactly one.
-  std::istringstream lines(r.err);
-  std::string line, drew;
-  std::vector<std::string> others;
-  while (std::getline(lines, line)) {
-    if (line.find(":CONSOLE") == std::string::npos) continue;
-    if (line.find("geode-report: drew") != std::string::npos) drew = line;
-    // GL driver notes from the GPU process (e.g. "GPU stall due to ReadPixels" while the
-    // screenshot is read), not messages of the page.
-    else if (line.find("] \"[.WebGL-") == std::string::npos) others.push_back(line);
-  }
-  EXPECT_NE(drew.find("drew 216 faces"), std::string::npos) << "the 3D view did not draw:\n" << r.err;
-  EXPECT_TRUE(others.empty()) << "console messages: " << others.front();
+  const test::Rendered r = test::render_in_chromium(chromium, f.html, f.dir);
+  ASSERT_EQ(r.run.exit_code, 0) << r.run.err;
+  EXPECT_NE(r.drew.find("drew 216 faces"), std::string::npos) << "the 3D view did not draw:\n"
+                                                              << r.run.err;
+  EXPECT_TRUE(r.others.empty()) << "console messages: " << r.others.front();
   // Not blank, and the WebGL view (the top of the page) is coloured by quality.
-  const std::string py = test::python_with("zlib", f.dir);
-  ASSERT_FALSE(py.empty());
-  const std::string stats = (f.dir / "stats.json").string();
-  const test::RunResult p = test::run_shell(shell_quote(py) + " " +
-                                                shell_quote(test::data_path("png_stats.py")) + " " +
-                                                shell_quote(shot) + " " + shell_quote(stats) +
-                                                " 0 120 1200 640", f.dir, "png");
-  ASSERT_EQ(p.exit_code, 0) << p.err;
-  const nlohmann::json s = nlohmann::json::parse(test::slurp(stats));
+  const nlohmann::json& s = r.pixels;
+  ASSERT_TRUE(s.is_object()) << "no screenshot statistics";
   EXPECT_EQ(s["width"], 1200);
   EXPECT_GT(s["non_white"].get<double>(), 0.1) << s.dump();
   EXPECT_GT(s["saturated"].get<double>(), 0.05) << s.dump();

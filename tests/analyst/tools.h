@@ -5,7 +5,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -57,6 +59,52 @@ inline std::string python_with(const std::string& modules, const std::filesystem
 
 inline std::string data_path(const std::string& name) {
   return (std::filesystem::path(GEODE_TEST_DATA) / name).string();
+}
+
+// Chromium (Debian `chromium`), else "".
+inline std::string find_chromium() {
+  const std::string c = find_program("chromium");
+  return c.empty() ? find_program("chromium-browser") : c;
+}
+
+// An HTML report opened in headless Chromium (software WebGL) and screenshot.
+struct Rendered {
+  RunResult run;
+  std::string drew;                 // the page's "geode-report: drew N faces" console line
+  std::vector<std::string> others;  // every other console message of the page
+  nlohmann::json pixels;            // png_stats.py of the view area (top 1200 x 520 of the page)
+};
+
+inline Rendered render_in_chromium(const std::string& chromium, const std::string& html,
+                                   const std::filesystem::path& dir) {
+  Rendered out;
+  const std::string shot = (dir / "shot.png").string();
+  const std::string cmd = "timeout 120 " + shell_quote(chromium) +
+                          " --headless --no-sandbox --hide-scrollbars --window-size=1200,900"
+                          " --virtual-time-budget=10000 --enable-logging=stderr --v=0"
+                          " --enable-unsafe-swiftshader"  // software WebGL without a deprecation warning
+                          " --user-data-dir=" + shell_quote((dir / "profile").string()) +
+                          " --screenshot=" + shell_quote(shot) + " " + shell_quote("file://" + html);
+  out.run = run_shell(cmd, dir, "chromium");
+  if (out.run.exit_code != 0 || !std::filesystem::exists(shot)) return out;
+  // Every console message is logged on a line with ":CONSOLE"; the page logs exactly one.
+  std::istringstream lines(out.run.err);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.find(":CONSOLE") == std::string::npos) continue;
+    if (line.find("geode-report: drew") != std::string::npos) out.drew = line;
+    // GL driver notes from the GPU process (e.g. "GPU stall due to ReadPixels" while the
+    // screenshot is read), not messages of the page.
+    else if (line.find("] \"[.WebGL-") == std::string::npos) out.others.push_back(line);
+  }
+  const std::string py = python_with("zlib", dir);
+  if (py.empty()) return out;
+  const std::string stats = (dir / "stats.json").string();
+  const RunResult p = run_shell(shell_quote(py) + " " + shell_quote(data_path("png_stats.py")) +
+                                    " " + shell_quote(shot) + " " + shell_quote(stats) +
+                                    " 0 120 1200 640", dir, "png");
+  if (p.exit_code == 0) out.pixels = nlohmann::json::parse(slurp(stats), nullptr, false);
+  return out;
 }
 
 // An nx x ny x nz grid of unit-size hexes in [0, nx] x [0, ny] x [0, nz], in two blocks split at

@@ -4,7 +4,8 @@ of geode's projection code.
 
 usage: distance_to_cad.py MESH CAD OUT.json
 Measures the nodes of quads (quad, quad8) and of the boundary faces of hexes (hexahedron,
-hexahedron20, VTK node order, so not Exodus files), mid-edge nodes included. Writes {"nodes": n, "max": d, "max_rel": d / bbox diagonal, "worst": [x, y, z]}, where d is the
+hexahedron20; VTK node order, or Exodus's for .exo/.e, whose HEX20 meshio keeps in the file's
+order), mid-edge nodes included. Writes {"nodes": n, "max": d, "max_rel": d / bbox diagonal, "worst": [x, y, z]}, where d is the
 distance from each node of MESH (read by meshio) to the nearest face of CAD (gmsh.model
 getClosestPoint on every surface).
 """
@@ -18,10 +19,11 @@ import numpy as np
 
 VTK_HEX20 = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4),
              (0, 4), (1, 5), (2, 6), (3, 7)]
+EXODUS_HEX20 = VTK_HEX20[:4] + VTK_HEX20[8:] + VTK_HEX20[4:8]
 HEX_FACES = [(0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7), (0, 3, 2, 1), (4, 5, 6, 7)]
 
 
-def boundary_nodes(m):
+def boundary_nodes(m, edges):
     nodes = set()
     for block in m.cells:
         c = np.asarray(block.data)
@@ -41,7 +43,7 @@ def boundary_nodes(m):
                 if block.type == "hexahedron20":
                     for k in range(4):
                         a, b = f[k], f[(k + 1) % 4]
-                        e = VTK_HEX20.index((a, b)) if (a, b) in VTK_HEX20 else VTK_HEX20.index((b, a))
+                        e = edges.index((a, b)) if (a, b) in edges else edges.index((b, a))
                         nodes.add(int(c[h, 8 + e]))
     return sorted(nodes)
 
@@ -49,7 +51,8 @@ def boundary_nodes(m):
 def main():
     mesh, cad, out = sys.argv[1:4]
     m = meshio.read(mesh)
-    pts = m.points[boundary_nodes(m)]
+    exo = mesh.endswith((".exo", ".e"))
+    pts = m.points[boundary_nodes(m, EXODUS_HEX20 if exo else VTK_HEX20)]
     gmsh.initialize()
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.model.occ.importShapes(cad)
