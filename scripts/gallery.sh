@@ -4,14 +4,16 @@
 # report (the 3D view of the boundary coloured by scaled Jacobian, and the summary).
 # Needs a build (build/cli/geode, build/models; scripts/setup.sh makes both) and chromium
 # (scripts/deps.sh installs it). Python's PIL (python3-pil), if present, shrinks the PNGs.
-#   scripts/gallery.sh            # GEODE_BUILD_DIR=build, GALLERY_HEXES=8000 for the assembly
+#   scripts/gallery.sh     # GEODE_BUILD_DIR=build; GALLERY_HEXES=20000 for the assembly, as in the
+#                          # README walkthrough; ASSEMBLY_REPORT=build/assembly3.html reuses the
+#                          # walkthrough's report instead of meshing the assembly again
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${GEODE_BUILD_DIR:-build}
 GEODE=$BUILD/cli/geode
 MODELS=$BUILD/models
 OUT=docs/gallery
-HEXES=${GALLERY_HEXES:-8000}
+HEXES=${GALLERY_HEXES:-20000}
 CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
 [ -x "$GEODE" ] || { echo "gallery: $GEODE missing: build first (scripts/setup.sh)" >&2; exit 1; }
 [ -n "$CHROMIUM" ] || { echo "gallery: chromium missing (scripts/deps.sh installs it)" >&2; exit 1; }
@@ -37,8 +39,12 @@ EOF
 }
 
 # The three-part sample assembly, all hexes (Geode on every volume, conformal across shared faces).
-"$GEODE" mesh "$MODELS/assembly3.step" -o "$WORK/assembly3.exo" --hexes "$HEXES" \
-  --report "$WORK/assembly3.html" --quiet
+if [ -n "${ASSEMBLY_REPORT:-}" ]; then
+  cp "$ASSEMBLY_REPORT" "$WORK/assembly3.html"
+else
+  "$GEODE" mesh "$MODELS/assembly3.step" -o "$WORK/assembly3.exo" --hexes "$HEXES" \
+    --report "$WORK/assembly3.html" --quiet
+fi
 shoot assembly3
 # A cylinder, all hexes.
 "$GEODE" mesh "$MODELS/cylinder.step" -o "$WORK/cylinder.exo" --hexes 3000 \
