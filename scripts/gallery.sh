@@ -16,6 +16,7 @@ OUT=docs/gallery
 HEXES=${GALLERY_HEXES:-20000}
 CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
 [ -x "$GEODE" ] || { echo "gallery: $GEODE missing: build first (scripts/setup.sh)" >&2; exit 1; }
+GEODE=$(realpath "$GEODE")
 [ -n "$CHROMIUM" ] || { echo "gallery: chromium missing (scripts/deps.sh installs it)" >&2; exit 1; }
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
@@ -55,7 +56,7 @@ shoot cylinder
   --report "$WORK/box_hole_surface.html" --quiet
 shoot box_hole_surface
 # The 26-hex transition template of the necklace hexes.
-"$GEODE" debug template -o "$WORK/template.vtu" >/dev/null
-"$GEODE" quality "$WORK/template.vtu" --report "$WORK/template.html" --quiet
+(cd "$WORK" && "$GEODE" debug template -o template.vtu >/dev/null &&
+  "$GEODE" quality template.vtu --report template.html --quiet)
 shoot template
 ls -l "$OUT"/*.png >&2
