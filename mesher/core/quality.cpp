@@ -54,6 +54,19 @@ double bbox_diagonal(const Vec3* p, int n) {
   return (hi - lo).norm();
 }
 
+// kCornerEdge[c][j]: the hex edge (kHexEdges) joining corner c to kHexCornerNeighbours[c][j].
+constexpr std::array<std::array<int, 3>, 8> corner_edges() {
+  std::array<std::array<int, 3>, 8> t{};
+  for (int c = 0; c < 8; ++c)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 12; ++k)
+        if ((kHexEdges[k][0] == c && kHexEdges[k][1] == kHexCornerNeighbours[c][j]) ||
+            (kHexEdges[k][1] == c && kHexEdges[k][0] == kHexCornerNeighbours[c][j]))
+          t[c][j] = k;
+  return t;
+}
+constexpr std::array<std::array<int, 3>, 8> kCornerEdge = corner_edges();
+
 double corner_det(const Hex8& p, int c) {
   const auto& nb = kHexCornerNeighbours[c];
   return det3(p[nb[0]] - p[c], p[nb[1]] - p[c], p[nb[2]] - p[c]);
@@ -77,13 +90,26 @@ double hex_scaled_jacobian(const Hex8& p, double eps) {
 }
 
 std::array<double, 9> hex_scaled_jacobian_terms(const Hex8& p, double eps) {
+  // The 12 edge vectors and lengths once (each corner uses 3, every edge is used at both ends: the
+  // hot path of improve_hex_mesh). p[b] - p[a] negated is exactly p[a] - p[b], so the terms are bit
+  // for bit those of the per-corner differences.
+  std::array<Vec3, 12> ev;
+  std::array<double, 12> el;
+  for (int k = 0; k < 12; ++k) {
+    ev[k] = p[kHexEdges[k][1]] - p[kHexEdges[k][0]];
+    el[k] = ev[k].norm();
+  }
   std::array<double, 9> t;
   for (int c = 0; c < 8; ++c) {
-    const auto& nb = kHexCornerNeighbours[c];
-    const Vec3 e1 = p[nb[0]] - p[c], e2 = p[nb[1]] - p[c], e3 = p[nb[2]] - p[c];
-    const double l1 = e1.norm(), l2 = e2.norm(), l3 = e3.norm();
-    const bool degenerate = l1 <= eps || l2 <= eps || l3 <= eps;
-    t[c] = degenerate ? 0.0 : det3(e1, e2, e3) / (l1 * l2 * l3);
+    Vec3 e[3];
+    double l[3];
+    for (int j = 0; j < 3; ++j) {
+      const int k = kCornerEdge[c][j];
+      e[j] = kHexEdges[k][0] == c ? ev[k] : Vec3(-ev[k]);
+      l[j] = el[k];
+    }
+    const bool degenerate = l[0] <= eps || l[1] <= eps || l[2] <= eps;
+    t[c] = degenerate ? 0.0 : det3(e[0], e[1], e[2]) / (l[0] * l[1] * l[2]);
   }
   const HexEdges e = hex_edges(p);
   const Vec3 au = e.u[0] + e.u[1] + e.u[2] + e.u[3];

@@ -74,12 +74,16 @@ Index limit_edge_advance(const Mesh& m, const std::vector<Vec3>& dir, double kee
   return n;
 }
 
-// Mean inward unit normal of the quads at each node.
+// Mean of the inward unit normals of the quads at each node, normalized. Unit, not area
+// weighted: at a sharp wedge the quads on one side can be slivers, and an area-weighted mean is
+// then the other side's normal, which points out through the slivers' face (square_duct.brep);
+// the unit mean is the wedge's bisector, inward for both sides.
 std::vector<Vec3> mean_normals(const Mesh& m) {
   std::vector<Vec3> n(m.nodes.size(), Vec3::Zero());
   for (Index q = 0; q < m.num_quads(); ++q) {
     const auto p = m.quad_points(q);
-    const Vec3 c = -(p[2] - p[0]).cross(p[3] - p[1]);
+    Vec3 c = -(p[2] - p[0]).cross(p[3] - p[1]);
+    if (c.norm() > 0) c.normalize();
     for (Index i : m.quads[q]) n[i] += c;
   }
   for (Vec3& v : n) if (v.norm() > 0) v.normalize();

@@ -30,7 +30,7 @@ struct NecklaceLayerOptions {
   double proximity_fraction = 0.35;  // t |d| <= fraction * clearance along d
   double gradation = 0.5;            // t_i <= t_j + gradation * |x_i - x_j| for quad neighbours
   double min_scaled_jacobian = 0.05; // a necklace hex below this is shrunk as if invalid
-  double edge_keep = 0.25;           // along each quad edge and diagonal the offset keeps this
+  double edge_keep = 0.5;            // along each quad edge and diagonal the offset keeps this
                                      // fraction of the bottom length (no fold at sharp edges)
   double shrink = 0.75;              // thickness factor per round at the nodes of a failing hex
   int max_rounds = 20;
