@@ -20,7 +20,10 @@ is printed too). Memory: peak RSS of the process and its children (os.wait4; geo
 child included). Ratios are geode / gmsh (time, memory) and geode - gmsh (min, p1).
 Nothing here is run by ctest.
 """
-import argparse, glob, json, os, subprocess, sys, time
+import argparse, json, os, subprocess, sys, time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from surface_vs_gmsh import fmt, model_file  # noqa: E402  (one copy of the bench helpers)
 
 HEXQ = ["/usr/bin/python3", "/work/shared/tools/hexq.py"]
 DEFAULT_MODELS = "/work/shared/models"
@@ -52,13 +55,6 @@ if path.lower().endswith((".igs", ".iges")):
 gmsh.model.occ.importShapes(path); gmsh.model.occ.synchronize()
 print(sum(gmsh.model.occ.getMass(3, t) for _, t in gmsh.model.getEntities(3))); gmsh.finalize()
 """
-
-
-def model_file(d, name):
-    for f in sorted(glob.glob(os.path.join(d, name + ".*"))):
-        if not f.endswith(".md"):
-            return f
-    return None
 
 
 def run_wait4(cmd, timeout, stdout_path):
@@ -144,10 +140,6 @@ def run_gmsh(a, name, f):
     row = {"rc": 0, "s": wall, "mb": rss, "gen_s": gen}
     row.update(hexq(out, f, a.cad_sample))
     return row
-
-
-def fmt(v, k=".3f"):
-    return "" if v is None else format(v, k)
 
 
 def main():
