@@ -1,7 +1,9 @@
-// `geode mesh INPUT -o OUT`: the whole pipeline, CAD to all-hex mesh (issue 5, the Geode scheme):
-// surface quads at twice the target size (mesh_surfaces) -> per solid: necklace, void tets,
-// dicing with the transition template (mesh_volume_geode) -> one conformal mesh -> local
-// improvement -> exact validity, conformity, CAD distance -> write (atomic) and JSON summary.
+// `geode mesh INPUT -o OUT`: the whole pipeline, CAD to all-hex mesh (issues 5 and 6): every
+// solid routed to map, sweep or Geode (route_volumes; --scheme forces one) -> ONE surface mesh of
+// the model, at twice the target size when a volume is Geode (its template dices the boundary)
+// with the sweeps' side faces constrained mapped -> every solid meshed by its scheme and joined
+// into one conformal mesh, a block per solid (mesh_assembly) -> local improvement -> exact
+// validity, conformity, CAD distance -> write (atomic) and JSON summary.
 // Exit 0 ok, 1 usage, 2 bad input, 3 meshing failed or the mesh is invalid (written only with
 // --allow-invalid, and still exit 3), 4 internal error. Never a partial or placeholder mesh.
 #include <sys/resource.h>
@@ -28,6 +30,8 @@
 #include "mesher/volume/geode/template.h"
 #include "mesher/volume/geode/volume_boundary.h"
 #include "mesher/volume/improve.h"
+#include "mesher/volume/route/mesh_assembly.h"
+#include "mesher/volume/route/sweep_constraints.h"
 
 namespace geode::cli {
 namespace {
@@ -47,14 +51,16 @@ struct MeshArgs {
   OutputOptions out;  // --report, --order, --quiet
 };
 
-// Final hex count of Geode at size H: 26 per boundary quad (made at 2H) plus 4 per tet (edge
-// ~2H). Model: quads ~ sq A / (2H)^2, tets ~ st V / (regular tet of edge 2H); sq and st are 1
-// before a run and then corrected by what the run made.
+// Final hex count at size H. Geode volumes (area A, volume V): 26 per boundary quad (made at 2H)
+// plus 4 per tet (edge ~2H): quads ~ sq A / (2H)^2, tets ~ st V / (regular tet of edge 2H). Map
+// and sweep volumes (volume W): ~ sm W / H^3. sq, st, sm start as below and are then corrected
+// by what a run made.
 struct CountModel {
-  double area = 0, volume = 0, sq = 1.0, st = 1.6;
+  double area = 0, volume = 0, toolbox_volume = 0, sq = 1.0, st = 1.6, sm = 1.0;
   double quads(double H) const { return sq * area / (4 * H * H); }
   double tets(double H) const { return st * volume * 6 * std::sqrt(2.0) / std::pow(2 * H, 3); }
-  double hexes(double H) const { return 26 * quads(H) + 4 * tets(H); }
+  double cells(double H) const { return sm * toolbox_volume / (H * H * H); }
+  double hexes(double H) const { return 26 * quads(H) + 4 * tets(H) + cells(H); }
   // H with hexes(H) = n, by bisection in log H.
   double size_for(double n) const {
     double lo = 1e-9, hi = 1e9;
@@ -77,18 +83,25 @@ std::string dump_path(const std::string& output, const std::string& stage) {
 struct Run {
   Mesh surface, mesh;
   SurfaceMeshReport surface_report;
-  std::vector<GeodeVolumeReport> volumes;
+  std::vector<VolumeRoute> routes;
+  AssemblyReport assembly;
+  Index current = kNone;  // the volume being meshed (for the stage dumps)
   double H = 0.0;
 };
 
-// Surface at 2H, then Geode per volume, merged. Stages on the clock; dumps as asked.
-Status run_geode(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ, double H,
-                 StageClock& clock, const Context& ctx, Run& r) {
-  r = {};
+// One surface mesh of the model (at 2H when a volume is Geode), then every volume by its route,
+// joined (mesh_assembly.h). Stages on the clock; dumps as asked.
+Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ, double H,
+                   StageClock& clock, const Context& ctx, Run& r) {
+  r.surface = {};
+  r.mesh = {};
+  r.surface_report = {};
+  r.assembly = {};
   r.H = H;
   clock.start("surface");
   SurfaceMeshOptions so;
-  so.size.size = 2 * H;  // dicing halves every boundary edge
+  so.size.size = surface_size_factor(r.routes) * H;
+  so.extra_constraints = [&](IntervalProblem& pb) { add_sweep_constraints(cad, r.routes, pb); };
   Status s = mesh_surfaces(cad, so, r.surface, r.surface_report, ctx);
   if (!s.ok()) return Status::Failed("surface meshing: " + s.message);
   if (a.dump_stage == "surface") {
@@ -97,39 +110,44 @@ Status run_geode(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate
     s = write_mesh(dump_path(a.output, "surface"), r.surface, wo);
     if (!s.ok()) return s;
   }
-  GeodeStageHook hook;
+  AssemblyInput in;
+  in.surface = &r.surface;
+  in.templ = &templ;
   Status dump_status;
-  hook.begin = [&](const std::string& st) { clock.start(st); };
-  hook.done = [&](const std::string& st, const Mesh* m, const TetMeshOutput* t) {
+  in.geode_hook.begin = [&](const std::string& st) { clock.start(st); };
+  in.geode_hook.done = [&](const std::string& st, const Mesh* m, const TetMeshOutput* t) {
     if (st != a.dump_stage) return;
     const std::string path = dump_path(a.output, st);
     if (m) {
       WriteOptions wo;
       wo.cell_quality = hex_quality(*m, ctx).scaled_jacobian;
       dump_status = write_mesh(path, *m, wo);
-    } else if (t && !r.volumes.empty()) {
-      dump_status = write_tets_vtu(path, t->points, t->tets, r.volumes.back().void_points);
+    } else if (t && r.current != kNone) {
+      dump_status = write_tets_vtu(path, t->points, t->tets,
+                                   r.assembly.volumes[r.current].geode.void_points);
     }
   };
-  const double tol = 1e-9 * cad.bbox().diagonal();
+  in.volume_begin = [&](Index v) {
+    r.current = v;
+    clock.start(std::string(to_string(r.routes[v].scheme)));
+  };
+  in.volume_done = [](AssemblyVolumeReport& v) { v.peak_rss_mb = peak_rss_mb(); };
   for (Index v = 0; v < cad.num_volumes(); ++v) {
-    std::vector<Index> faces = cad.volumes()[v].faces;
-    std::vector<bool> flip;
-    for (Index f : faces) flip.push_back(cad.faces()[f].volumes[0] != v);
-    const VolumeBoundary vb = volume_boundary(r.surface, faces, flip);
-    GeodeVolumeOptions go;
-    go.tet_edge = 2 * H;
-    go.tets.timeout_s = a.tet_timeout;
-    go.necklace.thickness_factor = a.necklace_thickness;
-    Mesh part;
-    r.volumes.emplace_back();
-    s = mesh_volume_geode(vb.mesh, templ, &cad, v, go, part, r.volumes.back(), hook, ctx);
-    if (!s.ok()) return Status::Failed("volume " + std::to_string(v) + " (" +
-                                       cad.volumes()[v].name + "): " + s.message);
-    if (!dump_status.ok()) return dump_status;
-    append_volume_mesh(r.mesh, part, tol);
+    AssemblyVolume av;
+    av.name = cad.volumes()[v].name;
+    av.faces = cad.volumes()[v].faces;
+    for (Index f : av.faces) av.flip.push_back(cad.faces()[f].volumes[0] != v);
+    in.volumes.push_back(std::move(av));
   }
-  return Status::Ok();
+  AssemblyOptions ao;
+  ao.geode.tet_edge = 2 * H;
+  ao.geode.tets.timeout_s = a.tet_timeout;
+  ao.geode.necklace.thickness_factor = a.necklace_thickness;
+  ao.merge_tol = 1e-9 * cad.bbox().diagonal();
+  s = mesh_assembly(cad, r.routes, in, ao, r.mesh, r.assembly, ctx);
+  r.current = kNone;
+  if (!s.ok()) return s;
+  return dump_status;
 }
 
 nlohmann::json volume_json(const GeodeVolumeReport& g) {
@@ -146,6 +164,28 @@ nlohmann::json volume_json(const GeodeVolumeReport& g) {
           {"hexes", {{"template", as.template_hexes}, {"tet", as.tet_hexes}}},
           {"cad_nodes", as.cad_nodes}, {"projection_failures", as.projection_failures},
           {"max_projection_move", as.max_projection_move}};
+}
+
+// Per volume: its route (scheme, why, sweep source and target), hexes, time and peak memory.
+nlohmann::json routes_json(const Run& r) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const AssemblyVolumeReport& v : r.assembly.volumes) {
+    nlohmann::json e = {{"volume", v.volume}, {"scheme", to_string(v.route.scheme)},
+                        {"reason", v.route.reason}, {"hexes", v.hexes},
+                        {"time_s", v.seconds}, {"peak_rss_mb", v.peak_rss_mb}};
+    if (v.route.scheme == VolumeScheme::kSweep) {
+      e["source_face"] = v.route.source;
+      e["target_face"] = v.route.target;
+      e["layers"] = v.toolbox.sweep.layers;
+    }
+    if (v.route.scheme == VolumeScheme::kMap) e["lattice"] = v.toolbox.map.dims;
+    if (v.route.scheme != VolumeScheme::kGeode) {
+      e["min_scaled_jacobian"] = v.toolbox.min_sj;
+      e["mean_scaled_jacobian"] = v.toolbox.mean_sj;
+    }
+    out.push_back(e);
+  }
+  return out;
 }
 
 nlohmann::json checks_json(const CadModel& cad, const Mesh& mesh, const Context& ctx, bool& ok) {
@@ -191,11 +231,13 @@ int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, co
   clock.start("quality");
   const HexQuality hq = hex_quality(r.mesh, ctx);
   j = mesh_summary(a.input, r.mesh, &hq, nullptr);
-  j["scheme"] = "geode";
+  j["scheme"] = a.scheme;
   j["size"] = r.H;
   j["target_hexes"] = a.hexes;
+  j["routes"] = routes_json(r);
   nlohmann::json vols = nlohmann::json::array();
-  for (const auto& g : r.volumes) vols.push_back(volume_json(g));
+  for (const auto& v : r.assembly.volumes)
+    if (v.route.scheme == VolumeScheme::kGeode) vols.push_back(volume_json(v.geode));
   j["geode"] = {{"volumes", vols}, {"plaster", 0},
                 {"improve", { {"invalid_before", ir.invalid_before}, {"invalid_after", ir.invalid_after},
                              {"min_sj_before", ir.min_sj_before}, {"min_sj_after", ir.min_sj_after},
@@ -254,10 +296,6 @@ int run_mesh(const MeshArgs& a) {
                ": plastering is not implemented yet; use --plaster 0 (the default)");
     return 3;
   }
-  if (a.scheme == "map" || a.scheme == "sweep") {
-    error_line("--scheme " + a.scheme + " is not implemented yet (use geode or auto)");
-    return 3;
-  }
   Context ctx;
   ctx.threads = a.threads;
   OutputRun out(a.out, clock, ctx);  // progress from here on; --report and --order in finish()
@@ -266,26 +304,51 @@ int run_mesh(const MeshArgs& a) {
   Status s = load_cad(a.input, a.overlap, cad, report, clock);
   if (!s.ok()) { error_line(s.message); return exit_code(s); }
   if (cad.num_volumes() == 0) { error_line(a.input + ": no solid to mesh"); return 2; }
+  const SchemeRequest request = a.scheme == "map"     ? SchemeRequest::kMap
+                               : a.scheme == "sweep" ? SchemeRequest::kSweep
+                               : a.scheme == "geode" ? SchemeRequest::kGeode
+                                                     : SchemeRequest::kAuto;
+  Run r;
+  s = route_volumes(cad, request, {}, r.routes);
+  if (!s.ok()) { error_line(a.input + ": --scheme " + a.scheme + ": " + s.message); return 3; }
   CountModel model;
-  for (const CadVolume& v : cad.volumes()) {
-    model.volume += v.volume;
-    for (Index f : v.faces) model.area += cad.faces()[f].area;
-  }
+  auto count_volumes = [&] {
+    model.area = model.volume = model.toolbox_volume = 0;
+    for (Index v = 0; v < cad.num_volumes(); ++v) {
+      const CadVolume& cv = cad.volumes()[v];
+      if (r.routes[v].scheme != VolumeScheme::kGeode) { model.toolbox_volume += cv.volume; continue; }
+      model.volume += cv.volume;
+      for (Index f : cv.faces) model.area += cad.faces()[f].area;
+    }
+  };
+  count_volumes();
   const double target = static_cast<double>(a.size > 0 ? 0 : (a.hexes > 0 ? a.hexes : kDefaultHexes));
   double H = a.size > 0 ? a.size : model.size_for(target);
   // The 26-hex transition template (template.h).
   const CanonicalTemplate templ = transition_template(0);
-  Run r;
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    s = run_geode(a, cad, templ, H, clock, ctx, r);
+  for (int attempt = 0; attempt < 3;) {
+    s = run_volumes(a, cad, templ, H, clock, ctx, r);
+    const Index failed = r.assembly.failed_volume;
+    if (!s.ok() && request == SchemeRequest::kAuto && failed != kNone &&
+        r.routes[failed].scheme != VolumeScheme::kGeode) {
+      // A map or sweep that failed on this surface mesh: Geode for that volume, and again.
+      r.routes[failed] = VolumeRoute{};
+      r.routes[failed].reason = "the routed scheme failed: " + s.message;
+      count_volumes();
+      continue;
+    }
     if (!s.ok()) { error_line(a.input + ": " + s.message); return exit_code(s); }
     const double got = static_cast<double>(r.mesh.num_hexes());
-    if (target <= 0 || std::abs(got / target - 1) <= 0.15 || attempt == 2) break;
-    // One correction: rescale the quad and tet terms by what this run made, solve again.
-    double q = 0, t = 0;
-    for (const auto& g : r.volumes) { q += g.boundary_quads; t += g.tets; }
+    if (target <= 0 || std::abs(got / target - 1) <= 0.15 || ++attempt == 3) break;
+    // A correction: rescale the quad, tet and cell terms by what this run made, solve again.
+    double q = 0, t = 0, c = 0;
+    for (const auto& v : r.assembly.volumes) {
+      if (v.route.scheme == VolumeScheme::kGeode) { q += v.geode.boundary_quads; t += v.geode.tets; }
+      else c += v.hexes;
+    }
     if (q > 0) model.sq *= q / model.quads(H);
     if (t > 0) model.st *= t / model.tets(H);
+    if (c > 0) model.sm *= c / model.cells(H);
     H = model.size_for(target);
   }
   nlohmann::json j;
@@ -305,8 +368,10 @@ void add_mesh(CLI::App& app, Runner& run) {
   c->add_option("--hexes", a->hexes, "Target number of hexes of the final mesh (within 25%; "
                 "default 20000 when --size is not given)")
       ->check(CLI::PositiveNumber)->excludes(size);
-  c->add_option("--scheme", a->scheme, "geode (necklace + tets + transition template), or auto "
-                "(for now: geode for every volume; map and sweep are not implemented yet)")
+  c->add_option("--scheme", a->scheme, "auto (default: each volume routed to map, sweep or geode "
+                "by its faces' corners and topology), or force one scheme for every volume: map, "
+                "sweep (exit 3 naming a volume it cannot do), geode (necklace + tets + transition "
+                "template)")
       ->check(CLI::IsMember({"auto", "map", "sweep", "geode"}));
   c->add_option("--plaster", a->plaster, "Geode: hex layers plastered inward before the "
                 "necklace (default 0; > 0 is not implemented yet and exits 3)")

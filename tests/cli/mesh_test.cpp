@@ -73,7 +73,8 @@ TEST(MeshCli, TetGenFailureExits3AndWritesNothing) {
   const fs::path dir = geode::test::fresh_dir("mesh_tetgen_fail");
   // A TetGen child stopped by its time limit is one of the failures tetrahedralize_void reports.
   const geode::test::RunResult r = geode::test::run_geode(
-      {"mesh", model, "--hexes", "4000", "--tet-timeout", "1e-9", "-o", (dir / "out.exo").string()},
+      {"mesh", model, "--scheme", "geode", "--hexes", "4000", "--tet-timeout", "1e-9", "-o",
+       (dir / "out.exo").string()},
       dir);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("TetGen"), std::string::npos) << r.err;

@@ -10,7 +10,8 @@ namespace geode {
 
 // `assembly` must start as a Mesh whose nodes are exactly surface.nodes (start_assembly()).
 void start_assembly(const Mesh& surface, Mesh& assembly);
-// Appends the nodes of `volume_mesh` after the first `surface_nodes` (its own), its hexes and its
+// Appends the nodes of `volume_mesh` after the first `surface_nodes` (its own), its hexes, a side
+// set per CAD face of its boundary quads (quad_face; named "face<id>", as Geode's) and its
 // block (its blocks[0], given the next block id). kBadInput when volume_mesh does not start with
 // `surface_nodes` nodes.
 Status append_volume_mesh(const Mesh& volume_mesh, Index surface_nodes, Mesh& assembly);

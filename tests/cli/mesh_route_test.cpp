@@ -1,0 +1,191 @@
+// `geode mesh` routing (issue 6): a test per scheme through the CLI (map on boxes8 and
+// box_split_top, sweep on the sample cylinder, a forced scheme refused with exit 3), and the
+// bundled sample assembly, whose block maps, boss sweeps and base is Geode, checked for
+// conformity across every shared CAD face from the written Exodus file: every hex face is used by
+// one or two hexes, no two nodes coincide, and on each face shared by two volumes the side sets of
+// both blocks are the same quads, each the side of one hex of each block (so no node is doubled
+// there and every interior quad is shared by exactly two hexes).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "geometry/cad_model.h"
+#include "io/mesh_io.h"
+#include "mesher/core/hex_table.h"
+#include "tests/cli/run_geode.h"
+
+namespace fs = std::filesystem;
+
+namespace geode {
+namespace {
+
+using Key = std::array<Index, 4>;
+
+Key side_key(const Mesh& m, Index h, int s) {
+  Key k;
+  for (int c = 0; c < 4; ++c) k[c] = m.hexes[h][kHexFaces[s][c]];
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+struct MeshRun {
+  int exit_code = -1;
+  std::string err;
+  nlohmann::json j;
+};
+
+MeshRun mesh(const std::string& model, const fs::path& out, std::vector<std::string> extra) {
+  std::vector<std::string> args = {"mesh", model, "-o", out.string(), "--json", "-"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const test::RunResult r = test::run_geode(args, out.parent_path());
+  MeshRun m;
+  m.exit_code = r.exit_code;
+  m.err = r.err;
+  if (r.exit_code == 0 && !r.out.empty()) m.j = nlohmann::json::parse(r.out);
+  return m;
+}
+
+// The blocks' schemes in the JSON summary, one per volume.
+std::vector<std::string> schemes(const nlohmann::json& j) {
+  std::vector<std::string> s;
+  for (const auto& b : j["blocks"]) s.push_back(b["scheme"].get<std::string>());
+  return s;
+}
+
+void expect_valid(const nlohmann::json& j, double min_sj) {
+  ASSERT_FALSE(j.is_null());
+  EXPECT_GT(j["hexes"].get<long>(), 0);
+  EXPECT_EQ(j["quality"]["invalid"].get<long>(), 0);
+  EXPECT_EQ(j["quality"]["inverted"].get<long>(), 0);
+  EXPECT_GE(j["quality"]["scaled_jacobian"]["min"].get<double>(), min_sj);
+  EXPECT_TRUE(j["conformity"]["ok"].get<bool>()) << j["conformity"].dump();
+  EXPECT_EQ(j["conformity"]["duplicate_nodes"].get<long>(), 0);
+  EXPECT_TRUE(j["watertight"]["ok"].get<bool>()) << j["watertight"].dump();
+  EXPECT_LE(j["cad_distance"]["max_rel"].get<double>(), 1e-6);
+  EXPECT_EQ(j["cad_distance"]["off_owner"].get<long>(), 0);
+}
+
+// Conformity across the shared faces of `cad_path`'s volumes, on the mesh written at `exo`.
+void expect_conformal_assembly(const std::string& cad_path, const fs::path& exo) {
+  CadModel cad;
+  ASSERT_TRUE(CadModel::load(cad_path, cad).ok());
+  ImprintReport ir;
+  ASSERT_TRUE(cad.imprint_merge({}, ir).ok());
+  Mesh m;
+  const Status rs = read_mesh(exo.string(), m);
+  ASSERT_TRUE(rs.ok()) << rs.message;
+  ASSERT_EQ(m.blocks.size(), static_cast<std::size_t>(cad.num_volumes()));
+  // Every hex face is used once (boundary) or twice (interior).
+  std::map<Key, std::vector<Index>> uses;
+  for (Index h = 0; h < m.num_hexes(); ++h)
+    for (int s = 0; s < 6; ++s) uses[side_key(m, h, s)].push_back(h);
+  for (const auto& [k, hs] : uses) ASSERT_LE(hs.size(), 2u);
+  // No two nodes at one point (a doubled node on an interface would be two).
+  std::vector<std::array<double, 3>> pts;
+  for (Index n = 0; n < m.nodes.size(); ++n) {
+    const Vec3 p = m.nodes.point(n);
+    pts.push_back({p.x(), p.y(), p.z()});
+  }
+  std::sort(pts.begin(), pts.end());
+  const double tol = 1e-9 * cad.bbox().diagonal();
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const bool same = std::abs(pts[i][0] - pts[i - 1][0]) <= tol &&
+                      std::abs(pts[i][1] - pts[i - 1][1]) <= tol &&
+                      std::abs(pts[i][2] - pts[i - 1][2]) <= tol;
+    EXPECT_FALSE(same) << "two nodes at (" << pts[i][0] << ", " << pts[i][1] << ", " << pts[i][2] << ")";
+  }
+  int shared = 0;
+  for (Index f = 0; f < cad.num_faces(); ++f) {
+    const auto& vols = cad.faces()[f].volumes;
+    if (vols.size() != 2) continue;
+    ++shared;
+    SCOPED_TRACE("shared face " + std::to_string(f));
+    std::map<Index, std::set<Key>> per_volume;  // the face's quads as each block's side set has them
+    for (const SideSet& ss : m.side_sets) {
+      if (ss.cad_face != f) continue;
+      for (std::size_t i = 0; i < ss.hex.size(); ++i) {
+        const Index h = ss.hex[i];
+        const Key k = side_key(m, h, ss.side[i]);
+        per_volume[m.blocks[m.hex_block[h]].volume].insert(k);
+        // The quad is interior: one hex of each of the two volumes.
+        const std::vector<Index>& hs = uses[k];
+        ASSERT_EQ(hs.size(), 2u);
+        std::set<Index> vs;
+        for (Index g : hs) vs.insert(m.blocks[m.hex_block[g]].volume);
+        EXPECT_EQ(vs, std::set<Index>(vols.begin(), vols.end()));
+      }
+    }
+    ASSERT_EQ(per_volume.size(), 2u);
+    EXPECT_FALSE(per_volume.begin()->second.empty());
+    EXPECT_EQ(per_volume.begin()->second, per_volume.rbegin()->second);
+  }
+  EXPECT_GT(shared, 0);
+}
+
+std::string shared_model(const char* name) { return std::string(GEODE_MODELS_DIR) + "/" + name; }
+std::string sample_model(const char* name) { return std::string(GEODE_SAMPLE_DIR) + "/" + name; }
+
+TEST(MeshRoute, SampleAssemblyMapsSweepsAndGeodesInOneConformalMesh) {
+  const std::string model = sample_model("assembly3.step");
+  ASSERT_TRUE(fs::exists(model)) << "the sample models are built with the tests";
+  const fs::path dir = test::fresh_dir("route_assembly3");
+  const MeshRun r = mesh(model, dir / "a.exo", {"--hexes", "3000"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_valid(r.j, 0.2);
+  EXPECT_EQ(schemes(r.j), (std::vector<std::string>{"geode", "map", "sweep"}));
+  std::vector<std::string> names;
+  for (const auto& b : r.j["blocks"]) names.push_back(b["name"].get<std::string>());
+  EXPECT_EQ(names, (std::vector<std::string>{"base", "block", "boss"}));
+  ASSERT_EQ(r.j["routes"].size(), 3u);
+  EXPECT_GE(r.j["routes"][1]["min_scaled_jacobian"].get<double>(), 0.9);
+  expect_conformal_assembly(model, dir / "a.exo");
+}
+
+TEST(MeshRoute, Boxes8MapsEveryVolumeConformally) {
+  const std::string model = shared_model("boxes8.brep");
+  if (!fs::exists(model)) GTEST_SKIP() << model << " not found (GEODE_MODELS_DIR)";
+  const fs::path dir = test::fresh_dir("route_boxes8");
+  const MeshRun r = mesh(model, dir / "b.exo", {"--scheme", "map", "--hexes", "4000"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_valid(r.j, 0.9);
+  EXPECT_EQ(schemes(r.j), std::vector<std::string>(8, "map"));
+  EXPECT_NEAR(r.j["hexes"].get<double>() / 4000, 1.0, 0.25);
+  expect_conformal_assembly(model, dir / "b.exo");
+}
+
+TEST(MeshRoute, CylinderSweepsAndRefusesMap) {
+  const std::string model = sample_model("cylinder.step");
+  ASSERT_TRUE(fs::exists(model)) << "the sample models are built with the tests";
+  const fs::path dir = test::fresh_dir("route_cylinder");
+  const MeshRun a = mesh(model, dir / "auto.vtu", {"--hexes", "2000"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(schemes(a.j), std::vector<std::string>{"sweep"});
+  const MeshRun s = mesh(model, dir / "s.exo", {"--scheme", "sweep", "--hexes", "2000"});
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  expect_valid(s.j, 0.5);
+  EXPECT_EQ(schemes(s.j), std::vector<std::string>{"sweep"});
+  EXPECT_NEAR(s.j["hexes"].get<double>() / 2000, 1.0, 0.25);
+  EXPECT_GT(s.j["routes"][0]["layers"].get<long>(), 1);
+  // A cylinder is not a box: --scheme map exits 3, says why, and writes nothing.
+  const MeshRun m = mesh(model, dir / "m.exo", {"--scheme", "map"});
+  EXPECT_EQ(m.exit_code, 3);
+  EXPECT_NE(m.err.find("cannot be mapped"), std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(dir / "m.exo"));
+}
+
+TEST(MeshRoute, BoxSplitTopSubmapsThroughTheCli) {
+  const std::string model = shared_model("box_split_top.brep");
+  if (!fs::exists(model)) GTEST_SKIP() << model << " not found (GEODE_MODELS_DIR)";
+  const fs::path dir = test::fresh_dir("route_box_split_top");
+  const MeshRun r = mesh(model, dir / "t.exo", {"--hexes", "3000"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_valid(r.j, 0.9);
+  EXPECT_EQ(schemes(r.j), std::vector<std::string>{"map"});
+}
+
+}  // namespace
+}  // namespace geode
