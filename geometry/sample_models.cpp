@@ -193,12 +193,14 @@ std::vector<std::pair<std::string, std::vector<Part>>> all_models() {
   m.push_back({"square_duct", {{"square_duct", square_duct(), {}}}});
   // Truncated cone: base radius 30, top radius 10, height 50.
   m.push_back({"cone", {{"cone", BRepPrimAPI_MakeCone(30, 10, 50).Shape(), {}}}});
-  // Base plate 100 x 100 x 10, a 40 x 40 x 30 block centred on it, a boss r = 10, h = 20 on the
-  // block: each part is modelled at its own origin and placed by the assembly.
+  // Base plate 140 x 100 x 10, a 40 x 40 x 30 block on it at (30, 30) and a boss r = 10, h = 50
+  // on it beside the block (axis at x = 105, y = 50): each part is modelled at its own origin and
+  // placed by the assembly. Routed by `geode mesh` (issue 6): the block maps, the boss sweeps and
+  // the base (its top imprinted by both) is Geode: three schemes in one conformal mesh.
   m.push_back({"assembly3",
-               {{"base", BRepPrimAPI_MakeBox(100, 100, 10).Shape(), {}},
+               {{"base", BRepPrimAPI_MakeBox(140, 100, 10).Shape(), {}},
                 {"block", BRepPrimAPI_MakeBox(40, 40, 30).Shape(), translation(30, 30, 10)},
-                {"boss", BRepPrimAPI_MakeCylinder(10, 20).Shape(), translation(50, 50, 40)}}});
+                {"boss", BRepPrimAPI_MakeCylinder(10, 50).Shape(), translation(105, 50, 10)}}});
   return m;
 }
 
