@@ -1,6 +1,6 @@
 # Benchmarks: heavy runs that print ratios against a baseline, never run by ctest.
 add_executable(geode_bench_dice dice.cpp)
-target_link_libraries(geode_bench_dice PRIVATE geode_io geode_mesher)
+target_link_libraries(geode_bench_dice PRIVATE geode_io geode_geometry geode_mesher)
 
 # The search that derived the Geode transition template's connectivity (issue 4); a tool, not a
 # test. Compiles the template boundary source directly so it needs only Eigen.

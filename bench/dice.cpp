@@ -1,6 +1,10 @@
 // bench/dice: dicing throughput against a memcpy of the same output bytes and against Gmsh's
 // uniform refinement (`gmsh mesh.msh -refine`, which splits every hex by 2), in one run.
-// Usage: geode_bench_dice [hexes_per_axis=47] [N=3] [threads=2]. Never run by ctest.
+// Usage: geode_bench_dice [--mesh FILE [--cad CAD]] [--axis 47] [--dice 3] [--threads 2]
+// With --mesh (e.g. a Geode mesh from `geode mesh`) the input is that mesh, else a perturbed grid
+// of axis^3 hexes. With --cad the result of dicing with the CAD is checked first: exactly N^3
+// times the hexes, every hex valid by the exact test, the boundary nodes on the CAD (1e-6 of the
+// diagonal). The timed runs dice without the CAD (no projection). Never run by ctest.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,7 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "geometry/cad_model.h"
 #include "io/mesh_io.h"
+#include "mesher/core/quality.h"
+#include "mesher/core/validate.h"
+#include "mesher/sheet/associate.h"
 #include "mesher/core/hex_table.h"
 #include "mesher/sheet/dice.h"
 
@@ -98,62 +106,131 @@ double time_memcpy(std::size_t bytes, int reps, bool fresh) {
   return best;
 }
 
+struct Args {
+  std::string mesh, cad;
+  int axis = 47, n = 3, threads = 2;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--mesh") a.mesh = v;
+    else if (k == "--cad") a.cad = v;
+    else if (k == "--axis") a.axis = std::atoi(v.c_str());
+    else if (k == "--dice") a.n = std::atoi(v.c_str());
+    else if (k == "--threads") a.threads = std::atoi(v.c_str());
+    else { std::fprintf(stderr, "unknown option %s\n", k.c_str()); std::exit(1); }
+  }
+  return a;
+}
+
+// Dices with the CAD and checks the result (counts, exact validity, distance to the CAD).
+bool check_with_cad(const geode::Mesh& in, const std::string& cad_path, int n, int threads) {
+  geode::CadModel cad;
+  geode::ImprintReport ir;
+  geode::ImprintOptions io;
+  io.overlap = geode::OverlapPolicy::kKeep;
+  if (!geode::CadModel::load(cad_path, cad).ok() || !cad.imprint_merge(io, ir).ok()) {
+    std::fprintf(stderr, "cannot load %s\n", cad_path.c_str());
+    return false;
+  }
+  geode::Mesh m = in;
+  geode::AssociateOptions ao;
+  ao.reference_length = cad.bbox().diagonal();
+  if (!geode::associate_cad(m, cad, ao).ok()) return false;
+  geode::Context ctx;
+  ctx.threads = threads;
+  geode::DiceOptions o;
+  o.copies = n;
+  geode::Mesh out;
+  geode::DiceReport rep;
+  const auto t0 = Clock::now();
+  if (!geode::dice(m, o, &cad, out, ctx, &rep).ok()) return false;
+  const double t = seconds_since(t0);
+  const geode::HexQuality hq = geode::hex_quality(out, ctx);
+  const geode::Index invalid = static_cast<geode::Index>(hq.invalid);
+  const geode::CadCheckReport c = geode::check_cad(out, cad);
+  const bool count_ok = out.num_hexes() == n * n * n * m.num_hexes();
+  std::printf("with the CAD: %d -> %d hexes (%s %d^3 x), invalid %d, min scaled Jacobian %.4f, "
+              "boundary nodes %zu at max %.2e of the diagonal from the CAD, owner errors %zu, "
+              "%d projected, %d projection failures, %.3f s\n",
+              m.num_hexes(), out.num_hexes(), count_ok ? "exactly" : "NOT", n, invalid,
+              hq.sj.min, c.boundary_nodes, c.max_distance,
+              c.off_owner, rep.projected, rep.projection_failures, t);
+  return count_ok && invalid == 0 && c.max_distance <= 1e-6 && c.ok();
+}
+
+// Gmsh's own time for `-refine` (its "Done refining mesh (Wall ...s" line), -1 if not found.
+double gmsh_refine(const geode::Mesh& m, int threads, double& process_s, geode::Index& hexes) {
+  const std::string in = "/tmp/geode_bench_dice_in.msh", res = "/tmp/geode_bench_dice_out.msh",
+                    log = "/tmp/geode_bench_dice_gmsh.log";
+  if (!geode::write_mesh(in, m).ok()) return -1;
+  const std::string cmd = "/usr/bin/gmsh " + in + " -refine -v 99 -nt " + std::to_string(threads) +
+                          " -o " + res + " > " + log + " 2>&1";
+  const auto t0 = Clock::now();
+  if (std::system(cmd.c_str()) != 0) return -1;
+  process_s = seconds_since(t0);
+  geode::Mesh gm;
+  hexes = geode::read_mesh(res, gm).ok() ? gm.num_hexes() : 0;
+  double wall = -1;
+  if (std::FILE* f = std::fopen(log.c_str(), "r")) {
+    char line[512];
+    while (std::fgets(line, sizeof line, f))
+      if (const char* at = std::strstr(line, "Done refining mesh (Wall ")) wall = std::atof(at + 25);
+    std::fclose(f);
+  }
+  return wall;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int axis = argc > 1 ? std::atoi(argv[1]) : 47;
-  const int n = argc > 2 ? std::atoi(argv[2]) : 3;
-  const int threads = argc > 3 ? std::atoi(argv[3]) : 2;
-  const geode::Mesh m = grid(axis);
+  const Args a = parse(argc, argv);
+  geode::Mesh m;
+  if (!a.mesh.empty()) {
+    if (!geode::read_mesh(a.mesh, m).ok()) { std::fprintf(stderr, "cannot read %s\n", a.mesh.c_str()); return 2; }
+  } else {
+    m = grid(a.axis);
+  }
+  const int n = a.n, threads = a.threads;
+  if (!a.cad.empty() && !check_with_cad(m, a.cad, n, threads)) return 3;
   geode::Context ctx;
   ctx.threads = threads;
   auto t0 = Clock::now();
   const geode::DiceTopology topo = geode::build_dice_topology(m, ctx);
   const double t_topo = seconds_since(t0);
   geode::Mesh out;
-  const double t_dice = time_dice(m, topo, n, threads, out, 3, true);
-  const double t_dice_warm = time_dice(m, topo, n, threads, out, 3, false);
+  const int reps = m.num_hexes() < 200000 ? 10 : 3;
+  const double t_dice = time_dice(m, topo, n, threads, out, reps, true);
+  const double t_dice_warm = time_dice(m, topo, n, threads, out, reps, false);
   const std::size_t bytes = output_bytes(out);
-  const double t_copy = time_memcpy(bytes, 3, true);
-  const double t_copy_warm = time_memcpy(bytes, 3, false);
-  std::printf("input %d hexes, dice by %d -> %zu hexes, %d nodes, %.1f MB output, %d threads\n",
-              m.num_hexes(), n, out.hexes.size(), out.nodes.size(), bytes / 1e6, threads);
-  std::printf("topology (edges, faces, sheets): %.4f s\n", t_topo);
+  const double t_copy = time_memcpy(bytes, reps, true);
+  const double t_copy_warm = time_memcpy(bytes, reps, false);
   const double hx = static_cast<double>(out.hexes.size());
+  std::printf("input %s: %d hexes, dice by %d -> %zu hexes, %d nodes, %.1f MB output, %d threads\n",
+              a.mesh.empty() ? "grid" : a.mesh.c_str(), m.num_hexes(), n, out.hexes.size(),
+              out.nodes.size(), bytes / 1e6, threads);
+  std::printf("topology (edges, faces, sheets): %.4f s\n", t_topo);
   std::printf("dice, fresh output arrays: %.4f s = %.1f M output hexes/s (with topology: %.1f M/s)\n",
               t_dice, hx / t_dice / 1e6, hx / (t_dice + t_topo) / 1e6);
   std::printf("dice, reused output arrays: %.4f s = %.1f M output hexes/s\n", t_dice_warm,
               hx / t_dice_warm / 1e6);
   std::printf("memcpy of the same %.1f MB: fresh destination %.4f s, written destination %.4f s\n",
               bytes / 1e6, t_copy, t_copy_warm);
-  std::printf("dice / memcpy time: fresh %.2f, reused %.2f\n", t_dice / t_copy,
+  std::printf("ratio dice / memcpy time: fresh %.2f, reused %.2f\n", t_dice / t_copy,
               t_dice_warm / t_copy_warm);
-  if (std::FILE* g = std::fopen("/usr/bin/gmsh", "r")) {
-    std::fclose(g);
-    const std::string in = "/tmp/geode_bench_dice_in.msh", res = "/tmp/geode_bench_dice_out.msh";
-    if (!geode::write_mesh(in, m).ok()) return 2;
-    geode::Mesh out2;
-    const double t_dice2 = time_dice(m, topo, 2, threads, out2, 3);
-    t0 = Clock::now();
-    geode::Mesh read_back;
-    geode::read_mesh(in, read_back);
-    geode::Mesh diced;
-    geode::DiceOptions o2;
-    geode::dice(read_back, o2, nullptr, diced, ctx);
-    geode::write_mesh(res, diced);
-    const double t_ours_files = seconds_since(t0);
-    const std::string cmd = "/usr/bin/gmsh " + in + " -refine -o " + res + " -nt " +
-                            std::to_string(threads) + " > /dev/null 2>&1";
-    t0 = Clock::now();
-    const int rc = std::system(cmd.c_str());
-    const double t_gmsh = seconds_since(t0);
-    geode::Mesh gm;
-    geode::read_mesh(res, gm);
-    std::printf("gmsh -refine (by 2, whole process with file I/O): %.3f s, rc %d, %d hexes out\n",
-                t_gmsh, rc, gm.num_hexes());
-    std::printf("geode dice by 2: %.4f s in memory (gmsh / geode = %.1f); read + topology + dice + "
-                "write .msh: %.3f s (gmsh / geode = %.2f)\n",
-                t_dice2, t_gmsh / t_dice2, t_ours_files, t_gmsh / t_ours_files);
+  double process = 0;
+  geode::Index gh = 0;
+  const double g = gmsh_refine(m, threads, process, gh);
+  if (g > 0) {
+    const double gmsh_rate = gh / g;
+    std::printf("gmsh -refine (by 2): %d hexes out, its refinement %.4f s = %.2f M output hexes/s "
+                "(whole process with file I/O %.3f s)\n", gh, g, gmsh_rate / 1e6, process);
+    std::printf("ratio geode dice / gmsh -refine, output hexes per second: %.1f (fresh), %.1f (reused)\n",
+                hx / t_dice / gmsh_rate, hx / t_dice_warm / gmsh_rate);
+  } else {
+    std::printf("gmsh -refine: not run (no /usr/bin/gmsh, or its timing line was not found)\n");
   }
   return 0;
 }

@@ -93,6 +93,10 @@ int run_refine(const RefineArgs& a) {
     s = dice(mesh, topo, o, cad, out, ctx, &report);
   }
   if (!s.ok()) { error_line(a.mesh + ": " + s.message); return exit_code(s); }
+  // New boundary nodes projected onto a curved CAD can leave a hex invalid next to it: untangle
+  // those (improve_hex_mesh, boundary nodes sliding on the CAD) before judging the result.
+  clock.start("improve");
+  const nlohmann::json improved = improve_invalid(out, cad, kNone, ctx);
   clock.start("quality");
   const HexQuality hq = hex_quality(out, ctx);
   clock.start("write");
@@ -118,6 +122,7 @@ int run_refine(const RefineArgs& a) {
                              {"outside_touched", rr.outside_touched}};
   }
   if (in.has_cad) j["association"] = in.association;
+  j["improve"] = improved;
   add_resources(j, clock);
   if (a.json != "-") std::cerr << summary_text(j);
   if (!emit_json(j, a.json)) return 4;

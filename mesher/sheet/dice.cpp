@@ -179,7 +179,7 @@ struct Placer {
 };
 
 void place_edge_nodes(const Mesh& mesh, const DiceTopology& t, const Plan& p, Placer& pl,
-                      Mesh& out, const Context& ctx, Index volume) {
+                      Mesh& out, const Context& ctx, Index volume, const std::vector<double>& cuts) {
   parallel_range(t.edges.num_edges(), 1024, ctx, [&](Index e0, Index e1) {
     std::vector<OwnerParent> par(2);
     for (Index e = e0; e < e1; ++e) {
@@ -188,7 +188,7 @@ void place_edge_nodes(const Mesh& mesh, const DiceTopology& t, const Plan& p, Pl
       const auto& ab = t.edges.edges[e];
       const Vec3 a = mesh.nodes.point(ab[0]), b = mesh.nodes.point(ab[1]);
       for (int k = 1; k < n; ++k) {
-        const double s = static_cast<double>(k) / n;
+        const double s = cuts.empty() ? static_cast<double>(k) / n : cuts[k - 1];
         if (!p.boundary_edge[e]) {  // inside the volume: no owner to derive, nothing to project
           out.nodes.set_point(p.edge_off[e] + k - 1, (1.0 - s) * a + s * b);
           out.nodes.set_owner(p.edge_off[e] + k - 1, {OwnerDim::kVolume, volume, 0.0, 0.0});
@@ -203,8 +203,10 @@ void place_edge_nodes(const Mesh& mesh, const DiceTopology& t, const Plan& p, Pl
   });
 }
 
+// `straight`: no edge node was moved off its straight edge (no projection, uniform cuts), so the
+// Coons patch of the face lattice is the bilinear map of its corners, evaluated directly.
 void place_face_nodes(const Mesh& mesh, const DiceTopology& t, const Plan& p, Placer& pl,
-                      Mesh& out, const Context& ctx) {
+                      Mesh& out, const Context& ctx, bool straight) {
   parallel_range(t.faces.num_faces(), 512, ctx, [&](Index f0, Index f1) {
     std::vector<OwnerParent> par(4);
     std::vector<Vec3> B, T, L, R;  // the placed boundary lattice: bottom, top (in i), left, right (in j)
@@ -214,6 +216,18 @@ void place_face_nodes(const Mesh& mesh, const DiceTopology& t, const Plan& p, Pl
       const Quad& q = t.faces.quads[f];
       const bool boundary = t.faces.boundary(f);
       const Index vol = p.volume_of_hex[t.faces.inc_hex[t.faces.offsets[f]]];
+      if (straight && !boundary) {
+        const Vec3 c0 = mesh.nodes.point(q[0]), c1 = mesh.nodes.point(q[1]),
+                   c2 = mesh.nodes.point(q[2]), c3 = mesh.nodes.point(q[3]);
+        Index id = p.face_off[f];
+        for (int j = 1; j < nt; ++j)
+          for (int i = 1; i < ns; ++i, ++id) {
+            const double u = static_cast<double>(i) / ns, v = static_cast<double>(j) / nt;
+            out.nodes.set_point(id, (1 - u) * (1 - v) * c0 + u * (1 - v) * c1 + u * v * c2 + (1 - u) * v * c3);
+            out.nodes.set_owner(id, {OwnerDim::kVolume, vol, 0.0, 0.0});
+          }
+        continue;
+      }
       B.resize(ns + 1); T.resize(ns + 1); L.resize(nt + 1); R.resize(nt + 1);
       for (int i = 0; i <= ns; ++i) {
         B[i] = out.nodes.point(face_node(p, t, f, i, 0));
@@ -438,6 +452,12 @@ DiceTopology build_dice_topology(const Mesh& mesh, const Context& ctx) {
 Status dice(const Mesh& mesh, const DiceTopology& topo, const DiceOptions& options,
             const CadQuery* cad, Mesh& out, const Context& ctx, DiceReport* report) {
   if (options.copies < 1) return Status::BadInput("dice: the number of copies must be >= 1");
+  if (!options.cuts.empty()) {
+    bool ok = options.cuts.size() == static_cast<std::size_t>(options.copies - 1);
+    for (std::size_t k = 0; ok && k < options.cuts.size(); ++k)
+      ok = options.cuts[k] > (k ? options.cuts[k - 1] : 0.0) && options.cuts[k] < 1.0;
+    if (!ok) return Status::BadInput("dice: the cuts must be copies - 1 increasing fractions in (0, 1)");
+  }
   auto clock = std::chrono::steady_clock::now();
   auto lap = [&](const char* what) {  // phase times on the log sink
     if (!ctx.log) return;
@@ -467,13 +487,13 @@ Status dice(const Mesh& mesh, const DiceTopology& topo, const DiceOptions& optio
   // One volume id for edge nodes (edges do not know their hexes): that of the first hex, exact for
   // single-volume meshes; face and hex nodes use their own hex's volume.
   const Index volume = p.volume_of_hex.empty() ? kNone : p.volume_of_hex[0];
-  place_edge_nodes(mesh, topo, p, pl, out, ctx, volume);
+  place_edge_nodes(mesh, topo, p, pl, out, ctx, volume, options.cuts);
   lap("edge nodes");
-  place_face_nodes(mesh, topo, p, pl, out, ctx);
+  place_face_nodes(mesh, topo, p, pl, out, ctx, !(cad && options.project) && options.cuts.empty());
   lap("face nodes");
   resize_output(out.hexes, p.child_off.back());
   resize_output(out.hex_block, p.child_off.back());
-  const bool moved = cad && options.project && pl.projected > 0;
+  const bool moved = (cad && options.project && pl.projected > 0) || !options.cuts.empty();
   lap("hex arrays");
   write_hexes(mesh, topo, p, moved, out, ctx);
   lap("hexes and interior nodes");

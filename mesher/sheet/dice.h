@@ -28,6 +28,11 @@ struct DiceOptions {
   int copies = 2;               // N >= 1: each chosen sheet becomes N sheets
   std::vector<Index> sheets;    // sheet ids (SheetSet numbering) to dice; empty: all sheets
   bool project = true;          // with a CadQuery: snap new boundary nodes onto their owner
+  // Graded dicing: the copies - 1 cuts of every diced edge, as increasing fractions in (0, 1) of
+  // the edge from its lower-numbered node (EdgeTopology order); empty: uniform, k / copies. Edge
+  // nodes are placed exactly there; face and hex interior nodes by transfinite interpolation of
+  // the graded boundary lattice (exact when one direction of the hex is diced).
+  std::vector<double> cuts;
 };
 
 // The derived topology dicing needs; build it once to dice the same mesh several times.

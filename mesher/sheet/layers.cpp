@@ -8,7 +8,10 @@
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/topology.h"
+#include "mesher/core/quality.h"
 #include "mesher/sheet/associate.h"
+#include "mesher/sheet/dice.h"
+#include "mesher/volume/improve.h"
 
 namespace geode {
 namespace {
@@ -140,6 +143,13 @@ double local_length(const Mesh& m, const NodeHexes& nh, const std::vector<char>&
   return best < std::numeric_limits<double>::max() ? best : any;
 }
 
+// What the driver needs from the construction: the copied surface nodes (level c of copy i is
+// node nn + (c - 1) * #copied + i) and the clustered outward normals of their chosen quads.
+struct Built {
+  std::vector<Index> copied;
+  std::vector<std::vector<Cluster>> chosen;
+};
+
 }  // namespace
 
 std::vector<HexSide> boundary_sides_on_faces(const Mesh& mesh, const std::vector<Index>& faces) {
@@ -152,13 +162,11 @@ std::vector<HexSide> boundary_sides_on_faces(const Mesh& mesh, const std::vector
   return out;
 }
 
-Status insert_layers(const Mesh& mesh, const std::vector<HexSide>& sides, const LayerOptions& o,
-                     const CadQuery* cad, Mesh& out, LayerReport* report, const Context& ctx) {
-  if (o.count < 1) return Status::BadInput("layers: the layer count must be >= 1");
-  if (!(o.ratio > 0)) return Status::BadInput("layers: the growth ratio must be > 0");
-  if (o.first_height < 0 || (o.first_height == 0 && !(o.relative_height > 0)))
-    return Status::BadInput("layers: the first height must be > 0");
-  if (sides.empty()) return Status::BadInput("layers: no boundary side chosen");
+// The levels 1..count of copies and the hexes between them, placed by construction (see
+// layers.h); the first-layer figures of `report` are measured by measure_first_layer.
+static Status construct_levels(const Mesh& mesh, const std::vector<HexSide>& sides, const LayerOptions& o,
+                        const CadQuery* cad, Mesh& out, LayerReport* report, const Context& ctx,
+                        Built& built) {
   const Index nn = mesh.nodes.size(), nh0 = mesh.num_hexes(), N = o.count;
   const BoundaryFaces bf = boundary_faces(build_faces(mesh.hexes, ctx));
   const std::vector<Index> qface = boundary_cad_faces(mesh, bf.quads);
@@ -309,13 +317,26 @@ Status insert_layers(const Mesh& mesh, const std::vector<HexSide>& sides, const 
     auto jt = std::lower_bound(by_edge.begin(), by_edge.end(), std::make_pair(e, Index(-2)));
     if (jt != by_edge.end() && jt->first == e) out.quad_face[i] = jt->second;
   }
-  // First-layer thickness: distance of the first copies to the pillowed faces.
+  built.copied = copied;
+  built.chosen.resize(nc);
+  for (Index c = 0; c < nc; ++c) built.chosen[c] = geom[c].chosen;
+  if (report) *report = r;
+  return Status::Ok();
+}
+
+namespace {
+
+// Distance of each first-level node to the pillowed faces (CAD projection, or the planes of its
+// chosen quads through the surface node), over the copied nodes.
+void measure_first_layer(const Mesh& mesh, const Mesh& out, const Built& b,
+                         const std::vector<Index>& level1, const CadQuery* cad, LayerReport& r) {
   double sum = 0;
   r.first_min = std::numeric_limits<double>::max();
-  for (Index c = 0; c < nc; ++c) {
-    const Vec3 x1 = out.nodes.point(level(c, 1)), x0 = mesh.nodes.point(copied[c]);
+  r.first_max = 0;
+  for (std::size_t c = 0; c < b.copied.size(); ++c) {
+    const Vec3 x1 = out.nodes.point(level1[c]), x0 = mesh.nodes.point(b.copied[c]);
     double d = std::numeric_limits<double>::max();
-    for (const Cluster& cl : geom[c].chosen) {
+    for (const Cluster& cl : b.chosen[c]) {
       double dc = (x0 - x1).dot(cl.sum);  // the plane through the node
       if (cad && cl.face != kNone) {
         const Projection p = cad->project_to_face(cl.face, x1);
@@ -327,8 +348,113 @@ Status insert_layers(const Mesh& mesh, const std::vector<HexSide>& sides, const 
     r.first_max = std::max(r.first_max, d);
     sum += d;
   }
-  if (nc == 0) r.first_min = 0;
-  r.first_mean = nc ? sum / nc : 0;
+  if (b.copied.empty()) r.first_min = 0;
+  r.first_mean = b.copied.empty() ? 0 : sum / b.copied.size();
+}
+
+Index count_invalid(const Mesh& m) {
+  Index n = 0;
+  for (Index h = 0; h < m.num_hexes(); ++h) n += !hex_valid_exact(m.hex_points(h));
+  return n;
+}
+
+// improve_hex_mesh on the pillowed mesh with the sheet's nodes (surface nodes and their copies)
+// held, so that only the old mesh behind the sheet moves and the layer heights stay as placed.
+void improve_behind(Mesh& m, const CadQuery* cad, const Built& b, Index nn, const LayerOptions& o,
+                    LayerReport& r, const Context& ctx) {
+  r.invalid_before_improve = count_invalid(m);
+  r.invalid_after_improve = r.invalid_before_improve;
+  if (r.invalid_before_improve == 0 && o.improve_min_sj <= 0) return;
+  std::vector<Index> held(b.copied);
+  for (Index i = nn; i < m.nodes.size(); ++i) held.push_back(i);
+  std::vector<Owner> saved;
+  for (Index v : held) {
+    saved.push_back(m.nodes.owner(v));
+    m.nodes.owner_dim[v] = OwnerDim::kVertex;  // improve keeps vertex-owned nodes fixed
+  }
+  ImproveOptions io;
+  io.target_min_sj = o.improve_min_sj;
+  ImproveReport ir;
+  improve_hex_mesh(m, cad, io, ir, ctx);  // the caller judges validity
+  for (std::size_t k = 0; k < held.size(); ++k) m.nodes.set_owner(held[k], saved[k]);
+  r.improved = true;
+  r.invalid_after_improve = ir.invalid_after;
+}
+
+// The first new node of each diced edge (dice.h numbering: originals, then the nodes inside each
+// unique edge in EdgeTopology order), for the edges from the surface nodes to their copies.
+std::vector<Index> first_cut_nodes(const Mesh& pil, const DiceTopology& t, const std::vector<char>& diced,
+                                   const Built& b, Index nn, int copies) {
+  std::vector<Index> before(t.edges.num_edges() + 1, pil.nodes.size());
+  for (Index e = 0; e < t.edges.num_edges(); ++e)
+    before[e + 1] = before[e] + (diced[t.sheets.edge_sheet[e]] ? copies - 1 : 0);
+  std::vector<Index> level1(b.copied.size(), kNone);
+  for (std::size_t c = 0; c < b.copied.size(); ++c) {
+    const std::array<Index, 2> key{b.copied[c], nn + static_cast<Index>(c)};
+    auto it = std::lower_bound(t.edges.edges.begin(), t.edges.edges.end(), key);
+    if (it != t.edges.edges.end() && *it == key) level1[c] = before[it - t.edges.edges.begin()];
+  }
+  return level1;
+}
+
+}  // namespace
+
+Status insert_layers(const Mesh& mesh, const std::vector<HexSide>& sides, const LayerOptions& o,
+                     const CadQuery* cad, Mesh& out, LayerReport* report, const Context& ctx) {
+  if (o.count < 1) return Status::BadInput("layers: the layer count must be >= 1");
+  if (!(o.ratio > 0)) return Status::BadInput("layers: the growth ratio must be > 0");
+  if (o.first_height < 0 || (o.first_height == 0 && !(o.relative_height > 0)))
+    return Status::BadInput("layers: the first height must be > 0");
+  if (sides.empty()) return Status::BadInput("layers: no boundary side chosen");
+  const Index nn = mesh.nodes.size(), nh0 = mesh.num_hexes();
+  const int N = o.count;
+  // 1. One pillow sheet as thick as the N layers (seed sheet-insertion.txt, "Pillowing").
+  const double dN = depth(o, 1.0, N);
+  LayerOptions one = o;
+  one.count = 1;
+  one.ratio = 1.0;
+  one.first_height = o.first_height * dN;
+  one.relative_height = o.relative_height * dN;
+  Mesh pil;
+  Built b;
+  LayerReport r;
+  Status s = construct_levels(mesh, sides, one, cad, pil, &r, ctx, b);
+  if (!s.ok()) return s;
+  const Index nc = static_cast<Index>(b.copied.size());
+  r.requested_first /= dN;
+  r.new_hexes = N * r.pillow_quads;
+  r.new_nodes = N * nc;
+  // 2. Room behind it, then untangling with the sheet held.
+  if (o.make_room) {
+    std::vector<Index> src(nc);
+    std::vector<Vec3> disp(nc);
+    for (Index c = 0; c < nc; ++c) {
+      src[c] = nn + c;
+      disp[c] = pil.nodes.point(nn + c) - mesh.nodes.point(b.copied[c]);
+    }
+    s = make_room(pil, src, disp, nh0, cad, o.room, &r.room, ctx);
+    if (!s.ok()) return s;
+  }
+  if (o.improve) improve_behind(pil, cad, b, nn, o, r, ctx);
+  // 3. The pillow sheet diced into the N graded layers (seed, "Dicing"; the hand model).
+  std::vector<Index> level1(nc);
+  for (Index c = 0; c < nc; ++c) level1[c] = nn + c;
+  if (N == 1) {
+    out = std::move(pil);
+  } else {
+    const DiceTopology t = build_dice_topology(pil, ctx);
+    std::vector<char> diced(t.sheets.num_sheets(), 0);
+    DiceOptions d;
+    d.copies = N;
+    for (Index h = nh0; h < pil.num_hexes(); ++h) diced[t.sheets.hex_sheet[3 * h + 2]] = 1;
+    for (Index sh = 0; sh < t.sheets.num_sheets(); ++sh)
+      if (diced[sh]) d.sheets.push_back(sh);
+    for (int k = 1; k < N; ++k) d.cuts.push_back(depth(o, 1.0, k) / dN);  // from the surface node
+    s = dice(pil, t, d, cad, out, ctx);
+    if (!s.ok()) return s;
+    level1 = first_cut_nodes(pil, t, diced, b, nn, N);
+  }
+  measure_first_layer(mesh, out, b, level1, cad, r);
   if (report) *report = r;
   return Status::Ok();
 }

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
@@ -20,14 +21,17 @@ struct PillowQuad {
 // The pillow surface: faces between the shrink set and the rest, plus (at_boundary) the shrink
 // set's faces on the mesh boundary, in face order.
 std::vector<PillowQuad> pillow_surface(const FaceTopology& faces, const std::vector<char>& in,
-                                       bool at_boundary) {
+                                       bool at_boundary, const std::vector<char>& extra) {
   std::vector<PillowQuad> out;
   for (Index f = 0; f < faces.num_faces(); ++f) {
     const Index b = faces.offsets[f], n = faces.num_incidences(f);
     Index inside = kNone, count = 0;
     for (Index i = b; i < b + n; ++i)
       if (in[faces.inc_hex[i]]) { inside = i; ++count; }
-    if (count != 1 || (n == 1 && !at_boundary) || n > 2) continue;
+    if (count != 1 || n > 2) continue;
+    if (n == 1 && !at_boundary &&
+        (extra.empty() || !extra[6 * static_cast<std::size_t>(faces.inc_hex[b]) + faces.inc_side[b]]))
+      continue;
     out.push_back({Quad{}, faces.inc_hex[inside], faces.inc_side[inside]});
   }
   return out;
@@ -75,6 +79,54 @@ Index smooth_copies(Mesh& m, Index first_copy, int passes) {
   return moves;
 }
 
+// Copies along the shrink set's hex edges (PillowOptions::edge_fraction). `copy` maps a surface
+// node to its copy id (>= nn), others kNone.
+void place_along_edges(const Mesh& mesh, const std::vector<PillowQuad>& surface,
+                       const std::vector<char>& in, const std::vector<Index>& copy, double f,
+                       Mesh& out, PillowReport& rep) {
+  const Index nn = mesh.nodes.size();
+  const NodeHexes nh = node_to_hex(mesh.hexes, nn);
+  std::vector<std::vector<Vec3>> normals(out.nodes.size() - nn);
+  for (const PillowQuad& p : surface) {
+    const Vec3 n = quad_normal(mesh.nodes, p.q).normalized();
+    for (Index v : p.q) {
+      auto& cs = normals[copy[v] - nn];
+      bool merged = false;
+      for (Vec3& c : cs)
+        if (c.normalized().dot(n) > std::cos(40.0 * M_PI / 180.0)) { c += n; merged = true; break; }
+      if (!merged) cs.push_back(n);
+    }
+  }
+  rep.parent_offsets.assign(1, 0);
+  rep.parents.clear();
+  for (Index v = 0; v < nn; ++v) {
+    if (copy[v] == kNone) continue;
+    std::vector<Index> far;
+    for (const Vec3& c : normals[copy[v] - nn]) {
+      const Vec3 n = c.normalized();
+      Index best = kNone;
+      double bd = -2;
+      for (Index i = nh.offsets[v]; i < nh.offsets[v + 1]; ++i) {
+        const Hex& h = mesh.hexes[nh.hexes[i]];
+        if (!in[nh.hexes[i]]) continue;
+        for (const auto& e : kHexEdges) {
+          const Index w = h[e[0]] == v ? h[e[1]] : h[e[1]] == v ? h[e[0]] : kNone;
+          if (w == kNone) continue;
+          const Vec3 d = mesh.nodes.point(w) - mesh.nodes.point(v);
+          const double c2 = -d.normalized().dot(n);
+          if (c2 > bd || (c2 == bd && w < best)) { bd = c2; best = w; }
+        }
+      }
+      if (best != kNone && std::find(far.begin(), far.end(), best) == far.end()) far.push_back(best);
+    }
+    Vec3 x = mesh.nodes.point(v);
+    for (Index w : far) x += f * (mesh.nodes.point(w) - mesh.nodes.point(v));
+    out.nodes.set_point(copy[v], x);
+    rep.parents.insert(rep.parents.end(), far.begin(), far.end());
+    rep.parent_offsets.push_back(static_cast<Index>(rep.parents.size()));
+  }
+}
+
 }  // namespace
 
 Status pillow(const Mesh& mesh, const std::vector<Index>& shrink_set, const PillowOptions& options,
@@ -87,7 +139,13 @@ Status pillow(const Mesh& mesh, const std::vector<Index>& shrink_set, const Pill
     in[h] = 1;
   }
   const FaceTopology faces = build_faces(mesh.hexes, ctx);
-  std::vector<PillowQuad> surface = pillow_surface(faces, in, options.at_boundary);
+  std::vector<char> extra;
+  if (!options.boundary_sides.empty()) {
+    extra.assign(6 * static_cast<std::size_t>(nh), 0);
+    for (const auto& [h, s] : options.boundary_sides)
+      if (h >= 0 && h < nh && s >= 0 && s < 6) extra[6 * static_cast<std::size_t>(h) + s] = 1;
+  }
+  std::vector<PillowQuad> surface = pillow_surface(faces, in, options.at_boundary, extra);
   if (surface.empty()) return Status::BadInput("pillow: the shrink set has no boundary quad to pillow");
   for (PillowQuad& p : surface)
     for (int c = 0; c < 4; ++c) p.q[c] = mesh.hexes[p.hex][kHexFaces[p.side][c]];
@@ -123,6 +181,10 @@ Status pillow(const Mesh& mesh, const std::vector<Index>& shrink_set, const Pill
     const Index vol = mesh.blocks.empty() ? kNone : mesh.blocks[0].volume;
     out.nodes.set_owner(copy[v], {OwnerDim::kVolume, vol, 0.0, 0.0});
   }
+  PillowReport rep;
+  for (Index v = 0; v < nn; ++v)
+    if (copy[v] != kNone) rep.copied.push_back(v);
+  if (options.edge_fraction > 0) place_along_edges(mesh, surface, in, copy, options.edge_fraction, out, rep);
   // The shrink set takes the copies; one new hex per pillow quad, copy below and original above.
   for (Index h = 0; h < nh; ++h)
     if (in[h])
@@ -132,6 +194,7 @@ Status pillow(const Mesh& mesh, const std::vector<Index>& shrink_set, const Pill
     const Quad& q = p.q;
     out.hexes.push_back({copy[q[0]], copy[q[1]], copy[q[2]], copy[q[3]], q[0], q[1], q[2], q[3]});
     out.hex_block.push_back(p.hex < static_cast<Index>(mesh.hex_block.size()) ? mesh.hex_block[p.hex] : 0);
+    rep.source_hex.push_back(p.hex);
   }
   // Boundary sides of the shrink set moved to the pillow hexes' outer side.
   if (options.at_boundary && !mesh.side_sets.empty()) {
@@ -144,12 +207,11 @@ Status pillow(const Mesh& mesh, const std::vector<Index>& shrink_set, const Pill
         if (p != kNone) { ss.hex[i] = p; ss.side[i] = 5; }
       }
   }
-  Index moves = options.smoothing_passes > 0 ? smooth_copies(out, nn, options.smoothing_passes) : 0;
-  if (report) {
-    report->pillow_quads = static_cast<Index>(surface.size());
-    report->new_nodes = next - nn;
-    report->smoothing_moves = moves;
-  }
+  const bool smooth = options.smoothing_passes > 0 && options.edge_fraction <= 0;
+  rep.smoothing_moves = smooth ? smooth_copies(out, nn, options.smoothing_passes) : 0;
+  rep.pillow_quads = static_cast<Index>(surface.size());
+  rep.new_nodes = next - nn;
+  if (report) *report = std::move(rep);
   return Status::Ok();
 }
 

@@ -6,6 +6,7 @@
 // where they were: with at_boundary, the new sheet lies between the mesh boundary and the shrink
 // set, so the boundary keeps its nodes and owners (the standard boundary pillow).
 #pragma once
+#include <utility>
 #include <vector>
 
 #include "mesher/core/context.h"
@@ -23,12 +24,26 @@ struct PillowOptions {
   int smoothing_passes = 3;
   // Include the shrink set's faces on the mesh boundary in the pillow surface.
   bool at_boundary = true;
+  // With at_boundary false: these boundary sides (hex, side 0..5) of shrink-set hexes are in the
+  // pillow surface all the same (the sheet then ends on the boundary elsewhere).
+  std::vector<std::pair<Index, int>> boundary_sides;
+  // > 0: place the copies along the shrink set's hex edges instead (offset and smoothing are then
+  // not used): for each distinct outward normal of the node's pillow quads (clusters within 40
+  // degrees), the hex edge at the node, in a shrink-set hex, that points most against it; the copy
+  // is the node moved by edge_fraction of each of those edges. With 1/3 on a layer of hexes, the
+  // copies lie where a 3-subdivision of the hexes puts its nodes.
+  double edge_fraction = 0.0;
 };
 
 struct PillowReport {
   Index pillow_quads = 0;      // = new hexes
   Index new_nodes = 0;         // the copies
   Index smoothing_moves = 0;   // accepted smoothing moves
+  std::vector<Index> source_hex;  // per new hex: the shrink-set hex it lies on
+  std::vector<Index> copied;      // per copy (ids #nodes, #nodes + 1, ...): the node it copies
+  // With edge_fraction > 0, CSR per copy (in copy order): the far ends of the edges it was moved
+  // along (the copy is the node plus edge_fraction of each edge).
+  std::vector<Index> parent_offsets, parents;
 };
 
 // Pillows `shrink_set` (hex indices, any order, no repeats needed) of `mesh` into `out`. New hexes

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "mesher/core/quality.h"
 #include "mesher/core/validate.h"
 #include "tests/sheet/sheet_meshes.h"
@@ -51,6 +54,29 @@ TEST(Dice, OneSheetByThree) {
   DiceOptions bad;
   bad.sheets = {99};
   EXPECT_EQ(dice(m, bad, nullptr, out).code, StatusCode::kBadInput);
+}
+
+TEST(Dice, GradedCutsAlongOneSheet) {
+  const Mesh m = test::grid_mesh(1, 1, 2);  // z = 0, 1, 2
+  const SheetSet s = extract_sheets(m);
+  DiceOptions o;
+  o.copies = 3;
+  o.sheets = {s.hex_sheet[2]};  // the z sheet of hex 0
+  o.cuts = {0.1, 0.4};
+  Mesh out;
+  ASSERT_TRUE(dice(m, o, nullptr, out).ok());
+  EXPECT_EQ(out.num_hexes(), 1 + 3);  // the sheet is hex 0 alone; hex 1 is not crossed along z
+  EXPECT_EQ(out.nodes.size(), m.nodes.size() + 4 * 2);
+  expect_valid_conformal(out);
+  std::vector<long> z;
+  for (Index i = m.nodes.size(); i < out.nodes.size(); ++i) z.push_back(std::lround(out.nodes.z[i] * 100));
+  std::sort(z.begin(), z.end());
+  EXPECT_EQ(z.front(), 10);
+  EXPECT_EQ(z.back(), 40);
+  o.cuts = {0.5, 0.4};
+  EXPECT_EQ(dice(m, o, nullptr, out).code, StatusCode::kBadInput);
+  o.cuts = {0.5};
+  EXPECT_EQ(dice(m, o, nullptr, out).code, StatusCode::kBadInput);
 }
 
 TEST(Dice, SelfIntersectingSheet) {

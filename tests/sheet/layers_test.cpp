@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "mesher/core/quality.h"
@@ -30,6 +31,7 @@ TEST(Layers, GradedLayersOnTheTopOfABox) {
   o.count = 3;
   o.first_height = 0.1;
   o.ratio = 1.5;
+  o.make_room = false;  // the old nodes stay, so the levels below are exact
   Mesh out;
   LayerReport r;
   ASSERT_TRUE(insert_layers(m, top, o, &cad, out, &r).ok());
@@ -57,6 +59,42 @@ TEST(Layers, GradedLayersOnTheTopOfABox) {
   for (Index f : out.quad_face) known += f != kNone;
   EXPECT_EQ(known, out.num_quads());
   EXPECT_EQ(out.num_quads(), 24 + 4 * 2 * 3);
+}
+
+// Five layers 1.2 apart 1.49 deep in a grid of unit hexes: without room the top row of old hexes
+// is turned inside out; with make_room they are all valid, the layers exact and on the CAD.
+TEST(Layers, ThickLayersMakeRoomBehindTheSheet) {
+  Mesh m = test::grid_mesh(3, 3, 3);
+  const test::AnalyticCad cad = test::make_box(3, 3, 3);
+  test::own_by_box(m, cad, 3, 3, 3);
+  const std::vector<HexSide> top = boundary_sides_on_faces(m, {5});
+  ASSERT_EQ(top.size(), 9u);
+  LayerOptions o;
+  o.count = 5;
+  o.first_height = 0.2;
+  o.ratio = 1.2;
+  o.make_room = false;
+  o.improve = false;
+  Mesh crushed;
+  ASSERT_TRUE(insert_layers(m, top, o, &cad, crushed).ok());
+  Index invalid = 0;
+  for (Index h = 0; h < crushed.num_hexes(); ++h) invalid += !hex_valid_exact(crushed.hex_points(h));
+  EXPECT_EQ(invalid, 9);  // the old top row: 1.49 of its height 1 taken
+  o.make_room = true;
+  Mesh out;
+  LayerReport r;
+  ASSERT_TRUE(insert_layers(m, top, o, &cad, out, &r).ok());
+  EXPECT_TRUE(r.room.kept);
+  EXPECT_GT(r.room.moved, 0);
+  EXPECT_EQ(out.num_hexes(), 27 + 5 * 9);
+  EXPECT_NEAR(r.first_min, 0.2, 1e-9);
+  EXPECT_NEAR(r.first_max, 0.2, 1e-9);
+  EXPECT_NEAR(r.total_max, 0.2 * (std::pow(1.2, 5) - 1) / 0.2, 1e-9);
+  expect_valid_conformal(out);
+  EXPECT_NEAR(hex_quality(out).volume, 27.0, 1e-9);
+  const CadCheckReport c = check_cad(out, cad);
+  EXPECT_TRUE(c.ok()) << c.off_owner << " first " << c.first_off_owner;
+  EXPECT_LT(c.max_distance, 1e-12);
 }
 
 TEST(Layers, WithoutCadTheCopiesStayOnTheSidePlanes) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "mesher/core/quality.h"
 #include "mesher/core/validate.h"
 #include "mesher/sheet/dual.h"
@@ -96,6 +98,39 @@ TEST(Pillow, BadInput) {
   PillowOptions o;
   o.at_boundary = false;
   EXPECT_EQ(pillow(m, {0, 1}, o, out).code, StatusCode::kBadInput);
+}
+
+// A layer of 9 hexes in a 5 x 5 x 5 grid pillowed with the copies 1/3 along the hex edges: the
+// pillow sheet cuts the layer in three across it (the step of a 3-refinement), every copy at a
+// node of the 3-subdivision, 18 pillow hexes on the layer's two sides and 12 at its rim.
+TEST(Pillow, AlongEdgesCutsALayerInThree) {
+  const Mesh m = test::grid_mesh(5, 5, 5);
+  std::vector<Index> slab;
+  for (Index h = 0; h < m.num_hexes(); ++h) {
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& p : m.hex_points(h)) c += p / 8.0;
+    if (c.x() > 1 && c.x() < 2 && c.y() > 1 && c.y() < 4 && c.z() > 1 && c.z() < 4) slab.push_back(h);
+  }
+  ASSERT_EQ(slab.size(), 9u);
+  PillowOptions o;
+  o.at_boundary = false;
+  o.edge_fraction = 1.0 / 3.0;
+  Mesh out;
+  PillowReport r;
+  ASSERT_TRUE(pillow(m, slab, o, out, {}, &r).ok());
+  EXPECT_EQ(out.num_hexes(), 125 + 30);
+  EXPECT_EQ(r.source_hex.size(), 30u);
+  ASSERT_EQ(r.copied.size(), 32u);
+  for (Index h = 0; h < out.num_hexes(); ++h) ASSERT_TRUE(hex_valid_exact(out.hex_points(h))) << h;
+  EXPECT_TRUE(check_conformity(out).ok());
+  EXPECT_NEAR(hex_quality(out).volume, 125.0, 1e-9);
+  for (std::size_t k = 0; k < r.copied.size(); ++k) {
+    const Vec3 p = out.nodes.point(m.nodes.size() + static_cast<Index>(k)) * 3.0;
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(p[a], std::round(p[a]), 1e-12) << k;
+    EXPECT_EQ(r.parent_offsets[k + 1] - r.parent_offsets[k],
+              1 + (m.nodes.y[r.copied[k]] == 1 || m.nodes.y[r.copied[k]] == 4) +
+                  (m.nodes.z[r.copied[k]] == 1 || m.nodes.z[r.copied[k]] == 4));
+  }
 }
 
 }  // namespace
