@@ -19,7 +19,7 @@ struct LayersArgs {
   std::string mesh, output, cad, json, face_type;
   std::vector<Index> faces;
   int count = 1;
-  double first_height = 0, ratio = 1.0;
+  double first_height = 0, ratio = 1.0, min_sj = 0.1;
   int threads = 1;
   bool no_improve = false;
 };
@@ -55,6 +55,8 @@ int run_layers(const LayersArgs& a) {
   o.count = a.count;
   o.first_height = a.first_height;
   o.ratio = a.ratio;
+  o.improve = !a.no_improve;
+  o.improve_min_sj = a.min_sj;
   Mesh out;
   LayerReport r;
   s = insert_layers(in.mesh, sides, o, in.has_cad ? &in.cad : nullptr, out, &r, ctx);
@@ -80,7 +82,13 @@ int run_layers(const LayersArgs& a) {
                  {"first_layer", {{"min", r.first_min}, {"max", r.first_max}, {"mean", r.first_mean},
                                   {"max_rel_error", std::max(std::abs(r.first_min - h),
                                                              std::abs(r.first_max - h)) / h}}},
-                 {"deepest", r.total_max}};
+                 {"deepest", r.total_max},
+                 {"room", {{"moved", r.room.moved}, {"kept", r.room.kept},
+                           {"invalid_before", r.room.invalid_before},
+                           {"invalid_after", r.room.invalid_after}}},
+                 {"improve_behind", {{"run", r.improved}, {"min_sj_target", a.min_sj},
+                                     {"invalid_before", r.invalid_before_improve},
+                                     {"invalid_after", r.invalid_after_improve}}}};
   if (in.has_cad) j["association"] = in.association;
   if (!improved.is_null()) j["improve"] = improved;
   add_resources(j, clock);
@@ -107,6 +115,8 @@ void add_layers(CLI::App& app, Runner& run) {
       ->check(CLI::PositiveNumber);
   c->add_option("--cad", a->cad, "CAD file the mesh was made from");
   c->add_flag("--no-improve", a->no_improve, "Do not run improve_hex_mesh on invalid hexes");
+  c->add_option("--improve-min-sj", a->min_sj, "Behind the layers, improve hexes below this scaled "
+                "Jacobian (layer nodes held; default 0.1; 0: untangle only)")->check(CLI::Range(0.0, 0.9));
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->callback([a, &run] { run = [a] { return run_layers(*a); }; });
