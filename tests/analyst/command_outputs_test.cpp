@@ -47,8 +47,8 @@ TEST(MeshOrder2, Hex20OfGeodeMeshInEveryFormatIsReadBackAndOnTheCad) {
     outs.push_back((dir / (std::string("o2") + ext)).string());
     const std::string js = outs.back() + ".json";
     const test::RunResult r = test::run_geode(
-        {"mesh", model, "-o", outs.back(), "--hexes", "600", "--improve-rounds", "1", "--order", "2",
-         "--json", js, "--quiet"},
+        {"mesh", model, "-o", outs.back(), "--scheme", "geode", "--hexes", "600", "--improve-rounds",
+         "1", "--order", "2", "--json", js, "--quiet"},
         dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err, "") << "--quiet prints nothing on success";
@@ -57,6 +57,8 @@ TEST(MeshOrder2, Hex20OfGeodeMeshInEveryFormatIsReadBackAndOnTheCad) {
   const nlohmann::json& j = sums[0];
   const long hexes = j["hexes"].get<long>();
   ASSERT_GT(hexes, 100);
+  // Routing would sweep the cylinder: the issue asks for the hex20 of a Geode mesh.
+  EXPECT_EQ(j["blocks"][0]["scheme"], "geode");
   EXPECT_EQ(j["quality"]["invalid"], 0);
   const nlohmann::json& o2 = j["order2"];
   EXPECT_EQ(o2["elements"], "hex20");
