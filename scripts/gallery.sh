@@ -39,7 +39,7 @@ EOF
   echo "gallery: $OUT/$1.png" >&2
 }
 
-# The three-part sample assembly, all hexes (Geode on every volume, conformal across shared faces).
+# The three-part sample assembly, all hexes (block mapped, boss swept, base by Geode; conformal).
 if [ -n "${ASSEMBLY_REPORT:-}" ]; then
   cp "$ASSEMBLY_REPORT" "$WORK/assembly3.html"
 else
