@@ -63,12 +63,7 @@ bool add_checks(const CadModel& cad, const Mesh& mesh, const HexQuality& hq, con
                      {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes}};
   j["boundary"] = {{"closed", w.ok()}, {"faces", w.faces}, {"open_edges", w.open_edges},
                    {"euler_characteristic", w.euler_characteristic}};
-  j["cad_distance"] = {{"max_rel", d.max_distance}, {"mean_rel", d.mean_distance},
-                       {"max_abs", d.max_distance * d.bbox_diagonal},
-                       {"nodes", d.boundary_nodes}, {"worst_node", d.worst_node},
-                       {"projection_failures", d.projection_failures},
-                       {"owned_nodes", d.owned_nodes}, {"off_owner", d.off_owner},
-                       {"max_owner_error_rel", d.max_owner_error}};
+  j["cad_distance"] = cad_distance_json(d);
   double cad_volume = 0.0;
   for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
   j["volume"] = {{"mesh", hq.volume}, {"cad", cad_volume},

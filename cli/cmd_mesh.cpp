@@ -201,11 +201,7 @@ nlohmann::json checks_json(const CadModel& cad, const Mesh& mesh, const Context&
                           {"duplicate_hexes", c.duplicate_hexes}}},
           {"watertight", {{"ok", w.ok()}, {"boundary_faces", w.faces}, {"open_edges", w.open_edges},
                           {"euler_characteristic", w.euler_characteristic}}},
-          {"cad_distance", {{"max_rel", d.max_distance}, {"mean_rel", d.mean_distance},
-                            {"nodes", d.boundary_nodes}, {"worst_node", d.worst_node},
-                            {"projection_failures", d.projection_failures},
-                            {"owned_nodes", d.owned_nodes}, {"off_owner", d.off_owner},
-                            {"max_owner_error_rel", d.max_owner_error}}}};
+          {"cad_distance", cad_distance_json(d)}};
 }
 
 double children_peak_rss_mb() {

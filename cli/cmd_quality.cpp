@@ -33,12 +33,7 @@ void add_cad_figures(const CadModel& cad, const Mesh& mesh, const HexQuality* hq
   CadCheckOptions co;
   co.bbox_diagonal = cad.bbox().diagonal();
   CadCheckReport d = check_cad(mesh, cad, co, ctx);
-  j["cad_distance"] = {{"max_rel", d.max_distance}, {"mean_rel", d.mean_distance},
-                       {"max_abs", d.max_distance * d.bbox_diagonal},
-                       {"nodes", d.boundary_nodes}, {"worst_node", d.worst_node},
-                       {"projection_failures", d.projection_failures},
-                       {"owned_nodes", d.owned_nodes}, {"off_owner", d.off_owner},
-                       {"max_owner_error_rel", d.max_owner_error}};
+  j["cad_distance"] = cad_distance_json(d);
   if (hq) {
     double cad_volume = 0.0;
     for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;

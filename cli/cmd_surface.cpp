@@ -82,11 +82,7 @@ nlohmann::json cad_distance_json(const CadModel& cad, const Mesh& mesh, const Co
   CadCheckOptions co;
   co.bbox_diagonal = cad.bbox().diagonal();
   const CadCheckReport d = check_cad(mesh, cad, co, ctx);
-  return {{"max_rel", d.max_distance}, {"mean_rel", d.mean_distance},
-          {"max_abs", d.max_distance * d.bbox_diagonal}, {"nodes", d.boundary_nodes},
-          {"worst_node", d.worst_node}, {"projection_failures", d.projection_failures},
-          {"owned_nodes", d.owned_nodes}, {"off_owner", d.off_owner},
-          {"max_owner_error_rel", d.max_owner_error}};
+  return cli::cad_distance_json(d);  // the summary's one cad_distance object
 }
 
 nlohmann::json pipeline_json(const CadModel& cad, const SurfaceMeshReport& r) {

@@ -52,6 +52,14 @@ nlohmann::json StageClock::memory_json() const {
   return j;
 }
 
+nlohmann::json cad_distance_json(const CadCheckReport& d) {
+  return {{"max_rel", d.max_distance}, {"mean_rel", d.mean_distance},
+          {"max_abs", d.max_distance * d.bbox_diagonal}, {"nodes", d.boundary_nodes},
+          {"worst_node", d.worst_node}, {"projection_failures", d.projection_failures},
+          {"owned_nodes", d.owned_nodes}, {"off_owner", d.off_owner},
+          {"max_owner_error_rel", d.max_owner_error}};
+}
+
 nlohmann::json stats_json(const Stats& s) {
   nlohmann::json hist = nlohmann::json::array();
   for (std::size_t b = 0; b < s.histogram.size(); ++b) {

@@ -10,6 +10,7 @@
 
 #include "mesher/core/mesh.h"
 #include "mesher/core/quality.h"
+#include "mesher/core/validate.h"
 
 namespace geode::cli {
 
@@ -35,6 +36,8 @@ class StageClock {
 double peak_rss_mb();
 
 nlohmann::json stats_json(const Stats& s);
+// The summary's `cad_distance` object (README "JSON summary") from a check_cad report.
+nlohmann::json cad_distance_json(const CadCheckReport& d);
 // `input`, `nodes`, `hexes`, `quads`, `blocks`, and `quality` (hexes) or `quad_quality` (quads).
 nlohmann::json mesh_summary(const std::string& input, const Mesh& mesh, const HexQuality* hq,
                             const QuadQuality* qq);
