@@ -31,20 +31,9 @@ struct RefineArgs {
 
 // The hexes of --region: "box:x0,y0,z0,x1,y1,z1" or "face:ID,ID,...".
 Status region_hexes(const std::string& spec, const Mesh& mesh, std::vector<Index>& hexes) {
-  const auto colon = spec.find(':');
-  const std::string kind = spec.substr(0, colon);
+  std::string kind;
   std::vector<double> v;
-  try {
-    std::size_t at = colon == std::string::npos ? spec.size() : colon + 1;
-    while (at < spec.size()) {
-      std::size_t end = spec.find(',', at);
-      if (end == std::string::npos) end = spec.size();
-      v.push_back(std::stod(spec.substr(at, end - at)));
-      at = end + 1;
-    }
-  } catch (const std::exception&) {
-    return Status::BadInput("--region " + spec + ": a value is not a number");
-  }
+  if (Status s = parse_spec("--region", spec, kind, v); !s.ok()) return s;
   if (kind == "box" && v.size() == 6) {
     hexes = hexes_in_box(mesh, Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5]));
   } else if (kind == "face" && !v.empty()) {

@@ -16,24 +16,6 @@
 namespace geode::cli {
 namespace {
 
-// "kind:v,v,..." into its kind and numbers.
-Status parse_spec(const std::string& spec, std::string& kind, std::vector<double>& v) {
-  const auto colon = spec.find(':');
-  if (colon == std::string::npos) return Status::BadInput("--around " + spec + ": expected KIND:...");
-  kind = spec.substr(0, colon);
-  try {
-    for (std::size_t at = colon + 1; at < spec.size();) {
-      std::size_t end = spec.find(',', at);
-      if (end == std::string::npos) end = spec.size();
-      v.push_back(std::stod(spec.substr(at, end - at)));
-      at = end + 1;
-    }
-  } catch (const std::exception&) {
-    return Status::BadInput("--around " + spec + ": a value is not a number");
-  }
-  return Status::Ok();
-}
-
 nlohmann::json around_json(const RefineAroundArgs& a, const AdaptReport& r, const Mesh& in) {
   const CutReport& c = r.cut;
   return {{"input", a.mesh}, {"input_hexes", in.num_hexes()}, {"around", a.around},
@@ -57,7 +39,11 @@ int run_refine_around(const RefineAroundArgs& a) {
   ctx.threads = a.threads;
   std::string kind;
   std::vector<double> v;
-  Status s = parse_spec(a.around, kind, v);
+  if (a.around.find(':') == std::string::npos) {
+    error_line("--around " + a.around + ": expected KIND:...");
+    return 1;
+  }
+  Status s = parse_spec("--around", a.around, kind, v);
   if (!s.ok()) { error_line(s.message); return 1; }
   if (!((kind == "plane" && v.size() == 6) || (kind == "face" && !v.empty()))) {
     error_line("--around " + a.around + ": expected plane:px,py,pz,nx,ny,nz or face:ID,...");

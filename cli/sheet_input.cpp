@@ -1,5 +1,7 @@
 #include "cli/sheet_input.h"
 
+#include <exception>
+
 #include "cli/command.h"
 #include "cli/load.h"
 #include "mesher/core/quality.h"
@@ -61,6 +63,24 @@ bool report_invalid(const std::string& output, const HexQuality& hq) {
   error_line(output + ": the result has " + std::to_string(hq.inverted) + " inverted and " +
              std::to_string(hq.invalid) + " invalid hexes");
   return true;
+}
+
+Status parse_spec(const std::string& option, const std::string& spec, std::string& kind,
+                  std::vector<double>& values) {
+  const auto colon = spec.find(':');
+  kind = spec.substr(0, colon);
+  try {
+    std::size_t at = colon == std::string::npos ? spec.size() : colon + 1;
+    while (at < spec.size()) {
+      std::size_t end = spec.find(',', at);
+      if (end == std::string::npos) end = spec.size();
+      values.push_back(std::stod(spec.substr(at, end - at)));
+      at = end + 1;
+    }
+  } catch (const std::exception&) {
+    return Status::BadInput(option + " " + spec + ": a value is not a number");
+  }
+  return Status::Ok();
 }
 
 }  // namespace geode::cli

@@ -3,6 +3,7 @@
 // (mesher/sheet/associate.h).
 #pragma once
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +31,11 @@ Status load_sheet_input(const std::string& mesh_path, const std::string& cad_pat
 // test, with the nodes from `first_held` on held fixed (given a vertex owner for the run and their
 // owners restored after; kNone: none held), and returns its figures for the summary.
 nlohmann::json improve_invalid(Mesh& mesh, const CadQuery* cad, Index first_held, const Context& ctx);
+
+// A region or surface spec "KIND:v,v,..." of `option` (--region, --around) split into its kind and
+// numbers; without a colon, kind is the whole spec and there are no numbers.
+Status parse_spec(const std::string& option, const std::string& spec, std::string& kind,
+                  std::vector<double>& values);
 
 // The invalid and inverted counts of the summary and a message when any hex is invalid.
 bool report_invalid(const std::string& output, const HexQuality& hq);
