@@ -2,8 +2,10 @@
 // default) of any all-hex mesh into N copies (mesher/sheet/dice.h) and writes the result with the
 // quality summary. `--region box:x0,y0,z0,x1,y1,z1` or `--region face:ID,...` (CAD faces, with
 // --cad or the face ids the file carries) dices the sheets through the region instead
-// (mesher/sheet/refine_region.h; N defaults to 2). `--cad` associates the mesh with its CAD and
-// projects new boundary nodes onto it. Exits 3 (after writing) when a hex of the result is invalid
+// (mesher/sheet/refine_region.h; N defaults to 2); `--region-mode local` refines the region
+// alone by 3 with dual sheet insertion instead (mesher/sheet/refine_local.h: the hexes outside
+// keep their nodes; experimental: valid on blocks of a grid, not yet on Geode meshes). `--cad`
+// associates the mesh with its CAD and projects new boundary nodes onto it. Exits 3 (after writing) when a hex of the result is invalid
 // by the exact test.
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -16,13 +18,14 @@
 #include "io/mesh_io.h"
 #include "mesher/core/quality.h"
 #include "mesher/sheet/dice.h"
+#include "mesher/sheet/refine_local.h"
 #include "mesher/sheet/refine_region.h"
 
 namespace geode::cli {
 namespace {
 
 struct RefineArgs {
-  std::string mesh, output, json, cad, region;
+  std::string mesh, output, json, cad, region, region_mode = "sheets";
   std::string around;  // --around (cli/refine_around.h)
   int dice = 0;
   std::vector<Index> sheets;
@@ -70,10 +73,21 @@ int run_refine(const RefineArgs& a) {
   Mesh out;
   DiceReport report;
   RegionRefineReport rr;
+  LocalRefineReport lr;
+  const bool local = !a.region.empty() && a.region_mode == "local";
+  if (local && a.dice > 0 && a.dice != 3) {
+    error_line("refine --region: the local refinement is by 3 (give --dice 3 or none, or "
+               "--region-mode sheets)");
+    return 1;
+  }
   if (!a.region.empty()) {
     std::vector<Index> hexes;
     s = region_hexes(a.region, mesh, hexes);
-    if (s.ok()) s = refine_region(mesh, topo, hexes, a.dice > 0 ? a.dice : 2, cad, out, &rr, ctx);
+    if (s.ok() && local) {
+      s = refine_region_local(mesh, hexes, cad, LocalRefineOptions{}, out, &lr, ctx);
+    } else if (s.ok()) {
+      s = refine_region(mesh, topo, hexes, a.dice > 0 ? a.dice : 2, cad, out, &rr, ctx);
+    }
     report = rr.dice;
   } else {
     DiceOptions o;
@@ -85,7 +99,9 @@ int run_refine(const RefineArgs& a) {
   // New boundary nodes projected onto a curved CAD can leave a hex invalid next to it: untangle
   // those (improve_hex_mesh, boundary nodes sliding on the CAD) before judging the result.
   clock.start("improve");
-  const nlohmann::json improved = improve_invalid(out, cad, kNone, ctx);
+  // (The local refinement untangles its own result with the outside held: not again here.)
+  const nlohmann::json improved =
+      local ? nlohmann::json{{"run", false}} : improve_invalid(out, cad, kNone, ctx);
   clock.start("quality");
   const HexQuality hq = hex_quality(out, ctx);
   clock.start("write");
@@ -103,12 +119,22 @@ int run_refine(const RefineArgs& a) {
                  {"new_hex_nodes", report.new_hex_nodes},
                  {"projected", report.projected},
                  {"projection_failures", report.projection_failures}};
-  if (!a.region.empty()) {
+  if (local) {
+    j["refine"]["dice"] = 3;
+    j["refine"]["sheets_diced"] = 0;
+    j["refine"]["region"] = {{"spec", a.region}, {"mode", "local"}, {"hexes", lr.region_hexes},
+                             {"sheets_pillowed", lr.sheets}, {"new_hexes", lr.new_hexes},
+                             {"outside_changed", lr.outside_changed},
+                             {"projection_failures", lr.projection_failures},
+                             {"improved", lr.improved},
+                             {"invalid_before_improve", lr.invalid_before_improve},
+                             {"invalid_after_improve", lr.invalid_after_improve}};
+  } else if (!a.region.empty()) {
     j["refine"]["dice"] = a.dice > 0 ? a.dice : 2;
     j["refine"]["sheets_diced"] = rr.sheets;
     j["refine"]["region"] = {{"spec", a.region}, {"hexes", rr.region_hexes},
                              {"touched_hexes", rr.touched_hexes},
-                             {"outside_touched", rr.outside_touched}};
+                             {"outside_touched", rr.outside_touched}, {"mode", "sheets"}};
   }
   if (in.has_cad) j["association"] = in.association;
   j["improve"] = improved;
@@ -127,13 +153,17 @@ int run_refine(const RefineArgs& a) {
 
 void add_refine(CLI::App& app, Runner& run) {
   auto a = std::make_shared<RefineArgs>();
-  CLI::App* c = app.add_subcommand("refine", "Refine a hex mesh by dicing its dual sheets");
+  CLI::App* c = app.add_subcommand("refine", "Refine a hex mesh: dice its dual sheets, or refine a region");
   c->add_option("mesh", a->mesh, "Mesh file (.exo/.e, .vtu, .msh, .inp)")->required();
   c->add_option("-o,--output", a->output, "Output mesh file (format from the extension)")->required();
   c->add_option("--dice", a->dice, "Split each chosen sheet into N copies (all sheets by N: N^3 "
                 "times the hexes); default 2 with --region")->check(CLI::Range(1, 64));
-  c->add_option("--region", a->region, "Dice the sheets through a region: box:x0,y0,z0,x1,y1,z1 "
-                "(hex centroids) or face:ID,... (hexes on those CAD faces)");
+  c->add_option("--region", a->region, "Refine a region: box:x0,y0,z0,x1,y1,z1 (hex centroids) or "
+                "face:ID,... (hexes on those CAD faces)");
+  c->add_option("--region-mode", a->region_mode, "sheets (default): dice the whole sheets through the "
+                "region; local (experimental): 3-refinement of the region alone by dual sheet "
+                "insertion, the rest unchanged (exits 3 when the untangling leaves a hex invalid)")
+      ->check(CLI::IsMember({"local", "sheets"}));
   c->add_option("--cad", a->cad, "CAD file the mesh was made from: boundary nodes associated, new "
                 "boundary nodes projected onto it");
   c->add_option("--sheets", a->sheets, "Sheet ids to dice, comma separated (as `geode sheets` "

@@ -79,11 +79,31 @@ Index smooth_copies(Mesh& m, Index first_copy, int passes) {
   return moves;
 }
 
+// The far end of the hex edge at v, in a shrink-set hex, that points most against n (ties: the
+// lowest node id); kNone when v has no shrink-set hex.
+Index edge_against(const Mesh& mesh, const NodeHexes& nh, const std::vector<char>& in, Index v,
+                   const Vec3& n) {
+  Index best = kNone;
+  double bd = -2;
+  for (Index i = nh.offsets[v]; i < nh.offsets[v + 1]; ++i) {
+    const Hex& h = mesh.hexes[nh.hexes[i]];
+    if (!in[nh.hexes[i]]) continue;
+    for (const auto& e : kHexEdges) {
+      const Index w = h[e[0]] == v ? h[e[1]] : h[e[1]] == v ? h[e[0]] : kNone;
+      if (w == kNone) continue;
+      const Vec3 d = mesh.nodes.point(w) - mesh.nodes.point(v);
+      const double c2 = -d.normalized().dot(n);
+      if (c2 > bd || (c2 == bd && w < best)) { bd = c2; best = w; }
+    }
+  }
+  return best;
+}
+
 // Copies along the shrink set's hex edges (PillowOptions::edge_fraction). `copy` maps a surface
 // node to its copy id (>= nn), others kNone.
 void place_along_edges(const Mesh& mesh, const std::vector<PillowQuad>& surface,
                        const std::vector<char>& in, const std::vector<Index>& copy, double f,
-                       Mesh& out, PillowReport& rep) {
+                       bool follow_folds, Mesh& out, PillowReport& rep) {
   const Index nn = mesh.nodes.size();
   const NodeHexes nh = node_to_hex(mesh.hexes, nn);
   std::vector<std::vector<Vec3>> normals(out.nodes.size() - nn);
@@ -102,21 +122,18 @@ void place_along_edges(const Mesh& mesh, const std::vector<PillowQuad>& surface,
   for (Index v = 0; v < nn; ++v) {
     if (copy[v] == kNone) continue;
     std::vector<Index> far;
-    for (const Vec3& c : normals[copy[v] - nn]) {
-      const Vec3 n = c.normalized();
-      Index best = kNone;
-      double bd = -2;
-      for (Index i = nh.offsets[v]; i < nh.offsets[v + 1]; ++i) {
-        const Hex& h = mesh.hexes[nh.hexes[i]];
-        if (!in[nh.hexes[i]]) continue;
-        for (const auto& e : kHexEdges) {
-          const Index w = h[e[0]] == v ? h[e[1]] : h[e[1]] == v ? h[e[0]] : kNone;
-          if (w == kNone) continue;
-          const Vec3 d = mesh.nodes.point(w) - mesh.nodes.point(v);
-          const double c2 = -d.normalized().dot(n);
-          if (c2 > bd || (c2 == bd && w < best)) { bd = c2; best = w; }
-        }
-      }
+    std::vector<Vec3> dirs;
+    for (const Vec3& c : normals[copy[v] - nn]) dirs.push_back(c.normalized());
+    if (follow_folds && dirs.size() > 1) {
+      Vec3 mean = Vec3::Zero();
+      for (const Vec3& d : dirs) mean += d;
+      const Index w = edge_against(mesh, nh, in, v, mean.normalized());
+      if (w != kNone && -(mesh.nodes.point(w) - mesh.nodes.point(v)).normalized().dot(mean.normalized()) >
+                            std::cos(10.0 * M_PI / 180.0))
+        dirs.assign(1, mean.normalized());
+    }
+    for (const Vec3& n : dirs) {
+      const Index best = edge_against(mesh, nh, in, v, n);
       if (best != kNone && std::find(far.begin(), far.end(), best) == far.end()) far.push_back(best);
     }
     Vec3 x = mesh.nodes.point(v);
@@ -184,7 +201,7 @@ Status pillow(const Mesh& mesh, const std::vector<Index>& shrink_set, const Pill
   PillowReport rep;
   for (Index v = 0; v < nn; ++v)
     if (copy[v] != kNone) rep.copied.push_back(v);
-  if (options.edge_fraction > 0) place_along_edges(mesh, surface, in, copy, options.edge_fraction, out, rep);
+  if (options.edge_fraction > 0) place_along_edges(mesh, surface, in, copy, options.edge_fraction, options.follow_folds, out, rep);
   // The shrink set takes the copies; one new hex per pillow quad, copy below and original above.
   for (Index h = 0; h < nh; ++h)
     if (in[h])

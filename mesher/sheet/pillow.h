@@ -33,6 +33,12 @@ struct PillowOptions {
   // is the node moved by edge_fraction of each of those edges. With 1/3 on a layer of hexes, the
   // copies lie where a 3-subdivision of the hexes puts its nodes.
   double edge_fraction = 0.0;
+  // With edge_fraction > 0 and two or more normal clusters at a node: when a hex edge at the node
+  // points against the clusters' mean normal within 10 degrees (the fold edge an earlier pillow
+  // left there), the copy moves along that one edge instead of one edge per cluster. Nested
+  // pillows then stay inside the folds of the earlier ones instead of landing on their copies
+  // (refine_local.h).
+  bool follow_folds = false;
 };
 
 struct PillowReport {

@@ -72,7 +72,7 @@ TEST_F(SheetCli, FixBoundaryRemovesTheFold) {
 TEST_F(SheetCli, RefineRegionDicesItsSheets) {
   const fs::path in = write_row(dir_, 4, false), out = dir_ / "refined.vtu";
   const test::RunResult r = test::run_geode({"refine", in.string(), "-o", out.string(), "--region",
-                                             "box:0,0,0,1,1,1", "--json", "-"}, dir_);
+                                             "box:0,0,0,1,1,1", "--region-mode", "sheets", "--json", "-"}, dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The x sheet through hex 0 is hex 0 alone; its y and z sheets hold the whole row: hex 0 is
   // split 2 x 2 x 2, the other three 1 x 2 x 2.
