@@ -99,6 +99,25 @@ Index edge_against(const Mesh& mesh, const NodeHexes& nh, const std::vector<char
   return best;
 }
 
+// The smallest extent along -n of the hex edges at v, in shrink-set hexes, that point within 60
+// degrees of -n (0 when none does): how deep the shallowest cell at v reaches into the set.
+double inward_depth(const Mesh& mesh, const NodeHexes& nh, const std::vector<char>& in, Index v,
+                    const Vec3& n) {
+  double depth = 0;
+  for (Index i = nh.offsets[v]; i < nh.offsets[v + 1]; ++i) {
+    if (!in[nh.hexes[i]]) continue;
+    const Hex& h = mesh.hexes[nh.hexes[i]];
+    for (const auto& e : kHexEdges) {
+      const Index w = h[e[0]] == v ? h[e[1]] : h[e[1]] == v ? h[e[0]] : kNone;
+      if (w == kNone) continue;
+      const Vec3 d = mesh.nodes.point(w) - mesh.nodes.point(v);
+      const double a = -d.dot(n);
+      if (a > 0.5 * d.norm() && (depth == 0 || a < depth)) depth = a;
+    }
+  }
+  return depth;
+}
+
 // Copies along the shrink set's hex edges (PillowOptions::edge_fraction). `copy` maps a surface
 // node to its copy id (>= nn), others kNone.
 void place_along_edges(const Mesh& mesh, const std::vector<PillowQuad>& surface,
@@ -122,22 +141,17 @@ void place_along_edges(const Mesh& mesh, const std::vector<PillowQuad>& surface,
   for (Index v = 0; v < nn; ++v) {
     if (copy[v] == kNone) continue;
     std::vector<Index> far;
-    std::vector<Vec3> dirs;
-    for (const Vec3& c : normals[copy[v] - nn]) dirs.push_back(c.normalized());
-    if (follow_folds && dirs.size() > 1) {
-      Vec3 mean = Vec3::Zero();
-      for (const Vec3& d : dirs) mean += d;
-      const Index w = edge_against(mesh, nh, in, v, mean.normalized());
-      if (w != kNone && -(mesh.nodes.point(w) - mesh.nodes.point(v)).normalized().dot(mean.normalized()) >
-                            std::cos(10.0 * M_PI / 180.0))
-        dirs.assign(1, mean.normalized());
-    }
-    for (const Vec3& n : dirs) {
-      const Index best = edge_against(mesh, nh, in, v, n);
-      if (best != kNone && std::find(far.begin(), far.end(), best) == far.end()) far.push_back(best);
-    }
     Vec3 x = mesh.nodes.point(v);
-    for (Index w : far) x += f * (mesh.nodes.point(w) - mesh.nodes.point(v));
+    for (const Vec3& c : normals[copy[v] - nn]) {
+      const Vec3 n = c.normalized();
+      const Index best = edge_against(mesh, nh, in, v, n);
+      if (best == kNone || std::find(far.begin(), far.end(), best) != far.end()) continue;
+      far.push_back(best);
+      const Vec3 e = mesh.nodes.point(best) - mesh.nodes.point(v);
+      const double depth = follow_folds ? inward_depth(mesh, nh, in, v, n) : 0.0;
+      if (follow_folds && depth > 0 && -e.dot(n) > 0) x += e * (f * depth / -e.dot(n));
+      else x += f * e;
+    }
     out.nodes.set_point(copy[v], x);
     rep.parents.insert(rep.parents.end(), far.begin(), far.end());
     rep.parent_offsets.push_back(static_cast<Index>(rep.parents.size()));

@@ -33,11 +33,12 @@ struct PillowOptions {
   // is the node moved by edge_fraction of each of those edges. With 1/3 on a layer of hexes, the
   // copies lie where a 3-subdivision of the hexes puts its nodes.
   double edge_fraction = 0.0;
-  // With edge_fraction > 0 and two or more normal clusters at a node: when a hex edge at the node
-  // points against the clusters' mean normal within 10 degrees (the fold edge an earlier pillow
-  // left there), the copy moves along that one edge instead of one edge per cluster. Nested
-  // pillows then stay inside the folds of the earlier ones instead of landing on their copies
-  // (refine_local.h).
+  // With edge_fraction > 0: the move along each chosen edge is scaled so that it goes
+  // edge_fraction of the shallowest cell at the node into the shrink set (the smallest extent
+  // along the inward normal of the node's shrink-set hex edges within 60 degrees of it) rather
+  // than edge_fraction of the chosen edge. Nested pillows then stay inside the thin folds an
+  // earlier pillow left instead of landing on its copies (refine_local.h). The copy is then not
+  // exactly the node plus edge_fraction of its `parents` edges.
   bool follow_folds = false;
 };
 

@@ -15,22 +15,23 @@
 // by the owner rule (owner_rule.h) from the node and the edges they moved along, and are projected
 // onto the CAD when one is given.
 //
-// Placement: the copies move by `fraction` along the hex edges at the node (pillow.h
-// edge_fraction, with follow_folds so a nested pillow stays inside the fold of an earlier one).
-// That is exact for the first direction but not for the later ones: where the pillow sheets of
-// two or three directions fold at the border of R, some new hexes come out flat or inverted (on a
-// 3 x 3 x 3 block of a unit grid, 192 of 779). improve_hex_mesh (volume/improve.h) then untangles
-// them, with every node of the hexes outside R held fixed (so the outside is unchanged) and
-// boundary nodes sliding on their CAD owners. This is not Schneiders' template set: the border
-// hexes of R get nested pillow layers rather than the 1-node / edge / face templates, and their
-// quality is what the untangling reaches (report.invalid_after_improve says whether it did).
+// Placement: the copies move along the hex edges at the node (pillow.h edge_fraction, with
+// follow_folds: `fraction` of the shallowest cell at the node, so a nested pillow stays inside
+// the fold of an earlier one). That is exact for the first direction but not for the later ones:
+// where the pillow sheets of two or three directions fold at the border of R, some new hexes come
+// out flat or inverted (on a 3 x 3 x 3 block of a unit grid, 60 of 779). improve_hex_mesh
+// (volume/improve.h) then untangles them, with every node of the hexes outside R held fixed (so
+// the outside is unchanged) and boundary nodes sliding on their CAD owners. This is not
+// Schneiders' template set: the border hexes of R get nested pillow layers rather than the
+// 1-node / edge / face templates, and their quality is what the untangling reaches
+// (report.invalid_after_improve says whether it did).
 //
 // NOT DONE: valid on blocks of a grid (tests/sheet/refine_local_test.cpp), but on a Geode mesh
-// the edge-fraction placement leaves most new hexes inverted and the untangling does not recover
-// (cylinder, 5,072 hexes, a 459-hex box region: 5,919 of 16,788 invalid before improve, 56
-// after); a region one hex thick without a CAD (its boundary nodes cannot slide) stays invalid
-// too. What is missing is a placement that is valid by construction (the nodes' reference
-// coordinates in their original hex), or Schneiders' templates.
+// most new hexes come out inverted and the untangling does not recover them all (cylinder, 5,072
+// hexes, a 459-hex box region: 4,262 of 16,788 invalid before improve, 69 after); one hex in the
+// middle of a row of three, without a CAD (its boundary nodes cannot slide), keeps 2 flat hexes.
+// What is missing is a placement valid by construction (each node's reference coordinates in its
+// original hex), or Schneiders' templates.
 #pragma once
 #include <vector>
 

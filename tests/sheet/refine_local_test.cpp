@@ -66,8 +66,9 @@ TEST(RefineLocal, InnerBlockOfAGrid) {
   }
   EXPECT_EQ(in_centre, 27);
   EXPECT_EQ(outside, 125 - 27);  // every new hex lies inside the region
-  std::printf("inner block: %d hexes, min SJ %.4f\n", static_cast<int>(out.num_hexes()),
-              hex_quality(out).sj.min);
+  std::printf("inner block: %d hexes, min SJ %.4f, invalid before improve %d\n",
+              static_cast<int>(out.num_hexes()), hex_quality(out).sj.min,
+              static_cast<int>(r.invalid_before_improve));
 }
 
 // A corner block touching the boundary: the sheets end on it, so its boundary quads are cut
