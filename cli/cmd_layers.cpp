@@ -78,6 +78,7 @@ int run_layers(const LayersArgs& a) {
                  {"count", a.count}, {"first_height", h}, {"ratio", a.ratio},
                  {"pillow_quads", r.pillow_quads}, {"new_hexes", r.new_hexes},
                  {"new_nodes", r.new_nodes}, {"border_nodes", r.border_nodes},
+                 {"interface_quads", r.interface_quads},
                  {"projection_failures", r.projection_failures},
                  {"first_layer", {{"min", r.first_min}, {"max", r.first_max}, {"mean", r.first_mean},
                                   {"max_rel_error", std::max(std::abs(r.first_min - h),

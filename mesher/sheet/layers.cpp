@@ -162,17 +162,64 @@ std::vector<HexSide> boundary_sides_on_faces(const Mesh& mesh, const std::vector
   return out;
 }
 
+// Where the chosen quads reach an interface between their blocks and another block (the foot of
+// a boss standing on a base: the boundary turns concave there, and a copy kept on the base's
+// face would snap back onto the foot), the sheet cannot end on the mesh boundary: only the
+// chosen quads' blocks take the copies (`takes`), and the interface faces of those blocks are
+// pillowed too, oriented out of them (appended to `surf`, their hex to `surf_hex`), so the sheet
+// closes along the interface (Mitchell and Tautges 1995: the shrink set is those blocks).
+// Nothing changes when no chosen node lies on such an interface.
+void pillow_interfaces(const Mesh& mesh, const FaceTopology& ft, const BoundaryFaces& bf,
+                       const std::vector<char>& chosen, std::vector<char>& takes,
+                       std::vector<Quad>& surf, std::vector<Index>& surf_hex, Index* count) {
+  const Index nh0 = mesh.num_hexes();
+  if (static_cast<Index>(mesh.hex_block.size()) != nh0) return;
+  std::vector<char> block_in;
+  auto mark = [&](Index b) {
+    if (b < 0) return;
+    if (static_cast<std::size_t>(b) >= block_in.size()) block_in.resize(b + 1, 0);
+    block_in[b] = 1;
+  };
+  for (std::size_t i = 0; i < bf.quads.size(); ++i)
+    if (chosen[i]) mark(mesh.hex_block[bf.hex[i]]);
+  std::vector<char> in(nh0, 0), on_chosen(mesh.nodes.size(), 0);
+  for (Index h = 0; h < nh0; ++h) {
+    const Index b = mesh.hex_block[h];
+    in[h] = b >= 0 && static_cast<std::size_t>(b) < block_in.size() && block_in[b];
+  }
+  for (std::size_t i = 0; i < bf.quads.size(); ++i)
+    if (chosen[i]) for (Index v : bf.quads[i]) on_chosen[v] = 1;
+  std::vector<std::pair<Quad, Index>> iface;
+  bool reached = false;
+  for (Index f = 0; f < ft.num_faces(); ++f) {
+    if (ft.num_incidences(f) != 2) continue;
+    const Index a = ft.offsets[f], h0 = ft.inc_hex[a], h1 = ft.inc_hex[a + 1];
+    if (in[h0] == in[h1]) continue;
+    const Index k = in[h0] ? a : a + 1, h = ft.inc_hex[k];
+    Quad q;
+    for (int c = 0; c < 4; ++c) q[c] = mesh.hexes[h][kHexFaces[ft.inc_side[k]][c]];
+    for (Index v : q) reached |= on_chosen[v] != 0;
+    iface.push_back({q, h});
+  }
+  if (!reached) return;
+  for (Index h = 0; h < nh0; ++h) takes[h] = in[h];
+  for (const auto& [q, h] : iface) { surf.push_back(q); surf_hex.push_back(h); }
+  *count = static_cast<Index>(iface.size());
+}
+
 // The levels 1..count of copies and the hexes between them, placed by construction (see
 // layers.h); the first-layer figures of `report` are measured by measure_first_layer.
 static Status construct_levels(const Mesh& mesh, const std::vector<HexSide>& sides, const LayerOptions& o,
                         const CadQuery* cad, Mesh& out, LayerReport* report, const Context& ctx,
                         Built& built) {
   const Index nn = mesh.nodes.size(), nh0 = mesh.num_hexes(), N = o.count;
-  const BoundaryFaces bf = boundary_faces(build_faces(mesh.hexes, ctx));
-  const std::vector<Index> qface = boundary_cad_faces(mesh, bf.quads);
+  const FaceTopology ft = build_faces(mesh.hexes, ctx);
+  const BoundaryFaces bf = boundary_faces(ft);
+  std::vector<Index> qface = boundary_cad_faces(mesh, bf.quads);
   std::vector<Index> bface_of_side(6 * static_cast<std::size_t>(nh0), kNone);
   for (std::size_t i = 0; i < bf.quads.size(); ++i) bface_of_side[6 * bf.hex[i] + bf.side[i]] = static_cast<Index>(i);
   std::vector<char> chosen(bf.quads.size(), 0), unchosen(bf.quads.size(), 1);
+  Index r_interface = 0;
   for (const HexSide& s : sides) {
     const Index f = (s.first >= 0 && s.first < nh0 && s.second >= 0 && s.second < 6)
                         ? bface_of_side[6 * s.first + s.second] : kNone;
@@ -182,9 +229,20 @@ static Status construct_levels(const Mesh& mesh, const std::vector<HexSide>& sid
     chosen[f] = 1;
     unchosen[f] = 0;
   }
+  // The pillow surface: the chosen quads, and where the chosen region reaches an interface with
+  // another block, that block interface too (pillow_interfaces).
+  std::vector<Quad> surf = bf.quads;
+  std::vector<Index> surf_hex = bf.hex;
+  std::vector<char> takes(nh0, 1);
+  pillow_interfaces(mesh, ft, bf, chosen, takes, surf, surf_hex, &r_interface);
+  qface.resize(surf.size(), kNone);
+  chosen.resize(surf.size(), 1);
+  unchosen.resize(surf.size(), 0);
+  for (std::size_t i = 0; i < bf.quads.size(); ++i)
+    if (!takes[bf.hex[i]]) unchosen[i] = 0;  // the other blocks' boundary is not a border
   NodeQuads nq, nu;
-  nq.build(nn, bf.quads, chosen);
-  nu.build(nn, bf.quads, unchosen);
+  nq.build(nn, surf, chosen);
+  nu.build(nn, surf, unchosen);
   // Copied nodes and their geometry.
   std::vector<Index> copy_of(nn, kNone), copied;
   for (Index v = 0; v < nn; ++v)
@@ -201,7 +259,7 @@ static Status construct_levels(const Mesh& mesh, const std::vector<HexSide>& sid
     CopyGeom& g = geom[c];
     for (Index i = nq.offsets[v]; i < nq.offsets[v + 1]; ++i) {
       const Index q = nq.quads[i];
-      add_normal(g.chosen, cad ? qface[q] : kNone, unit_normal(mesh.nodes, bf.quads[q]));
+      add_normal(g.chosen, cad ? qface[q] : kNone, unit_normal(mesh.nodes, surf[q]));
     }
     std::vector<Vec3> inward;
     for (Cluster& cl : g.chosen) {
@@ -218,7 +276,7 @@ static Status construct_levels(const Mesh& mesh, const std::vector<HexSide>& sid
       if (qface[q] != kNone &&
           std::find(g.border_faces.begin(), g.border_faces.end(), qface[q]) == g.border_faces.end())
         g.border_faces.push_back(qface[q]);
-      add_normal(un, kNone, unit_normal(mesh.nodes, bf.quads[q]));
+      add_normal(un, kNone, unit_normal(mesh.nodes, surf[q]));
     }
     for (const Cluster& cl : un) g.border_normals.push_back(cl.sum.normalized());
     if (!cad) g.border_faces.clear();
@@ -234,6 +292,7 @@ static Status construct_levels(const Mesh& mesh, const std::vector<HexSide>& sid
   out.nodes = mesh.nodes;
   out.nodes.resize(nn + static_cast<std::size_t>(N) * nc);
   LayerReport r;
+  r.interface_quads = r_interface;
   r.pillow_quads = 0;
   for (char c : chosen) r.pillow_quads += c;
   r.new_hexes = N * r.pillow_quads;
@@ -258,13 +317,14 @@ static Status construct_levels(const Mesh& mesh, const std::vector<HexSide>& sid
   out.hexes = mesh.hexes;
   out.hex_block = mesh.hex_block;
   out.hex_block.resize(nh0, 0);
-  for (Hex& h : out.hexes)
-    for (Index& v : h)
-      if (copy_of[v] != kNone) v = level(copy_of[v], N);
-  std::vector<Index> outer_hex(bf.quads.size(), kNone);
-  for (std::size_t i = 0; i < bf.quads.size(); ++i) {
+  for (Index h = 0; h < nh0; ++h)
+    if (takes[h])
+      for (Index& v : out.hexes[h])
+        if (copy_of[v] != kNone) v = level(copy_of[v], N);
+  std::vector<Index> outer_hex(surf.size(), kNone);
+  for (std::size_t i = 0; i < surf.size(); ++i) {
     if (!chosen[i]) continue;
-    const Quad& q = bf.quads[i];
+    const Quad& q = surf[i];
     outer_hex[i] = out.num_hexes();
     for (int k = 1; k <= N; ++k) {
       Hex h;
@@ -273,7 +333,7 @@ static Status construct_levels(const Mesh& mesh, const std::vector<HexSide>& sid
         h[a + 4] = level(copy_of[q[a]], k - 1);
       }
       out.hexes.push_back(h);
-      out.hex_block.push_back(mesh.hex_block.size() > std::size_t(bf.hex[i]) ? mesh.hex_block[bf.hex[i]] : 0);
+      out.hex_block.push_back(mesh.hex_block.size() > std::size_t(surf_hex[i]) ? mesh.hex_block[surf_hex[i]] : 0);
     }
   }
   out.blocks = mesh.blocks;

@@ -56,6 +56,7 @@ struct LayerReport {
   Index pillow_quads = 0;      // chosen boundary quads
   Index new_hexes = 0;         // count * pillow_quads
   Index new_nodes = 0;         // count * copied nodes
+  Index interface_quads = 0;   // block-interface faces pillowed too (layers.cpp pillow_interfaces)
   Index border_nodes = 0;      // copied nodes where the chosen region ends (copies kept on the boundary)
   Index projection_failures = 0;
   // First-layer thickness: distance of each first copy to the pillowed faces (CAD projection, or

@@ -138,6 +138,53 @@ TEST(Layers, AllSidesOfOneHexIsAPillow) {
   EXPECT_NEAR(hex_volume(out.hex_points(0)), 0.4 * 0.4 * 0.4, 1e-12);
 }
 
+// A boss on a base (two blocks): a 3 x 3 x 1 base and, on its middle hex, a 1 x 1 x 1 boss.
+// Layers on the boss's four sides reach its foot, where the boundary turns concave: the sheet
+// closes along the boss/base interface instead (one more pillow quad, the interface), the base
+// keeps its nodes, and every hex is valid.
+TEST(Layers, BossOnABaseClosesAlongTheInterface) {
+  Mesh m = test::grid_mesh(3, 3, 2);
+  std::vector<Hex> kept;
+  std::vector<Index> block;
+  for (Index h = 0; h < m.num_hexes(); ++h) {
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& p : m.hex_points(h)) c += p / 8.0;
+    if (c.z() > 1 && !(c.x() > 1 && c.x() < 2 && c.y() > 1 && c.y() < 2)) continue;
+    kept.push_back(m.hexes[h]);
+    block.push_back(c.z() > 1 ? 1 : 0);
+  }
+  m.hexes = kept;
+  m.hex_block = block;
+  m.blocks.resize(2);
+  m.blocks[0].id = 1;
+  m.blocks[1].id = 2;
+  ASSERT_EQ(m.num_hexes(), 10);
+  std::vector<HexSide> sides;
+  const Index boss = 9;  // the last kept hex
+  ASSERT_EQ(m.hex_block[boss], 1);
+  for (int s : {0, 1, 2, 3}) sides.push_back({boss, s});
+  LayerOptions o;
+  o.count = 2;
+  o.first_height = 0.05;
+  o.ratio = 1.5;
+  Mesh out;
+  LayerReport r;
+  ASSERT_TRUE(insert_layers(m, sides, o, nullptr, out, &r).ok());
+  EXPECT_EQ(r.interface_quads, 1);
+  EXPECT_EQ(r.pillow_quads, 5);
+  EXPECT_EQ(out.num_hexes(), 10 + 2 * 5);
+  EXPECT_EQ(r.border_nodes, 4);  // the top of the boss only: its foot is not a border any more
+  for (Index h = 0; h < out.num_hexes(); ++h) ASSERT_TRUE(hex_valid_exact(out.hex_points(h))) << h;
+  const ConformityReport c = check_conformity(out);  // (the grid's unused top nodes aside)
+  EXPECT_EQ(c.nonmanifold_faces + c.orientation_mismatch + c.face_topology_mismatch +
+                c.duplicate_nodes + c.duplicate_hexes, 0u);
+  EXPECT_TRUE(check_watertight(out).ok());
+  for (Index h = 0; h < 9; ++h)  // the base keeps its nodes
+    for (Index v : m.hexes[h]) EXPECT_EQ(out.nodes.point(v), m.nodes.point(v)) << v;
+  EXPECT_NEAR(r.first_min, 0.05, 1e-12);
+  EXPECT_NEAR(r.first_max, 0.05, 1e-12);
+}
+
 TEST(Layers, BadInput) {
   const Mesh m = test::grid_mesh(2, 1, 1);
   Mesh out;
