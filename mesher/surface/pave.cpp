@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "mesher/surface/pave_front.h"
+#include "mesher/surface/pave_split.h"
 
 namespace geode::surface {
 namespace {
@@ -511,53 +512,11 @@ bool Paver::try_node(Index l, Index k, double theta) {
   return insert(l, k) || bridge(l, k - 1);
 }
 
-// A stuck loop is cut in two by a chord between two of its nodes, with k new nodes along the chord
-// at about the target size (k of the parity that makes both parts even, whatever the positions;
-// recursive decomposition after Joe, "Quadrilateral mesh generation in polygonal regions", CAD
-// 27, 1995, and Talbert and Parkinson 1990). The chord must lie inside the angles at both ends
-// (away from the front edges there) and cross no front; among those, the one that cuts the loop
-// most evenly for its length (chord length over the smaller part's front length) is taken.
+// A stuck loop is cut in two by a chord (pave_split.h).
 bool Paver::split_loop(Index l) {
-  const FrontLoop L = loops[l];
-  const Index n = static_cast<Index>(L.size());
-  if (n < 6) return false;
-  const auto inside = [&](Index k, Index other) {
-    const Index b = at(L, k);
-    const double t = front_angle(lm, at(L, k - 1), b, at(L, k + 1));
-    const double a = front_angle(lm, other, b, at(L, k + 1));  // turn from next to `other`
-    return a > 0.2 * t && a < 0.8 * t;
-  };
-  std::vector<double> arc(n + 1, 0.0);  // front length from node 0
-  for (Index i = 0; i < n; ++i) arc[i + 1] = arc[i] + (lm.p[at(L, i + 1)] - lm.p[L[i]]).norm();
-  double best = std::numeric_limits<double>::infinity();
-  Index bi = kNone, bj = kNone, bk = 0;
-  for (Index i = 0; i < n; ++i)
-    for (Index j = i + 2; j < n; ++j) {
-      if ((i == 0 && j == n - 1) || lm.same(L[i], L[j])) continue;
-      const double len = (lm.p[L[i]] - lm.p[L[j]]).norm();
-      const double h = 0.5 * (target_size(L[i]) + target_size(L[j]));
-      const Index d = j - i;
-      Index k = std::max<Index>(0, static_cast<Index>(std::lround(len / h)) - 1);
-      if ((k + d + 1) % 2 != 0) k = (k > 0 && len / (k + 1) < 0.8 * h) ? k - 1 : k + 1;
-      if (d + 1 + k < 4 || n - d + 1 + k < 4) continue;
-      const double part = std::min(arc[j] - arc[i], arc[n] - (arc[j] - arc[i]));
-      const double score = len / part;
-      if (score >= best || !inside(i, L[j]) || !inside(j, L[i])) continue;
-      if (!front_clear(lm, loops, {{L[i], L[j]}}, {L[i], L[j], L[i], L[j]}, L[i], 2 * len)) continue;
-      best = score; bi = i; bj = j; bk = k;
-    }
-  if (bi == kNone) return false;
-  std::vector<Index> chord;  // from L[bj] towards L[bi]
-  for (Index s = 1; s <= bk; ++s) {
-    const double t = double(s) / double(bk + 1);
-    chord.push_back(node((1 - t) * lm.p[L[bj]] + t * lm.p[L[bi]], t < 0.5 ? L[bj] : L[bi]));
-  }
-  FrontLoop one(L.begin() + bi, L.begin() + bj + 1);  // [i .. j], then the chord back to i
-  one.insert(one.end(), chord.begin(), chord.end());
-  FrontLoop two(L.begin() + bj, L.end());             // [j .. end, 0 .. i], then the chord to j
-  two.insert(two.end(), L.begin(), L.begin() + bi + 1);
-  two.insert(two.end(), chord.rbegin(), chord.rend());
-  replace_loop(l, {std::move(one), std::move(two)});
+  auto parts = split_loop_by_chord(cad, lm, loops, l, [this](Index i) { return target_size(i); });
+  if (!parts) return false;
+  replace_loop(l, {std::move((*parts)[0]), std::move((*parts)[1])});
   return true;
 }
 

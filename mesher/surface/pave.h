@@ -39,9 +39,9 @@
 //   quad is good enough (0.2 for 6 nodes, 0.3 for 8, 0.45 above). Loops split only into even
 //   parts, so an even boundary (guaranteed by interval assignment) can always close.
 // - A stuck front lowers the quality bar in two steps, then closes small loops at any positive
-//   quality, then cuts a loop of 6 or more nodes by a chord (new nodes along it at the target
-//   size, their number of the parity that leaves two even parts; the chord inside the angles at
-//   its ends, crossing no front, cutting most evenly for its length), and as a last
+//   quality, then cuts a loop of 6 or more nodes by a chord (pave_split.h: new nodes along it at
+//   the target size, their number of the parity that leaves two even parts; the chord inside the
+//   angles at its ends, crossing no front, cutting most evenly for its length), and as a last
 //   resort closes a small loop even with an inverted quad (left to untangling; mesh_face() warns).
 //   Otherwise paving fails with a message.
 // Cleanup (cleanup.h) and smoothing (smooth.h) run afterwards, in mesh_face().
