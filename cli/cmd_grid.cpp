@@ -29,6 +29,7 @@ struct GridArgs {
   int layers = 1;
   int threads = 1;
   bool allow_invalid = false;
+  bool hold_demoted = false;
 };
 
 nlohmann::json grid_json(const GridReport& r) {
@@ -167,6 +168,7 @@ int run_grid(const GridArgs& a) {
   go.size = a.size;
   go.target_hexes = a.hexes;
   go.layers = a.layers;
+  go.hold_demoted = a.hold_demoted;
   Mesh mesh;
   GridReport gr;
   s = overlay_grid_mesh(parts, blocks, has_cad ? &cad : nullptr, go, mesh, &gr, ctx);
@@ -224,6 +226,8 @@ void add_grid(CLI::App& app, Runner& run) {
   c->add_option("--overlap", a->overlap, "Overlapping solids: error (default), subtract or keep");
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
   c->add_flag("--allow-invalid", a->allow_invalid, "Write the mesh even with invalid hexes (exit 3)");
+  c->add_flag("--hold-demoted", a->hold_demoted, "Hold the skin nodes moved off a curve where they "
+              "were put (default: they slide on their face)");
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->callback([a, &run] { run = [a] { return run_grid(*a); }; });
 }

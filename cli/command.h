@@ -23,6 +23,7 @@ void add_surface(CLI::App& app, Runner& run);
 void add_layers(CLI::App& app, Runner& run);
 void add_fix_boundary(CLI::App& app, Runner& run);
 void add_grid(CLI::App& app, Runner& run);
+void add_graft(CLI::App& app, Runner& run);
 
 // Writes the JSON to `dest`: "-" is stdout (and nothing else goes to stdout), "" does nothing,
 // anything else is a file written atomically. Returns false (message on stderr) on failure.

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   geode::cli::add_layers(app, run);
   geode::cli::add_fix_boundary(app, run);
   geode::cli::add_grid(app, run);
+  geode::cli::add_graft(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,7 +1,9 @@
 #include "io/stl_reader.h"
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <Eigen/Geometry>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -79,6 +81,28 @@ Status read_stl(const std::string& path, std::vector<Vec3>& points,
   const bool ok = ascii ? read_ascii(bytes, m, triangles) : read_binary(bytes, m, triangles);
   if (!ok) return Status::BadInput(path + ": not a valid " + (ascii ? "ASCII" : "binary") + " STL file");
   if (triangles.empty()) return Status::BadInput(path + ": no triangles");
+  return Status::Ok();
+}
+
+Status write_stl(const std::string& path, const std::vector<Vec3>& points,
+                 const std::vector<std::array<Index, 3>>& triangles, const std::string& name) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) return Status::BadInput(path + ": cannot write");
+  std::fprintf(f, "solid %s\n", name.c_str());
+  for (const auto& t : triangles) {
+    const Vec3 n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]).normalized();
+    std::fprintf(f, " facet normal %.17g %.17g %.17g\n  outer loop\n", n.x(), n.y(), n.z());
+    for (Index v : t)
+      std::fprintf(f, "   vertex %.17g %.17g %.17g\n", points[v].x(), points[v].y(), points[v].z());
+    std::fprintf(f, "  endloop\n endfacet\n");
+  }
+  std::fprintf(f, "endsolid %s\n", name.c_str());
+  const bool ok = std::fclose(f) == 0;
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return Status::BadInput(path + ": cannot write");
+  }
   return Status::Ok();
 }
 

@@ -80,6 +80,27 @@ std::vector<double> mean_edge_length(const Mesh& m) {
   return sum;
 }
 
+// Room on each side of the surface at each node: the deepest node (by signed distance) of the
+// input hexes at the node on that side (shrink set: negative). Where the surface passes close to a
+// mesh corner the side's hexes are slivers, and the new sheets must fit inside them.
+void side_room(const Mesh& m, const std::vector<Index>& shrink, const CutSurface& surface,
+               std::vector<double>& below, std::vector<double>& above) {
+  std::vector<double> sd(m.nodes.size());
+  for (Index v = 0; v < m.nodes.size(); ++v) sd[v] = surface.signed_distance(m.nodes.point(v));
+  std::vector<char> in(m.num_hexes(), 0);
+  for (Index h : shrink) in[h] = 1;
+  below.assign(m.nodes.size(), 0.0);
+  above.assign(m.nodes.size(), 0.0);
+  for (Index h = 0; h < m.num_hexes(); ++h) {
+    double deep = 0.0;
+    for (Index n : m.hexes[h]) deep = in[h] ? std::max(deep, -sd[n]) : std::max(deep, sd[n]);
+    for (Index n : m.hexes[h]) {
+      double& r = in[h] ? below[n] : above[n];
+      r = std::max(r, deep);
+    }
+  }
+}
+
 // The side set and node set "cut": the cut-layer faces of the negative-side hexes.
 void record_cut_layer(Mesh& out, const std::vector<char>& is_cut, const std::vector<char>& below) {
   SideSet ss;
@@ -107,10 +128,53 @@ void record_cut_layer(Mesh& out, const std::vector<char>& is_cut, const std::vec
 }  // namespace
 
 std::vector<Index> negative_side_hexes(const Mesh& mesh, const CutSurface& surface,
-                                       const Context&) {
+                                       const Context& ctx) {
+  std::vector<char> in(mesh.num_hexes(), 0);
+  for (Index h = 0; h < mesh.num_hexes(); ++h) in[h] = surface.signed_distance(centroid(mesh, h)) < 0;
+  // Where the surface passes within a fraction of a cell of a mesh corner or edge, a hex's
+  // centroid can lie on one side while one of its boundary faces lies wholly on the other: the
+  // pillow would then put cut nodes on that face's edges, whose lines the surface meets only
+  // outside the mesh. Such a hex changes sides; repeated until none does (at most 8 passes).
+  std::vector<double> sd(mesh.nodes.size());
+  for (Index v = 0; v < mesh.nodes.size(); ++v) sd[v] = surface.signed_distance(mesh.nodes.point(v));
+  const BoundaryFaces bf = boundary_faces(build_faces(mesh.hexes, ctx));
+  // The same for a mesh edge on two boundary faces of one hex (a box edge at a corner hex).
+  std::vector<std::array<Index, 2>> edges;
+  std::vector<Index> edge_hex;
+  std::vector<int> sides_of(mesh.num_hexes(), 0);
+  for (std::size_t f = 0; f < bf.quads.size(); ++f) sides_of[bf.hex[f]] |= 1 << bf.side[f];
+  for (Index h = 0; h < mesh.num_hexes(); ++h)
+    for (const auto& e : kHexEdges) {
+      int on = 0;
+      for (int sd6 = 0; sd6 < 6; ++sd6) {
+        if (!(sides_of[h] >> sd6 & 1)) continue;
+        int hit = 0;
+        for (int c : kHexFaces[sd6]) hit += c == e[0] || c == e[1];
+        on += hit == 2;
+      }
+      if (on >= 2) { edges.push_back({mesh.hexes[h][e[0]], mesh.hexes[h][e[1]]}); edge_hex.push_back(h); }
+    }
+  auto flip = [&](Index h, bool pos, bool neg) {
+    char& x = in[h];
+    if ((x && pos) || (!x && neg)) { x = !x; return true; }
+    return false;
+  };
+  for (int pass = 0; pass < 8; ++pass) {
+    bool changed = false;
+    for (std::size_t f = 0; f < bf.quads.size(); ++f) {
+      bool pos = true, neg = true;
+      for (Index v : bf.quads[f]) { pos = pos && sd[v] > 0; neg = neg && sd[v] < 0; }
+      changed = flip(bf.hex[f], pos, neg) || changed;
+    }
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const Index a = edges[e][0], b = edges[e][1];
+      changed = flip(edge_hex[e], sd[a] > 0 && sd[b] > 0, sd[a] < 0 && sd[b] < 0) || changed;
+    }
+    if (!changed) break;
+  }
   std::vector<Index> s;
   for (Index h = 0; h < mesh.num_hexes(); ++h)
-    if (surface.signed_distance(centroid(mesh, h)) < 0) s.push_back(h);
+    if (in[h]) s.push_back(h);
   return s;
 }
 
@@ -143,6 +207,8 @@ Status cut_mesh(const Mesh& input, const std::vector<Index>& shrink, const CutSu
   if (!s.ok()) return s;
   const BoundaryPlacer placer(mesh, cad, options.flat_angle_deg, options.projection_steps);
   const std::vector<double> len = mean_edge_length(mesh);
+  std::vector<double> room_below, room_above;
+  side_room(mesh, shrink, surface, room_below, room_above);
   std::vector<char> is_cut(out.nodes.size(), 0), below(out.nodes.size(), 0), held(out.nodes.size(), 0);
   const Index vol = mesh.blocks.empty() ? kNone : mesh.blocks[0].volume;
   for (Index a = 0; a < mesh.nodes.size(); ++a) {
@@ -176,9 +242,11 @@ Status cut_mesh(const Mesh& input, const std::vector<Index>& shrink, const CutSu
     }
     // Each side keeps the old position when it is deep enough on its own side, else goes to
     // the offset height.
-    const double d = options.offset * len[a];
+    // The sheets' height: offset * the edges at the node, at most half the room on each side.
+    const double d_below = std::min(options.offset * len[a], 0.5 * room_below[a]);
+    const double d = std::min(options.offset * len[a], 0.5 * room_above[a]);
     const double side = (mesh.nodes.point(a) - *mp).dot(sp.normal);
-    const Vec3 below = side <= -d ? mesh.nodes.point(a) : Vec3(*mp - d * sp.normal);
+    const Vec3 below = side <= -d_below ? mesh.nodes.point(a) : Vec3(*mp - d_below * sp.normal);
     if (const auto cp = placer.place(a, below, nullptr)) out.nodes.set_point(ac, *cp);
     out.nodes.set_owner(ac, placer.owner_at(a, out.nodes.point(ac)));
     if (side < d) {

@@ -54,7 +54,9 @@ struct CutReport {
   Index invalid = 0;            // hexes not valid by the exact test at the end
 };
 
-// The hexes of `mesh` whose centroid is on the negative side of `surface`, ascending.
+// The hexes of `mesh` whose centroid is on the negative side of `surface`, ascending; a hex with a
+// boundary face wholly on the other side of the surface (the surface passes close to a mesh corner
+// or edge) is counted on that face's side instead.
 std::vector<Index> negative_side_hexes(const Mesh& mesh, const CutSurface& surface,
                                        const Context& ctx = {});
 

@@ -198,7 +198,8 @@ Status overlay_grid_mesh(const std::vector<TriangulatedPart>& parts, const std::
     for (const Block& b : blocks) part_volume.push_back(b.volume);
     label_skin_quads(out, parts, *cad, part_volume, skin);
     own_skin_nodes(out, skin, *cad, rep.h, rep.skin);
-    for (Index v : rep.skin.held) held[v] = 1;
+    if (opt.hold_demoted)
+      for (Index v : rep.skin.held) held[v] = 1;
   } else {
     project_skin_on_triangles(out, skin, parts, held);
   }

@@ -33,6 +33,9 @@ struct GridOptions {
   Index target_hexes = 20000; // with size 0: h = cbrt(total part volume / target_hexes)
   int layers = 1;             // K >= 1 boundary layers
   double depth = 0.5;         // inner nodes of the boundary sheet this many h below the skin
+  // Skin nodes moved off a curve onto a face (skin_owners.h, "demoted") held where they were put
+  // through the improvement; false: they slide on their face like the other face nodes.
+  bool hold_demoted = false;
   ImproveOptions improve;
 };
 

@@ -86,6 +86,33 @@ Candidate node_owner(const CadQuery& cad, const std::vector<Index>& faces, const
   return best;
 }
 
+// A skin quad three or four of whose edge neighbours (skin quads of the same part and kind) carry
+// one other label sticks into that face's region: all its nodes would lie on the curve between
+// the two, and no placement of them on the CAD leaves the quad convex. It takes that label;
+// repeated until no quad changes (each change shortens the label boundary, so this ends).
+void remove_label_peninsulas(std::vector<SkinQuad>& skin) {
+  std::map<std::pair<Index, Index>, std::vector<std::size_t>> by_edge;
+  for (std::size_t i = 0; i < skin.size(); ++i)
+    for (int e = 0; e < 4; ++e) {
+      const Index a = skin[i].q[e], b = skin[i].q[(e + 1) % 4];
+      by_edge[{std::min(a, b), std::max(a, b)}].push_back(i);
+    }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < skin.size(); ++i) {
+      std::map<Index, int> votes;
+      for (int e = 0; e < 4; ++e) {
+        const Index a = skin[i].q[e], b = skin[i].q[(e + 1) % 4];
+        for (std::size_t j : by_edge[{std::min(a, b), std::max(a, b)}])
+          if (j != i && skin[j].part == skin[i].part && skin[j].other == skin[i].other && skin[j].face != kNone)
+            ++votes[skin[j].face];
+      }
+      for (const auto& [f, n] : votes)
+        if (n >= 3 && f != skin[i].face) { skin[i].face = f; changed = true; break; }
+    }
+  }
+}
+
 }  // namespace
 
 void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& parts,
@@ -113,6 +140,7 @@ void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& par
     const SurfacePoint sp = it->second.first->closest(quad_centre(mesh, s.q));
     s.face = sp.ok ? it->second.second[sp.triangle] : kNone;
   }
+  remove_label_peninsulas(skin);
 }
 
 namespace {
@@ -184,6 +212,31 @@ Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const
   return moved;
 }
 
+// A node that lost a CAD vertex to a nearer node and took one of the vertex's curves projects onto
+// the curve's end, on top of the winner (a collapsed edge, no valid hex). It is slid along the
+// curve, away from the vertex, to its own distance from the vertex (at least h / 2).
+void away_from_vertex(const CadQuery& cad, Index vertex, const Vec3& x, double h, Candidate& c) {
+  if (c.owner.dim != OwnerDim::kCurve) return;
+  const Vec3 vp = cad.vertex_point(vertex);
+  if ((c.p - vp).norm() > 0.25 * h) return;
+  const auto ends = cad.vertices_of_curve(c.owner.id);
+  if (ends[0] != vertex && ends[1] != vertex) return;
+  const ParamRange r = cad.curve_range(c.owner.id);
+  const bool at_lo = ends[0] == vertex && (ends[1] != vertex || std::abs(c.owner.u - r.lo) <= std::abs(c.owner.u - r.hi));
+  const double want = std::max(0.5 * h, (x - vp).norm());
+  // March from the end by steps of want / |d1| / 8 until the chord reaches `want`.
+  double t = at_lo ? r.lo : r.hi;
+  for (int k = 0; k < 64; ++k) {
+    const double speed = std::max(cad.eval_curve(c.owner.id, t).d1.norm(), 1e-300);
+    const double tn = std::clamp(t + (at_lo ? 1 : -1) * want / speed / 8, r.lo, r.hi);
+    t = tn;
+    if ((cad.eval_curve(c.owner.id, t).p - vp).norm() >= want || tn == r.lo || tn == r.hi) break;
+  }
+  c.owner.u = t;
+  c.p = cad.eval_curve(c.owner.id, t).p;
+  c.d = (c.p - x).norm();
+}
+
 }  // namespace
 
 void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,
@@ -215,7 +268,9 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
     if (fresh) continue;
     std::size_t lose = k;
     if (picks[k].c.d < picks[it->second].c.d) { lose = it->second; it->second = k; }
-    picks[lose].c = node_owner(cad, picks[lose].faces, mesh.nodes.point(picks[lose].node), h, false);
+    const Vec3 x = mesh.nodes.point(picks[lose].node);
+    picks[lose].c = node_owner(cad, picks[lose].faces, x, h, false);
+    away_from_vertex(cad, it->first, x, h, picks[lose].c);
   }
   for (const Pick& pk : picks) {
     ++rep.nodes;
@@ -255,6 +310,23 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
     mesh.nodes.set_point(best, p);
     mesh.nodes.set_owner(best, {OwnerDim::kVertex, vx, 0, 0});
     held[vx] = 1;
+  }
+  // A curve node whose projection ran to the curve's end lies on the node holding that end vertex:
+  // slid back along the curve (away_from_vertex).
+  std::map<Index, Index> vertex_node;
+  for (const auto& [v, f] : nf)
+    if (mesh.nodes.owner_dim[v] == OwnerDim::kVertex) vertex_node[mesh.nodes.owner_id[v]] = v;
+  for (std::size_t i = 0; i < nf.size(); ++i) {
+    const Index v = nf[i].first;
+    if ((i > 0 && nf[i - 1].first == v) || mesh.nodes.owner_dim[v] != OwnerDim::kCurve) continue;
+    for (Index end : cad.vertices_of_curve(mesh.nodes.owner_id[v])) {
+      const auto it = end == kNone ? vertex_node.end() : vertex_node.find(end);
+      if (it == vertex_node.end() || it->second == v) continue;
+      Candidate c{mesh.nodes.owner(v), mesh.nodes.point(v), 0.0};
+      away_from_vertex(cad, end, mesh.nodes.point(v), h, c);
+      mesh.nodes.set_point(v, c.p);
+      mesh.nodes.set_owner(v, c.owner);
+    }
   }
   rep.demoted = demote_folded_corners(mesh, skin, cad, rep.held);
   rep.vertices = static_cast<Index>(verts.size());

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <sstream>
 
 #include "mesher/core/quality.h"
 #include "mesher/core/validate.h"
@@ -69,6 +71,51 @@ TEST(Cut, ObliquePlaneThroughAGrid) {
     const Vec3 p = out.nodes.point(v);
     EXPECT_TRUE(p.minCoeff() > -1e-12 && p.maxCoeff() < 6 + 1e-12) << v;
   }
+}
+
+// 30 planes through a 6^3 box from a fixed linear congruential sequence (portable, unlike the
+// standard distributions): a point in [1, 5]^3 and a direction uniform on the sphere. Planes that
+// pass close to a box corner or edge leave slivers of a cell on one side; every cut must still be
+// valid and capture the plane.
+TEST(Cut, ThirtyRandomPlanesThroughABox) {
+  const Mesh m = test::grid_mesh(6, 6, 6);
+  std::uint64_t state = 12345;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int passed = 0;
+  for (int t = 0; t < 30; ++t) {
+    const Vec3 o(1 + 4 * uniform(), 1 + 4 * uniform(), 1 + 4 * uniform());
+    const double z = 2 * uniform() - 1, phi = 2 * M_PI * uniform();
+    const Vec3 n(std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z);
+    auto cad = plane_cad_query(nullptr, o, n);
+    const PlaneSurface plane(o, n, 0);
+    Mesh out;
+    CutReport r;
+    const Status s = cut_mesh(m, plane, cad.get(), {}, out, &r);
+    EXPECT_TRUE(s.ok() || s.code == StatusCode::kWarning) << "plane " << t << ": " << s.message;
+    const HexQuality q = hex_quality(out);
+    EXPECT_EQ(q.invalid, 0u) << "plane " << t << " o " << o.transpose() << " n " << n.transpose();
+    for (Index h = 0; h < out.num_hexes() && q.invalid > 0; ++h) {
+      std::array<Vec3, 8> p;
+      for (int c = 0; c < 8; ++c) p[c] = out.nodes.point(out.hexes[h][c]);
+      if (hex_valid_exact(p)) continue;
+      std::ostringstream msg;
+      msg << "invalid hex " << h << " sj " << q.scaled_jacobian[h] << ":";
+      for (int c = 0; c < 8; ++c)
+        msg << " [" << out.hexes[h][c] << " (" << p[c].transpose() << ") d" << static_cast<int>(out.nodes.owner_dim[out.hexes[h][c]])
+            << " sd " << plane.signed_distance(p[c]) << "]";
+      ADD_FAILURE() << msg.str();
+    }
+    EXPECT_NEAR(q.volume, 216.0, 1e-9) << "plane " << t;
+    EXPECT_TRUE(check_conformity(out).ok()) << "plane " << t;
+    double far = 0.0;
+    for (Index v : cut_face_nodes(out)) far = std::max(far, std::abs(plane.signed_distance(out.nodes.point(v))));
+    EXPECT_LT(far, 1e-9) << "plane " << t;
+    passed += q.invalid == 0 && far < 1e-9;
+  }
+  EXPECT_EQ(passed, 30);
 }
 
 TEST(Cut, EmptyShrinkSetIsBadInput) {
