@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/command.h"
+#include "cli/finish_mesh.h"
 #include "cli/load.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
@@ -96,29 +97,9 @@ int run_graft(const GraftArgs& a) {
   j["boundary"] = {{"closed", w.ok()}, {"faces", w.faces}, {"open_edges", w.open_edges}};
   j["branch_cad_distance"] = {{"max_rel", dist}};
   const bool checks_ok = c.ok() && w.ok() && dist <= 1e-6 && s.code != StatusCode::kFailed;
-  const bool valid = hq.invalid == 0 && hq.inverted == 0;
-  if (valid || a.allow_invalid) {
-    clock.start("write");
-    WriteOptions wo;
-    wo.cell_quality = hq.scaled_jacobian;
-    const Status ws = write_mesh(a.output, mesh, wo);
-    if (!ws.ok()) { error_line(ws.message); return exit_code(ws); }
-  }
-  clock.stop();
-  add_resources(j, clock);
-  if (a.json != "-") std::cerr << summary_text(j);
-  if (!emit_json(j, a.json)) return 4;
-  if (!valid) {
-    error_line(a.trunk + ": " + std::to_string(hq.invalid) + " invalid hexes (exact test)" +
-               (a.allow_invalid ? "; written anyway (--allow-invalid)" : "; no mesh written"));
-    return 3;
-  }
-  if (!checks_ok) {
-    error_line(a.trunk + ": valid, but a graft, conformity, watertightness or CAD-distance check "
-               "failed (see the JSON summary): " + s.message);
-    return 3;
-  }
-  return 0;
+  FinishArgs fa{a.trunk, a.output, a.json, a.allow_invalid, checks_ok,
+                "valid, but a graft, conformity, watertightness or CAD-distance check failed (see the JSON summary): " + s.message};
+  return finish_mesh(fa, mesh, hq, j, clock);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/command.h"
+#include "cli/finish_mesh.h"
 #include "cli/load.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
@@ -185,29 +186,9 @@ int run_grid(const GridArgs& a) {
   clock.start("checks");
   const bool checks_ok = has_cad ? add_checks(cad, mesh, hq, ctx, j)
                                  : add_checks_stl(parts[0], mesh, hq, ctx, j);
-  const bool valid = hq.invalid == 0 && hq.inverted == 0;
-  if (valid || a.allow_invalid) {
-    clock.start("write");
-    WriteOptions wo;
-    wo.cell_quality = hq.scaled_jacobian;
-    const Status ws = write_mesh(a.output, mesh, wo);
-    if (!ws.ok()) { error_line(ws.message); return exit_code(ws); }
-  }
-  clock.stop();
-  add_resources(j, clock);
-  if (a.json != "-") std::cerr << summary_text(j);
-  if (!emit_json(j, a.json)) return 4;
-  if (!valid) {
-    error_line(a.input + ": " + std::to_string(hq.invalid) + " invalid hexes (exact test)" +
-               (a.allow_invalid ? "; written anyway (--allow-invalid)" : "; no mesh written"));
-    return 3;
-  }
-  if (!checks_ok) {
-    error_line(a.input + ": valid, but a conformity, watertightness or CAD-distance check failed "
-               "(see the JSON summary)");
-    return 3;
-  }
-  return 0;
+  FinishArgs fa{a.input, a.output, a.json, a.allow_invalid, checks_ok,
+                "valid, but a conformity, watertightness or CAD-distance check failed (see the JSON summary)"};
+  return finish_mesh(fa, mesh, hq, j, clock);
 }
 
 }  // namespace

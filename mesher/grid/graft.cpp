@@ -9,6 +9,7 @@
 #include "mesher/core/quality.h"
 #include "mesher/core/topology.h"
 #include "mesher/grid/planar_cad.h"
+#include "mesher/grid/skin_owners.h"
 #include "mesher/sheet/associate.h"
 #include "mesher/sheet/pillow.h"
 
@@ -138,14 +139,8 @@ Status footprint_loop(const std::vector<Quad>& quads, std::vector<Index>& loop) 
 // node, the nodes between two consecutive vertex nodes spread evenly in the parameter of the curve
 // joining them. The nodes get vertex and curve owners.
 Status snap_loop(Mesh& m, const CadQuery& cad, Index f, const std::vector<Index>& loop) {
-  std::vector<Index> curves = cad.curves_of_face(f), verts;
-  std::sort(curves.begin(), curves.end());
-  curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
-  for (Index c : curves)
-    for (Index v : cad.vertices_of_curve(c))
-      if (v != kNone) verts.push_back(v);
-  std::sort(verts.begin(), verts.end());
-  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  std::vector<Index> curves, verts;
+  curves_and_vertices(cad, {f}, curves, verts);
   const std::size_t n = loop.size();
   // A closed curve without vertices (an analytic circle): its start point anchors the loop.
   const bool bare = verts.empty() && curves.size() == 1;

@@ -239,6 +239,21 @@ void away_from_vertex(const CadQuery& cad, Index vertex, const Vec3& x, double h
 
 }  // namespace
 
+void curves_and_vertices(const CadQuery& cad, const std::vector<Index>& faces,
+                         std::vector<Index>& curves, std::vector<Index>& verts) {
+  curves.clear();
+  verts.clear();
+  for (Index f : faces)
+    for (Index c : cad.curves_of_face(f)) curves.push_back(c);
+  std::sort(curves.begin(), curves.end());
+  curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
+  for (Index c : curves)
+    for (Index v : cad.vertices_of_curve(c))
+      if (v != kNone) verts.push_back(v);
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+}
+
 void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,
                     SkinOwnerReport& rep) {
   std::vector<std::pair<Index, Index>> nf;  // (node, face)
@@ -283,15 +298,7 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
   std::sort(all_faces.begin(), all_faces.end());
   all_faces.erase(std::unique(all_faces.begin(), all_faces.end()), all_faces.end());
   std::vector<Index> curves, verts;
-  for (Index f : all_faces)
-    for (Index c : cad.curves_of_face(f)) curves.push_back(c);
-  std::sort(curves.begin(), curves.end());
-  curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
-  for (Index c : curves)
-    for (Index v : cad.vertices_of_curve(c))
-      if (v != kNone) verts.push_back(v);
-  std::sort(verts.begin(), verts.end());
-  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  curves_and_vertices(cad, all_faces, curves, verts);
   std::vector<char> held(cad.num_vertices(), 0);
   for (Index v = 0; v < mesh.nodes.size(); ++v)
     if (mesh.nodes.owner_dim[v] == OwnerDim::kVertex && mesh.nodes.owner_id[v] >= 0) held[mesh.nodes.owner_id[v]] = 1;

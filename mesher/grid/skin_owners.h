@@ -44,4 +44,8 @@ void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& par
 void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,
                     SkinOwnerReport& report);
 
+// The curves of `faces` and the vertices of those curves, each sorted and without repeats.
+void curves_and_vertices(const CadQuery& cad, const std::vector<Index>& faces,
+                         std::vector<Index>& curves, std::vector<Index>& vertices);
+
 }  // namespace geode
