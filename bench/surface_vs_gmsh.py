@@ -126,9 +126,10 @@ def bench_model(a, name):
                 q = hexq(mo)
                 if not q.get("n") or abs(q["n"] / n_geode - 1) <= 0.05:
                     break
-                h *= (q["n"] / n_geode) ** 0.5
+                h_last, h = h, h * (q["n"] / n_geode) ** 0.5
                 tm = run_gmsh(f, mo, h, a.timeout)
-                if tm is None:
+                if tm is None:  # Gmsh failed at this size: back to the last one that worked
+                    tm = run_gmsh(f, mo, h_last, a.timeout)
                     break
     except subprocess.TimeoutExpired:
         tm = None
