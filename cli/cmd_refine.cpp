@@ -30,6 +30,7 @@ struct RefineArgs {
   int dice = 0;
   std::vector<Index> sheets;
   int threads = 1;
+  LocalRefineOptions local;  // --improve-rings, --improve-patience (--region-mode local)
 };
 
 // The hexes of --region: "box:x0,y0,z0,x1,y1,z1" or "face:ID,ID,...".
@@ -84,7 +85,7 @@ int run_refine(const RefineArgs& a) {
     std::vector<Index> hexes;
     s = region_hexes(a.region, mesh, hexes);
     if (s.ok() && local) {
-      s = refine_region_local(mesh, hexes, cad, LocalRefineOptions{}, out, &lr, ctx);
+      s = refine_region_local(mesh, hexes, cad, a.local, out, &lr, ctx);
     } else if (s.ok()) {
       s = refine_region(mesh, topo, hexes, a.dice > 0 ? a.dice : 2, cad, out, &rr, ctx);
     }
@@ -128,7 +129,10 @@ int run_refine(const RefineArgs& a) {
                              {"projection_failures", lr.projection_failures},
                              {"improved", lr.improved},
                              {"invalid_before_improve", lr.invalid_before_improve},
-                             {"invalid_after_improve", lr.invalid_after_improve}};
+                             {"invalid_after_improve", lr.invalid_after_improve},
+                             {"untangle", {{"min_sj", a.local.improve_min_sj},
+                                           {"rings", a.local.improve_rings},
+                                           {"patience", a.local.improve_patience}}}};
   } else if (!a.region.empty()) {
     j["refine"]["dice"] = a.dice > 0 ? a.dice : 2;
     j["refine"]["sheets_diced"] = rr.sheets;
@@ -164,6 +168,14 @@ void add_refine(CLI::App& app, Runner& run) {
                 "region; local (experimental): 3-refinement of the region alone by dual sheet "
                 "insertion, the rest unchanged (exits 3 when the untangling leaves a hex invalid)")
       ->check(CLI::IsMember({"local", "sheets"}));
+  c->add_option("--improve-min-sj", a->local.improve_min_sj, "--region-mode local: scaled "
+                "Jacobian the untangling also raises every hex to (default 0: untangle only)")
+      ->check(CLI::Range(0.0, 0.9));
+  c->add_option("--improve-rings", a->local.improve_rings, "--region-mode local: node rings the "
+                "untangling grows around each bad hex (default 2)")->check(CLI::Range(1, 20));
+  c->add_option("--improve-patience", a->local.improve_patience, "--region-mode local: rounds a "
+                "bad hex may stay without progress before the untangling gives it up (default 3)")
+      ->check(CLI::Range(1, 50));
   c->add_option("--cad", a->cad, "CAD file the mesh was made from: boundary nodes associated, new "
                 "boundary nodes projected onto it");
   c->add_option("--sheets", a->sheets, "Sheet ids to dice, comma separated (as `geode sheets` "

@@ -136,6 +136,8 @@ Status refine_region_local(const Mesh& mesh, const std::vector<Index>& region, c
     if (r.invalid_before_improve > 0 || o.improve_min_sj > 0) {
       ImproveOptions io;
       io.target_min_sj = o.improve_min_sj;
+      io.rings = o.improve_rings;
+      io.patience = o.improve_patience;
       ImproveReport ir;
       // The nodes of the hexes outside the region are held (a vertex owner for the run), so the
       // refinement stays local; their owners are restored after.

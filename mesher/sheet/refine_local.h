@@ -31,7 +31,14 @@
 // hexes, a 459-hex box region: 4,262 of 16,788 invalid before improve, 69 after); one hex in the
 // middle of a row of three, without a CAD (its boundary nodes cannot slide), keeps 2 flat hexes.
 // What is missing is a placement valid by construction (each node's reference coordinates in its
-// original hex), or Schneiders' templates.
+// original hex), or Schneiders' templates. Tried and measured (not kept): placing every copy on
+// the 3-subdivision lattice of its input hex (one lattice step towards each edge it moves along,
+// through the trilinear map) makes the grid block worse (360 of 779 invalid before untangling,
+// against 60): nested pillows put copies inside cells one lattice step thick, so this topology is
+// not a sub-lattice of the 3-subdivision; letting the untangling move the nodes the region shares
+// with the outside: 261 invalid left on the cylinder; rings 4, patience 8: 80; fraction 0.25:
+// 3,456 before, 83 after; improve_min_sj 0.1: 62. The 69 left with the defaults are inside 49
+// region hexes at its border, none on the mesh boundary or at a self-intersecting sheet.
 #pragma once
 #include <vector>
 
@@ -46,6 +53,8 @@ struct LocalRefineOptions {
   double fraction = 1.0 / 3.0;  // how far the copies move along the hex edges (3-refinement)
   bool improve = true;          // improve_hex_mesh when a hex is invalid or below improve_min_sj
   double improve_min_sj = 0.0;  // its target (scaled Jacobian); 0: untangle only
+  int improve_rings = 2;        // ImproveOptions::rings (node rings around the bad hexes)
+  int improve_patience = 3;     // ImproveOptions::patience (rounds without progress)
 };
 
 struct LocalRefineReport {

@@ -81,5 +81,23 @@ TEST_F(SheetCli, RefineRegionDicesItsSheets) {
   EXPECT_EQ(field(r.out, "invalid"), "0");
 }
 
+// The untangling options of --region-mode local are range-checked and echoed in the JSON.
+TEST_F(SheetCli, RefineLocalUntangleOptions) {
+  const fs::path in = write_row(dir_, 4, false), out = dir_ / "local.vtu";
+  const test::RunResult bad = test::run_geode({"refine", in.string(), "-o", out.string(), "--region",
+                                               "box:0,0,0,1,1,1", "--region-mode", "local",
+                                               "--improve-rings", "0"}, dir_);
+  EXPECT_NE(bad.exit_code, 0);
+  const test::RunResult r = test::run_geode({"refine", in.string(), "-o", out.string(), "--region",
+                                             "box:0,0,0,1,1,1", "--region-mode", "local",
+                                             "--improve-min-sj", "0.2", "--improve-rings", "3",
+                                             "--improve-patience", "5", "--json", "-"}, dir_);
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;  // 3: a hex left invalid
+  const auto u = r.out.find("\"untangle\"");
+  ASSERT_NE(u, std::string::npos) << r.out;
+  EXPECT_EQ(field(r.out.substr(u), "rings"), "3");
+  EXPECT_EQ(field(r.out.substr(u), "patience"), "5");
+}
+
 }  // namespace
 }  // namespace geode
