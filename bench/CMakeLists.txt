@@ -11,7 +11,7 @@ target_link_libraries(geode_template_search PRIVATE Eigen3::Eigen)
 
 # Local untangling and smoothing of a perturbed 1M-hex grid (mesher/volume/improve.h).
 add_executable(geode_bench_improve improve.cpp)
-target_link_libraries(geode_bench_improve PRIVATE geode_mesher)
+target_link_libraries(geode_bench_improve PRIVATE geode_io geode_geometry geode_mesher)
 
 # A CAD volume tessellated by OCCT and written as STL, the triangle-surface input of `geode grid`.
 add_executable(geode_cad_to_stl cad_to_stl.cpp)

@@ -4,6 +4,11 @@
 // hex, at 1 thread and at `threads`, against the baseline of one full quality pass (hex_quality:
 // scaled Jacobian and exact validity of every hex) on the same mesh, and checks that both runs
 // give identical coordinates. Usage: geode_bench_improve [n=100] [sites=2000] [threads=2].
+// Mesh mode: geode_bench_improve --mesh RAW.exo --cad MODEL [threads=1] [OUT.exo] [KEY=VALUE...]
+// runs
+// improve_hex_mesh (the defaults of `geode mesh`) on a mesh written by
+// `geode mesh MODEL --improve-rounds 0 --allow-invalid -o RAW.exo` (owners are in the Exodus file),
+// with the CAD read and imprinted as `geode mesh` does, and prints each round and the time.
 // Never run by ctest.
 #include <chrono>
 #include <cmath>
@@ -11,6 +16,11 @@
 #include <cstdlib>
 #include <ctime>
 
+#include <cstring>
+#include <string>
+
+#include "geometry/cad_model.h"
+#include "io/mesh_io.h"
 #include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
 #include "mesher/volume/improve.h"
@@ -84,9 +94,72 @@ Run run(const geode::Mesh& start, int threads) {
   return r;
 }
 
+// Mesh mode (see the header comment).
+// Options overridden by KEY=VALUE arguments after the threads count (rounds, rings, sweeps,
+// min_step, min_gain, margin, target, start_step); the rest are `geode mesh`'s.
+geode::ImproveOptions mesh_mode_options(int argc, char** argv) {
+  geode::ImproveOptions io;
+  io.max_rounds = 4;  // geode mesh --improve-rounds default
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    const std::size_t eq = a.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string k = a.substr(0, eq);
+    const double v = std::atof(a.c_str() + eq + 1);
+    if (k == "rounds") io.max_rounds = int(v);
+    else if (k == "rings") io.rings = int(v);
+    else if (k == "sweeps") io.optimizer.max_sweeps = int(v);
+    else if (k == "min_step") io.optimizer.min_step = v;
+    else if (k == "min_gain") io.optimizer.min_gain = v;
+    else if (k == "margin") io.stop_margin = v;
+    else if (k == "target") io.target_min_sj = v;
+    else if (k == "start_step") io.optimizer.start_step = v;
+    else std::printf("unknown option %s\n", k.c_str());
+    std::printf("option %s = %g\n", k.c_str(), v);
+  }
+  return io;
+}
+
+int mesh_mode(const char* mesh_path, const char* cad_path, int threads, const char* out,
+              const geode::ImproveOptions& io) {
+  geode::Mesh m;
+  geode::Status s = geode::read_mesh(mesh_path, m);
+  geode::CadModel cad;
+  if (s.ok()) s = geode::CadModel::load(cad_path, cad);
+  geode::ImprintReport ir;
+  if (s.ok()) s = cad.imprint_merge(geode::ImprintOptions{}, ir);
+  if (!s.ok()) { std::printf("%s\n", s.message.c_str()); return 2; }
+  geode::Context ctx;
+  ctx.threads = threads;
+  ctx.log = [](std::string_view l) { std::printf("  %.*s\n", int(l.size()), l.data()); };
+  geode::ImproveReport rep;
+  const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
+  s = geode::improve_hex_mesh(m, &cad, io, rep, ctx);
+  std::printf("%s: %zu hexes, threads %d: %.3f s wall, %.3f s CPU; bad %d -> %d, invalid %d -> %d, "
+              "min SJ %.4f -> %.4f, %d rounds, %d patch hexes, %d visits, %d nodes moved; %s %s\n",
+              mesh_path, m.hexes.size(), threads, seconds_since(t0),
+              double(std::clock() - c0) / CLOCKS_PER_SEC, rep.bad_before, rep.bad_after,
+              rep.invalid_before, rep.invalid_after, rep.min_sj_before, rep.min_sj_after, rep.rounds,
+              rep.patch_hexes, rep.visits, rep.nodes_moved, geode::to_string(s.code), s.message.c_str());
+  geode::Context qctx;
+  const geode::HexQuality q = geode::hex_quality(m, qctx);
+  std::printf("hex_quality after: %zu invalid, min SJ %.4f, p1 %.4f, mean %.4f\n", q.invalid,
+              q.sj.min, q.sj.p1, q.sj.mean);
+  if (out) {
+    s = geode::write_mesh(out, m);
+    if (!s.ok()) { std::printf("%s\n", s.message.c_str()); return 2; }
+  }
+  return q.invalid == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 5 && !std::strcmp(argv[1], "--mesh") && !std::strcmp(argv[3], "--cad"))
+    return mesh_mode(argv[2], argv[4], argc > 5 ? std::atoi(argv[5]) : 1,
+                     argc > 6 && !std::strchr(argv[6], '=') ? argv[6] : nullptr,
+                     mesh_mode_options(argc - 6, argv + 6));
   const int n = argc > 1 ? std::atoi(argv[1]) : 100;
   const int sites = argc > 2 ? std::atoi(argv[2]) : 2000;
   const int threads = argc > 3 ? std::atoi(argv[3]) : 2;

@@ -123,6 +123,9 @@ class CadModel final : public CadQuery {
   CurveEval eval_curve(Index curve, double t) const override;
   Projection project_to_curve(Index curve, const Vec3& p,
                               std::optional<double> t_hint = std::nullopt) const override;
+  Projection project_to_curve_local(Index curve, const Vec3& p, double t) const override;
+  Projection project_to_face_local(Index face, const Vec3& p,
+                                   const std::array<double, 2>& uv) const override;
   std::array<ParamRange, 2> face_range(Index face) const override;
   FaceEval eval_face(Index face, double u, double v) const override;
   Projection project_to_face(Index face, const Vec3& p,
@@ -152,6 +155,10 @@ class CadModel final : public CadQuery {
   struct Impl;  // OCCT side, defined in geometry/*.cpp only
 
  private:
+  // The warm-start halves of project_to_curve / project_to_face (geometry/project.cpp).
+  Projection warm_curve(Index curve, const Vec3& p, double t, bool& accepted) const;
+  Projection warm_face(Index face, const Vec3& p, const std::array<double, 2>& uv,
+                       bool& accepted) const;
   std::unique_ptr<Impl> impl_;
 };
 

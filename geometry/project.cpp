@@ -136,6 +136,30 @@ FaceParams face_params(const FaceGeom& g) {
 
 }  // namespace
 
+// Newton from t; `accepted` when it converged to a point no farther than the start and within a
+// quarter of the curve's length of it (the warm start of project_to_curve).
+Projection CadModel::warm_curve(Index curve, const Vec3& p, double t0, bool& accepted) const {
+  const EdgeGeom& g = impl_->egeom.at(curve);
+  const ParamRange pr = curve_range(curve);
+  const CurveParams r{g.first, g.last, pr.periodic, pr.period};
+  auto at = [&](double t) { return make_proj(v3(g.curve->Value(t)), p, t, 0); };
+  double t = r.fix(t0);
+  const Projection start = at(t);
+  const bool conv = newton_curve(*g.curve, r, p, t);
+  const Projection warm = at(t);
+  const double len = impl_->curves[curve].length;
+  accepted = conv && warm.distance <= start.distance * (1 + 1e-12) + 1e-15 &&
+             (warm.p - start.p).norm() <= 0.25 * len;
+  return warm;
+}
+
+Projection CadModel::project_to_curve_local(Index curve, const Vec3& p, double t) const {
+  if (impl_->egeom.at(curve).curve.IsNull()) return project_to_curve(curve, p, t);
+  bool accepted = false;
+  const Projection w = warm_curve(curve, p, t, accepted);
+  return accepted ? w : Projection{};
+}
+
 Projection CadModel::project_to_curve(Index curve, const Vec3& p, std::optional<double> t_hint) const {
   const EdgeGeom& g = impl_->egeom.at(curve);
   const ParamRange pr = curve_range(curve);
@@ -147,15 +171,9 @@ Projection CadModel::project_to_curve(Index curve, const Vec3& p, std::optional<
   auto at = [&](double t) { return make_proj(v3(g.curve->Value(t)), p, t, 0); };
   Projection best;
   if (t_hint) {
-    double t = r.fix(*t_hint);
-    const Projection start = at(t);
-    const bool conv = newton_curve(*g.curve, r, p, t);
-    const Projection warm = at(t);
-    const double len = impl_->curves[curve].length;
-    if (conv && warm.distance <= start.distance * (1 + 1e-12) + 1e-15 &&
-        (warm.p - start.p).norm() <= 0.25 * len)
-      return warm;
-    best = warm;
+    bool accepted = false;
+    best = warm_curve(curve, p, *t_hint, accepted);
+    if (accepted) return best;
   }
   try {
     GeomAPI_ProjectPointOnCurve ext(gp_Pnt(p.x(), p.y(), p.z()), g.curve, g.first, g.last);
@@ -171,6 +189,35 @@ Projection CadModel::project_to_curve(Index curve, const Vec3& p, std::optional<
   return best;
 }
 
+// Newton from uv; not ok when it ends outside the trim, `accepted` when it also converged to a
+// point no farther than the start and within a quarter of the face's diagonal of it (the warm start
+// of project_to_face).
+Projection CadModel::warm_face(Index face, const Vec3& p, const std::array<double, 2>& uv,
+                               bool& accepted) const {
+  const FaceGeom& g = impl_->fgeom.at(face);
+  const FaceParams fp = face_params(g);
+  auto at = [&](double u, double v) { return make_proj(v3(g.surface->Value(u, v)), p, u, v); };
+  double u = uv[0], v = uv[1];
+  fp.fix(u, v);
+  const Projection start = at(u, v);
+  const bool conv = newton_face(fp, p, u, v);
+  accepted = false;
+  if (!std::isfinite(u) || !std::isfinite(v) ||
+      impl_->classifier(face).Perform(gp_Pnt2d(u, v)) == TopAbs_OUT)
+    return Projection{};
+  const Projection warm = at(u, v);
+  accepted = conv && warm.distance <= start.distance * (1 + 1e-12) + 1e-15 &&
+             (warm.p - start.p).norm() <= 0.25 * g.diag;
+  return warm;
+}
+
+Projection CadModel::project_to_face_local(Index face, const Vec3& p,
+                                           const std::array<double, 2>& uv) const {
+  bool accepted = false;
+  const Projection w = warm_face(face, p, uv, accepted);
+  return accepted ? w : Projection{};
+}
+
 Projection CadModel::project_to_face(Index face, const Vec3& p,
                                      std::optional<std::array<double, 2>> uv_hint) const {
   const FaceGeom& g = impl_->fgeom.at(face);
@@ -182,17 +229,9 @@ Projection CadModel::project_to_face(Index face, const Vec3& p,
   auto at = [&](double u, double v) { return make_proj(v3(g.surface->Value(u, v)), p, u, v); };
   Projection best;
   if (uv_hint) {
-    double u = (*uv_hint)[0], v = (*uv_hint)[1];
-    fp.fix(u, v);
-    const Projection start = at(u, v);
-    const bool conv = newton_face(fp, p, u, v);
-    if (inside(u, v)) {
-      const Projection warm = at(u, v);
-      if (conv && warm.distance <= start.distance * (1 + 1e-12) + 1e-15 &&
-          (warm.p - start.p).norm() <= 0.25 * g.diag)
-        return warm;
-      best = warm;
-    }
+    bool accepted = false;
+    best = warm_face(face, p, *uv_hint, accepted);
+    if (accepted) return best;
   }
   // Global: every orthogonal foot on the surface's uv box that lies inside the trim...
   try {

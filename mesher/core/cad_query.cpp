@@ -16,6 +16,15 @@ Projection CadQuery::project_to_faces(const std::vector<Index>& faces, const Vec
   return best;
 }
 
+Projection CadQuery::project_to_curve_local(Index curve, const Vec3& p, double t) const {
+  return project_to_curve(curve, p, t);
+}
+
+Projection CadQuery::project_to_face_local(Index face, const Vec3& p,
+                                           const std::array<double, 2>& uv) const {
+  return project_to_face(face, p, uv);
+}
+
 std::vector<FaceLoop> CadQuery::face_loops(Index) const { return {}; }
 
 std::array<double, 2> CadQuery::curve_uv_on_face(Index curve, double t, Index face, int) const {

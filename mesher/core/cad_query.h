@@ -70,6 +70,14 @@ class CadQuery {
   // The nearest point of the trimmed face (inside its boundary, not merely on its surface).
   virtual Projection project_to_face(Index face, const Vec3& p,
                                      std::optional<std::array<double, 2>> uv_hint = std::nullopt) const = 0;
+  // Local projections only, for the many small trial moves of an optimizer: Newton from t (or uv)
+  // alone, no global search. ok is false unless it reaches an orthogonal foot inside the bounded
+  // curve (trimmed face) no farther from p than the start point and near it (the warm-start test of
+  // project_to_curve / project_to_face, whose result it then equals). Default: the full projection
+  // with the hint (a correct, slower stand-in for implementations without a local one).
+  virtual Projection project_to_curve_local(Index curve, const Vec3& p, double t) const;
+  virtual Projection project_to_face_local(Index face, const Vec3& p,
+                                           const std::array<double, 2>& uv) const;
   // The nearest of several faces; Projection::entity says which.
   virtual Projection project_to_faces(const std::vector<Index>& faces, const Vec3& p) const;
   // Principal curvatures (k1 >= k2 in absolute value) at (u, v).

@@ -99,6 +99,48 @@ TEST(ProjectionThreads, SharedModelsAnswersAreTheSameOnFourThreads) {
   }
 }
 
+// CadQuery::project_to_*_local (the optimizer's trial projection): where it succeeds it is bit for
+// bit the hinted full projection; it succeeds on most near, hinted queries, and fails for a point
+// pushed well beyond the face's trim (where the full projection lands on the boundary instead).
+TEST(ProjectionLocal, IsTheWarmStartOfTheFullProjectionOrFails) {
+  const std::string path = std::string(GEODE_SAMPLE_DIR) + "/assembly3.step";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not built";
+  CadModel cad;
+  ASSERT_TRUE(CadModel::load(path, cad).ok());
+  ImprintReport rep;
+  ASSERT_TRUE(cad.imprint_merge({}, rep).ok());
+  std::size_t ok = 0, n = 0;
+  for (const Query& q : queries(cad, 40)) {
+    const std::array<double, 2> uv{q.u, q.v};
+    const Projection loc = q.face ? cad.project_to_face_local(q.entity, q.p, uv)
+                                  : cad.project_to_curve_local(q.entity, q.p, q.u);
+    const Projection full = q.face ? cad.project_to_face(q.entity, q.p, uv)
+                                   : cad.project_to_curve(q.entity, q.p, q.u);
+    ++n;
+    if (!loc.ok) continue;
+    ++ok;
+    EXPECT_TRUE(loc.p == full.p && loc.u == full.u && loc.v == full.v)
+        << (q.face ? "face " : "curve ") << q.entity << ": local " << loc.distance << " full "
+        << full.distance;
+  }
+  EXPECT_GT(ok, n / 2) << ok << " of " << n << " local projections succeeded";
+  // Beyond the trim: from a point of a planar face's boundary, 30% of the diagonal further out
+  // along the face (away from its centre) the local projection must fail.
+  const double diag = cad.bbox().diagonal();
+  std::size_t beyond = 0, refused = 0;
+  for (Index f = 0; f < cad.num_faces(); ++f) {
+    const auto r = cad.face_range(f);
+    const FaceEval c = cad.eval_face(f, 0.5 * (r[0].lo + r[0].hi), 0.5 * (r[1].lo + r[1].hi));
+    if (c.duu.norm() + c.dvv.norm() + c.duv.norm() > 0) continue;  // planar faces only
+    const FaceEval e = cad.eval_face(f, r[0].hi, r[1].hi);
+    const Vec3 out = e.p + 0.3 * diag * (e.p - c.p).normalized();
+    ++beyond;
+    refused += !cad.project_to_face_local(f, out, {r[0].hi, r[1].hi}).ok;
+  }
+  EXPECT_GT(beyond, 0u);
+  EXPECT_EQ(refused, beyond);
+}
+
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

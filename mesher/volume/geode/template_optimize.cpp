@@ -78,18 +78,27 @@ NodeMove cad_slide(const CadQuery& cad, const Owner& owner) {
   if (owner.dim != OwnerDim::kCurve && owner.dim != OwnerDim::kSurface) return NodeMove::fixed();
   m.kind = NodeMove::Kind::kSlide;
   m.uv = {owner.u, owner.v};
+  // A trial is projected locally (CadQuery::project_to_*_local: Newton from the current
+  // parameters, no global search): where that fails (the trial leaves the trimmed face or the
+  // bounded curve, or Newton does not converge) the trial gets a non-finite point, which every visit
+  // rejects. Where it succeeds it is the warm-start result project_new_node (owner_rule.h) keeps;
+  // its global search costs far more and, for a small move, could only take the node to another
+  // part of its entity.
   m.slide = [&cad, owner](const Vec3& q, const std::array<double, 2>& uv) {
     Owner o = owner;
     o.u = uv[0];
     o.v = uv[1];
-    const ProjectedNode r = project_new_node(o, q, cad);
-    if (!r.ok) {  // the CAD projection failed: a non-finite point, which every visit rejects
+    const Projection r = o.dim == OwnerDim::kCurve ? cad.project_to_curve_local(o.id, q, uv[0])
+                                                   : cad.project_to_face_local(o.id, q, uv);
+    if (!r.ok) {
       SlidePoint bad;
       bad.p = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
       bad.uv = uv;
       return bad;
     }
-    return slide_point(cad, r.owner, r.point);
+    o.u = r.u;
+    o.v = o.dim == OwnerDim::kCurve ? o.v : r.v;
+    return slide_point(cad, o, r.p);
   };
   return m;
 }
@@ -157,7 +166,7 @@ class Visitor {
   Visitor(const Problem& pb, Index k, NodeState& st)
       : pb_(pb), node_(pb.nodes[k]), move_(pb.moves[k]), st_(st),
         begin_(pb.star.hexes.data() + pb.star.offsets[node_]),
-        end_(pb.star.hexes.data() + pb.star.offsets[node_ + 1]) {
+        end_(pb.star.hexes.data() + pb.star.offsets[node_ + 1]), sj_(scratch()) {
     sj_.resize(end_ - begin_);
   }
 
@@ -180,21 +189,50 @@ class Visitor {
   }
 
  private:
-  // The tangle measure of the star (tangled), else its quality.
-  LocalScore score(bool tangled) {
+  // The visits' scratch for the star's scaled Jacobians: one per thread, so a visit allocates
+  // nothing once the thread has seen its largest star.
+  static std::vector<double>& scratch() {
+    thread_local std::vector<double> buf;
+    return buf;
+  }
+
+  // The tangle measure of the star (tangled), else its quality. With `cutoff` (a trial against
+  // cur_), the evaluation stops as soon as the trial is sure to be rejected: a hex below cur_.min
+  // (better_quality needs min >= cur_.min; the hex of cur_'s minimum is tried first), or a partial
+  // tangle sum (its terms are >= 0) already at the acceptance bound. The decision, and every
+  // accepted score, are bit for bit those of the full evaluation.
+  LocalScore score(bool tangled, bool cutoff = false) {
     LocalScore s;
     if (tangled) {
-      for (const Index* h = begin_; h != end_; ++h)
+      const double bound = cur_.tangle * (1.0 - 1e-9);
+      for (const Index* h = begin_; h != end_; ++h) {
         s.tangle += hex_tangle(corners(pb_.pts, pb_.hexes[*h]), st_.scale3, pb_.opt.tangle_delta);
+        if (cutoff && !(s.tangle < bound)) return s;
+      }
       return s;
     }
-    double mn = std::numeric_limits<double>::infinity();
-    for (const Index* h = begin_; h != end_; ++h) {
-      const double v = hex_scaled_jacobian(corners(pb_.pts, pb_.hexes[*h]));
-      sj_[h - begin_] = v;
-      mn = std::min(mn, v);
+    const std::ptrdiff_t n = end_ - begin_;
+    if (cutoff && min_at_ < n) {
+      const double v = hex_scaled_jacobian(corners(pb_.pts, pb_.hexes[begin_[min_at_]]));
+      if (v < cur_.min) { s.min = v; return s; }
+      sj_[min_at_] = v;
     }
-    double sum = 0.0;  // log-sum-exp shifted by the minimum for stability
+    double mn = std::numeric_limits<double>::infinity();
+    std::ptrdiff_t at = 0;
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      if (!(cutoff && k == min_at_)) {
+        sj_[k] = hex_scaled_jacobian(corners(pb_.pts, pb_.hexes[begin_[k]]));
+        if (cutoff && sj_[k] < cur_.min) { s.min = sj_[k]; return s; }
+      }
+      if (sj_[k] < mn) { mn = sj_[k]; at = k; }
+    }
+    trial_min_at_ = at;
+    return soft_min(s, mn);
+  }
+
+  // s with its minimum mn and the log-sum-exp soft-min of sj_, shifted by mn for stability.
+  LocalScore& soft_min(LocalScore& s, double mn) const {
+    double sum = 0.0;
     for (double v : sj_) sum += std::exp(-pb_.opt.softmin_beta * (v - mn));
     s.min = mn;
     s.soft = mn - std::log(sum) / pb_.opt.softmin_beta;
@@ -211,13 +249,9 @@ class Visitor {
         pb_.cache_flags[*h] |= 1;
       }
       sj_[h - begin_] = pb_.cache_sj[*h];
-      mn = std::min(mn, sj_[h - begin_]);
+      if (sj_[h - begin_] < mn) { mn = sj_[h - begin_]; min_at_ = h - begin_; }
     }
-    double sum = 0.0;
-    for (double v : sj_) sum += std::exp(-pb_.opt.softmin_beta * (v - mn));
-    s.min = mn;
-    s.soft = mn - std::log(sum) / pb_.opt.softmin_beta;
-    return s;
+    return soft_min(s, mn);
   }
 
   bool star_valid_cached() {
@@ -280,12 +314,13 @@ class Visitor {
     const Vec3 old = x;
     if (t == old || !t.allFinite()) return false;
     x = t;
-    const LocalScore s = score(tangled_);
+    const LocalScore s = score(tangled_, true);
     // Tangled: the measure must fall. Valid: the cheap quality check first, then the exact test.
     const bool ok = tangled_ ? s.tangle < cur_.tangle * (1.0 - 1e-9)
                              : better_quality(s, cur_, pb_.opt.min_gain) && star_valid();
     if (!ok) { x = old; return false; }
     cur_ = s;
+    min_at_ = trial_min_at_;
     for (const Index* h = begin_; h != end_; ++h) {  // the star's cache at the new position
       pb_.cache_flags[*h] = tangled_ ? 0 : 3;
       if (!tangled_) pb_.cache_sj[*h] = sj_[h - begin_];
@@ -300,7 +335,9 @@ class Visitor {
   NodeState& st_;
   const Index* begin_;
   const Index* end_;
-  std::vector<double> sj_;
+  std::vector<double>& sj_;
+  std::ptrdiff_t min_at_ = 0;  // the star position of cur_'s minimum (valid phase)
+  std::ptrdiff_t trial_min_at_ = 0;  // and of the last fully scored trial's
   LocalScore cur_;
   bool tangled_ = false;
 };
