@@ -3,6 +3,7 @@
 // CadQuery interface. OpenCASCADE stays behind the pimpl; nothing here names an OCCT type.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -131,6 +132,10 @@ class CadModel final : public CadQuery {
   Projection project_to_face(Index face, const Vec3& p,
                              std::optional<std::array<double, 2>> uv_hint = std::nullopt) const override;
   std::array<double, 2> face_curvatures(Index face, double u, double v) const override;
+  // How many project_to_curve / project_to_face calls so far ran the global search (the warm
+  // start was absent or not kept; a face's global search counts its boundary curves' projections
+  // too): a diagnosis of the warm starts, safe from any thread.
+  std::uint64_t global_projections() const;
   std::vector<Index> curves_of_face(Index face) const override;
   std::vector<Index> faces_of_volume(Index volume) const override;
   std::vector<Index> faces_of_curve(Index curve) const override;

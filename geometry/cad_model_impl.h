@@ -15,6 +15,7 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -62,6 +63,8 @@ struct CadModel::Impl {
   // Identifies this indexing of this model (a process-wide counter, set by index_model), so that
   // per-thread caches of OCCT objects (classifier()) know when they are stale.
   std::uint64_t uid = 0;
+  // Projections that ran the global search (CadModel::global_projections()).
+  mutable std::atomic<std::uint64_t> global_projections{0};
 
   ~Impl();
   // The point-in-face classifier of `face`, built lazily on a copy of the face, one per thread:

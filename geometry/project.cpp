@@ -40,8 +40,16 @@ struct CurveParams {
   }
 };
 
+// Rounding of the coordinates near p: the absolute part of the foot tests below. A test relative
+// to the distance alone fails whenever p lies on the entity (distance 0: the tangential residual
+// is ~1e-16 of the coordinates, never 1e-8 of zero), and the warm start then fell through to the
+// global search (the same fault as in mesher/surface/project_near.cpp, found there on
+// l_bracket.stp, where 93% of paving's projections went global).
+double foot_abs_tol(const Vec3& p) { return 1e-13 * (1.0 + p.norm()); }
+
 // Newton on f(t) = C'(t).(C(t) - p) from t; returns whether it converged.
 bool newton_curve(const Geom_Curve& c, const CurveParams& r, const Vec3& p, double& t) {
+  const double abs_tol = foot_abs_tol(p);
   for (int it = 0; it < 30; ++it) {
     gp_Pnt q;
     gp_Vec d1, d2;
@@ -56,8 +64,8 @@ bool newton_curve(const Geom_Curve& c, const CurveParams& r, const Vec3& p, doub
     const double moved = std::abs(tn - t) * c1.norm();
     t = tn;
     // Converged only at an orthogonal foot: a point stuck at a clamped end is not one.
-    const bool foot = std::abs(f) <= 1e-8 * c1.norm() * res.norm() + 1e-300;
-    if (moved < 1e-12 * (1.0 + res.norm()) || moved < 1e-13) return minimum && foot;
+    const bool foot = std::abs(f) <= (1e-8 * res.norm() + abs_tol) * c1.norm() + 1e-300;
+    if (moved < 1e-12 * (1.0 + res.norm()) || moved < abs_tol) return minimum && foot;
   }
   return false;
 }
@@ -92,6 +100,7 @@ struct FaceParams {
 // definite (near poles and apexes du or dv vanish: a small damping keeps the solve regular).
 bool newton_face(const FaceParams& fp, const Vec3& p, double& u, double& v) {
   const Geom_Surface& s = *fp.g.surface;
+  const double abs_tol = foot_abs_tol(p);
   for (int it = 0; it < 40; ++it) {
     gp_Pnt q;
     gp_Vec su, sv, suu, svv, suv;
@@ -120,9 +129,12 @@ bool newton_face(const FaceParams& fp, const Vec3& p, double& u, double& v) {
     const double moved = std::abs(un - u) * a.norm() + std::abs(vn - v) * b.norm();
     u = un; v = vn;
     // Converged only at an orthogonal foot: a point stuck on the clamped uv box is not one.
-    const bool foot = std::abs(gu) <= 1e-8 * a.norm() * r.norm() + 1e-300 &&
-                      std::abs(gv) <= 1e-8 * b.norm() * r.norm() + 1e-300;
-    if (moved < 1e-12 * (1.0 + r.norm()) || moved < 1e-13) return minimum && foot;
+    // At distance ~0 (p on the surface) the Hessian may be singular (an apex): on the surface is
+    // a foot whatever the curvature.
+    const bool foot = std::abs(gu) <= (1e-8 * r.norm() + abs_tol) * a.norm() + 1e-300 &&
+                      std::abs(gv) <= (1e-8 * r.norm() + abs_tol) * b.norm() + 1e-300;
+    if (moved < 1e-12 * (1.0 + r.norm()) || moved < abs_tol)
+      return foot && (minimum || r.norm() <= abs_tol);
   }
   return false;
 }
@@ -160,6 +172,10 @@ Projection CadModel::project_to_curve_local(Index curve, const Vec3& p, double t
   return accepted ? w : Projection{};
 }
 
+std::uint64_t CadModel::global_projections() const {
+  return impl_->global_projections.load(std::memory_order_relaxed);
+}
+
 Projection CadModel::project_to_curve(Index curve, const Vec3& p, std::optional<double> t_hint) const {
   const EdgeGeom& g = impl_->egeom.at(curve);
   const ParamRange pr = curve_range(curve);
@@ -175,6 +191,7 @@ Projection CadModel::project_to_curve(Index curve, const Vec3& p, std::optional<
     best = warm_curve(curve, p, *t_hint, accepted);
     if (accepted) return best;
   }
+  impl_->global_projections.fetch_add(1, std::memory_order_relaxed);
   try {
     GeomAPI_ProjectPointOnCurve ext(gp_Pnt(p.x(), p.y(), p.z()), g.curve, g.first, g.last);
     for (int i = 1; i <= ext.NbPoints(); ++i) keep_nearest(best, at(ext.Parameter(i)));
@@ -234,6 +251,7 @@ Projection CadModel::project_to_face(Index face, const Vec3& p,
     if (accepted) return best;
   }
   // Global: every orthogonal foot on the surface's uv box that lies inside the trim...
+  impl_->global_projections.fetch_add(1, std::memory_order_relaxed);
   try {
     GeomAPI_ProjectPointOnSurf ext(gp_Pnt(p.x(), p.y(), p.z()), g.surface, g.umin, g.umax, g.vmin,
                                    g.vmax);
