@@ -26,6 +26,8 @@ struct Closure {
   std::array<double, 2> uv{};
 };
 
+double quad_area(const LocalMesh& lm, const LocalQuad& q);
+
 struct Paver {
   const CadQuery& cad;
   const SizeFn& size;
@@ -54,7 +56,22 @@ struct Paver {
     lm.p.pop_back(); lm.n.pop_back(); lm.uv.pop_back(); lm.global.pop_back();
   }
   double min_sj = opt.min_new_sj;  // lowered when the front is stuck
-  void emit(const LocalQuad& q) { lm.quads.push_back(q); }
+  double paved_area = 0.0;  // sum of the emitted quads' areas (pave_face's overrun guard)
+  // Local node -> ids of the emitted quads that use it (kept by emit() and seam()).
+  std::vector<std::vector<Index>> node_quads;
+  const std::vector<Index>& quads_at(Index i) const {
+    static const std::vector<Index> none;
+    return i < static_cast<Index>(node_quads.size()) ? node_quads[i] : none;
+  }
+  void emit(const LocalQuad& q) {
+    const Index id = static_cast<Index>(lm.quads.size());
+    lm.quads.push_back(q);
+    paved_area += quad_area(lm, q);
+    for (Index i : q) {
+      if (i >= static_cast<Index>(node_quads.size())) node_quads.resize(i + 1);
+      if (node_quads[i].empty() || node_quads[i].back() != id) node_quads[i].push_back(id);
+    }
+  }
   // Loop l rotated so that position k comes first.
   FrontLoop rotated(Index l, Index k) const {
     const FrontLoop& L = loops[l];
@@ -212,28 +229,36 @@ bool Paver::seam(Index l, Index k) {
   const FrontLoop& L = loops[l];
   const Index a = at(L, k - 1), c = at(L, k + 1);
   if (lm.fixed(a) && lm.fixed(c)) return false;
-  for (const LocalQuad& q : lm.quads) {  // a and c must not already share a quad
-    if (q[0] == kNone) continue;
-    const bool ha = std::find(q.begin(), q.end(), a) != q.end();
-    const bool hc = std::find(q.begin(), q.end(), c) != q.end();
-    if (ha && hc) return false;
+  // a and c must not already share a quad. Only the quads at a, c and the merged node are looked
+  // at (quads_at): a scan of all quads here was a quarter of paving's time (pocket_block.stp).
+  for (Index qi : quads_at(a)) {
+    const LocalQuad& q = lm.quads[qi];
+    if (q[0] != kNone && std::find(q.begin(), q.end(), c) != q.end()) return false;
   }
   const Index keep = lm.fixed(a) ? a : c, gone = keep == a ? c : a;
-  const auto saved_quads = lm.quads;
+  std::vector<LocalQuad> saved;
+  for (Index qi : quads_at(gone)) saved.push_back(lm.quads[qi]);
   const Vec3 p0 = lm.p[keep], n0 = lm.n[keep];
   const auto uv0 = lm.uv[keep];
   if (!lm.fixed(keep)) place_node(cad, lm, keep, 0.5 * (lm.p[a] + lm.p[c]));
   double m = std::numeric_limits<double>::infinity();
-  for (LocalQuad& q : lm.quads) {
-    if (q[0] == kNone) continue;
-    bool touched = false;
-    for (Index& i : q) if (i == gone) { i = keep; touched = true; }
-    if (touched || std::find(q.begin(), q.end(), keep) != q.end()) m = std::min(m, sj(q));
-  }
+  for (Index g : {gone, keep})
+    for (Index qi : quads_at(g)) {
+      LocalQuad& q = lm.quads[qi];
+      if (q[0] == kNone) continue;
+      for (Index& i : q) if (i == gone) i = keep;
+      m = std::min(m, sj(q));
+    }
   if (!(m >= min_sj)) {
-    lm.quads = saved_quads;
+    const std::vector<Index>& at_gone = quads_at(gone);
+    for (std::size_t i = 0; i < at_gone.size(); ++i) lm.quads[at_gone[i]] = saved[i];
     lm.p[keep] = p0; lm.n[keep] = n0; lm.uv[keep] = uv0;
     return false;
+  }
+  if (!quads_at(gone).empty()) {
+    if (keep >= static_cast<Index>(node_quads.size())) node_quads.resize(keep + 1);
+    node_quads[keep].insert(node_quads[keep].end(), node_quads[gone].begin(), node_quads[gone].end());
+    node_quads[gone].clear();
   }
   FrontLoop r = rotated(l, k);  // [b, c, ..., a]
   r.pop_back();
@@ -582,6 +607,53 @@ double box_area(const CadQuery& cad, const FaceBoundary& b) {
   return area;
 }
 
+// Area of the trimmed face: the (u, v) area inside the boundary loops (shoelace over all loops,
+// exact for the polygon; holes run the other way round) times the mean area element |Su x Sv| at
+// the centres of the 24 x 24 cells of the boundary's (u, v) box that lie inside the loops (even-odd
+// rule), or at the boundary nodes when no centre does (a thin face).
+double face_area(const CadQuery& cad, const FaceBoundary& b) {
+  if (b.u.empty()) return 0.0;
+  double uv_area = 0;
+  const auto segments = [&](auto&& f) {
+    for (Index l = 0; l < b.num_loops(); ++l)
+      for (Index i = b.loop_offsets[l]; i < b.loop_offsets[l + 1]; ++i) {
+        const Index j = i + 1 < b.loop_offsets[l + 1] ? i + 1 : b.loop_offsets[l];
+        f(b.u[i], b.v[i], b.u[j], b.v[j]);
+      }
+  };
+  segments([&](double u0, double v0, double u1, double v1) { uv_area += 0.5 * (u0 * v1 - u1 * v0); });
+  const auto [ulo, uhi] = std::minmax_element(b.u.begin(), b.u.end());
+  const auto [vlo, vhi] = std::minmax_element(b.v.begin(), b.v.end());
+  const int n = 24;
+  const double du = (*uhi - *ulo) / n, dv = (*vhi - *vlo) / n;
+  double jac = 0;
+  Index samples = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double u = *ulo + (i + 0.5) * du, v = *vlo + (j + 0.5) * dv;
+      bool inside = false;
+      segments([&](double u0, double v0, double u1, double v1) {
+        if ((v0 > v) != (v1 > v) && u < u0 + (v - v0) / (v1 - v0) * (u1 - u0)) inside = !inside;
+      });
+      if (!inside) continue;
+      const FaceEval e = cad.eval_face(b.face, u, v);
+      jac += e.du.cross(e.dv).norm();
+      ++samples;
+    }
+  if (samples == 0)
+    for (std::size_t i = 0; i < b.u.size(); ++i, ++samples) {
+      const FaceEval e = cad.eval_face(b.face, b.u[i], b.v[i]);
+      jac += e.du.cross(e.dv).norm();
+    }
+  return std::abs(uv_area) * jac / static_cast<double>(std::max<Index>(samples, 1));
+}
+
+// Area of a quad: its two triangles on the diagonal (0, 2), unsigned.
+double quad_area(const LocalMesh& lm, const LocalQuad& q) {
+  const Vec3 d = lm.p[q[2]] - lm.p[q[0]];
+  return 0.5 * (d.cross(lm.p[q[1]] - lm.p[q[0]]).norm() + d.cross(lm.p[q[3]] - lm.p[q[0]]).norm());
+}
+
 }  // namespace
 
 Status pave_face(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, const SizeFn& size,
@@ -597,13 +669,23 @@ Status pave_face(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, c
   const double guard = std::min<double>(
       opt.max_quads, opt.max_quads_per_node2 * total * total +
                          4.0 * box_area(cad, b) / (P.mean_edge * P.mean_edge) + 200);
+  // Fronts that overrun each other lay quads over paved ground: their area sum passes the face's
+  // area, and the front keeps growing (pump_housing.stp face 11: 10,541 quads and 39 s before the
+  // front was stuck, where the variants that close it lay 2,069 to 2,372). Stopped at once, the
+  // next variant (mesh_face.cpp) gets the time.
+  const double area = face_area(cad, b);
+  const double max_area = opt.max_area_ratio * area + 8 * P.mean_edge * P.mean_edge;
   if (total % 2 != 0)
     return Status::Failed("pave: face " + std::to_string(b.face) + " has an odd boundary (" +
                           std::to_string(total) + " intervals)");
   for (Index l = 0; l < static_cast<Index>(P.loops.size()); ++l)
-    while (P.row(l)) {}
+    while ((opt.max_area_ratio <= 0 || P.paved_area <= max_area) && P.row(l)) {}
   while (!P.loops.empty()) {
     if (ctx.stop()) return Status::Failed("pave: cancelled");
+    if (opt.max_area_ratio > 0 && P.paved_area > max_area)
+      return Status::Failed("pave: face " + std::to_string(b.face) +
+                            ": fronts overran each other (the quads cover " +
+                            std::to_string(P.paved_area / area) + " x the face's area)");
     if (static_cast<Index>(lm.quads.size()) > guard)
       return Status::Failed("pave: face " + std::to_string(b.face) + " exceeded max_quads");
     if (!P.step())

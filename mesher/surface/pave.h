@@ -67,6 +67,9 @@ struct PaveOptions {
   double max_quads_per_node2 = 0.25;  // and stop at this x (boundary nodes)^2 + 4 x (area of
                                       // the boundary's (u,v) box) / (mean boundary edge)^2 + 200
                                       // quads: more means fronts overrunning each other
+  double max_area_ratio = 1.3;  // and stop when the quads' areas sum to more than this x the
+                                // face's area (estimated from the boundary, pave.cpp) + 8 mean
+                                // boundary edges squared: fronts overrunning each other (0 = off)
 };
 
 // Fills `lm` (empty on entry) with the local boundary nodes of all loops of `b` and the paved
