@@ -109,7 +109,11 @@ nlohmann::json pipeline_json(const CadModel& cad, const SurfaceMeshReport& r) {
                          {"mapped_faces", r.mapped_constraints},
                          {"map_constraints_dropped", r.map_constraints_dropped},
                          {"loop_parity_dropped", r.loop_parity_dropped}}},
-          {"schemes", schemes}, {"failed_faces", fails}};
+          {"schemes", schemes}, {"failed_faces", fails},
+          // Wall seconds of mesh_surfaces' stages (size field, interval program, curve meshes,
+          // faces), to tell which one a slow model spends its time in.
+          {"stage_seconds", {{"size", r.seconds_size}, {"intervals", r.seconds_intervals},
+                             {"curves", r.seconds_curves}, {"faces", r.seconds_faces}}}};
 }
 
 int run_surface(const SurfaceArgs& a) {
