@@ -1,7 +1,9 @@
 file(GLOB GEODE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(geode ${GEODE_CLI_SOURCES})
+# --config mesh.toml (cli/mesh_config.h): Debian's toml++ (libtomlplusplus-dev).
+find_package(tomlplusplus 3 REQUIRED)
 target_link_libraries(geode PRIVATE geode_geometry geode_io geode_mesher CLI11::CLI11
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 # The HTML report (cli/report.h) inlines three.js r111 and its OrbitControls from Debian's
 # libjs-three at build time, so a report needs nothing at view time. Without the package the

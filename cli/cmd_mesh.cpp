@@ -30,6 +30,7 @@
 #include "mesher/volume/geode/template.h"
 #include "mesher/volume/geode/volume_boundary.h"
 #include "mesher/volume/improve.h"
+#include "cli/mesh_config.h"
 #include "mesher/volume/route/mesh_assembly.h"
 #include "mesher/volume/route/sweep_constraints.h"
 
@@ -81,6 +82,7 @@ std::string dump_path(const std::string& output, const std::string& stage) {
 }
 
 struct Run {
+  MeshConfig config;  // --config
   Mesh surface, mesh;
   SurfaceMeshReport surface_report;
   std::vector<VolumeRoute> routes;
@@ -101,7 +103,10 @@ Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTempla
   clock.start("surface");
   SurfaceMeshOptions so;
   so.size.size = surface_size_factor(r.routes) * H;
-  so.extra_constraints = [&](IntervalProblem& pb) { add_sweep_constraints(cad, r.routes, pb); };
+  so.extra_constraints = [&](IntervalProblem& pb) {
+    add_sweep_constraints(cad, r.routes, pb);
+    apply_config_intervals(cad, r.config, H, pb);
+  };
   Status s = mesh_surfaces(cad, so, r.surface, r.surface_report, ctx);
   if (!s.ok()) return Status::Failed("surface meshing: " + s.message);
   if (a.dump_stage == "surface") {
@@ -144,6 +149,7 @@ Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTempla
   ao.geode.tets.timeout_s = a.tet_timeout;
   ao.geode.necklace.thickness_factor = a.necklace_thickness;
   ao.merge_tol = 1e-9 * cad.bbox().diagonal();
+  ao.parallel = a.dump_stage.empty();  // a stage dump names the volume being meshed
   s = mesh_assembly(cad, r.routes, in, ao, r.mesh, r.assembly, ctx);
   r.current = kNone;
   if (!s.ok()) return s;
@@ -177,6 +183,11 @@ nlohmann::json routes_json(const Run& r) {
       e["source_face"] = v.route.source;
       e["target_face"] = v.route.target;
       e["layers"] = v.toolbox.sweep.layers;
+      e["along_curves"] = v.route.along_curves;
+      if (!v.route.caps.empty())
+        e["multisweep"] = {{"caps", v.route.caps}, {"sources", v.toolbox.sweep.sources},
+                           {"targets", v.toolbox.sweep.targets},
+                           {"segments", v.toolbox.sweep.segments}, {"pinned", v.toolbox.sweep.pinned}};
     }
     if (v.route.scheme == VolumeScheme::kMap) e["lattice"] = v.toolbox.map.dims;
     if (v.route.scheme != VolumeScheme::kGeode) {
@@ -305,8 +316,15 @@ int run_mesh(const MeshArgs& a) {
                                : a.scheme == "geode" ? SchemeRequest::kGeode
                                                      : SchemeRequest::kAuto;
   Run r;
+  if (!a.config.empty()) {
+    s = read_mesh_config(a.config, cad, r.config);
+    if (!s.ok()) { error_line(s.message); return 2; }
+  }
   s = route_volumes(cad, request, {}, r.routes);
   if (!s.ok()) { error_line(a.input + ": --scheme " + a.scheme + ": " + s.message); return 3; }
+  std::vector<bool> forced;
+  s = apply_config_routes(cad, r.config, r.routes, forced);
+  if (!s.ok()) { error_line(s.message); return 3; }
   CountModel model;
   auto count_volumes = [&] {
     model.area = model.volume = model.toolbox_volume = 0;
@@ -325,7 +343,7 @@ int run_mesh(const MeshArgs& a) {
   for (int attempt = 0; attempt < 3;) {
     s = run_volumes(a, cad, templ, H, clock, ctx, r);
     const Index failed = r.assembly.failed_volume;
-    if (!s.ok() && request == SchemeRequest::kAuto && failed != kNone &&
+    if (!s.ok() && request == SchemeRequest::kAuto && failed != kNone && !forced[failed] &&
         r.routes[failed].scheme != VolumeScheme::kGeode) {
       // A map or sweep that failed on this surface mesh: Geode for that volume, and again.
       r.routes[failed] = VolumeRoute{};
@@ -374,8 +392,9 @@ void add_mesh(CLI::App& app, Runner& run) {
       ->check(CLI::NonNegativeNumber);
   c->add_option("--overlap", a->overlap, "Overlapping solids: error (default, exit 2 naming the "
                 "pairs), subtract, keep")->check(CLI::IsMember({"error", "subtract", "keep"}));
-  c->add_option("--config", a->config, "TOML file with per-volume scheme, size, source/target "
-                "faces and interval counts (not read yet)")->check(CLI::ExistingFile);
+  c->add_option("--config", a->config, "TOML file of [[volume]] tables (by name or id): scheme, "
+                "size, source/target faces, intervals = {curve = count}; an error in it exits 2")
+      ->check(CLI::ExistingFile);
   c->add_option("--threads", a->threads, "Worker threads (default 1); the output is byte-identical at any count")
       ->check(CLI::PositiveNumber);
   c->add_option("--tet-timeout", a->tet_timeout, "Seconds TetGen may run on one void before it "

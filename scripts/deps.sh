@@ -5,7 +5,7 @@ PKGS=(cmake make g++ pkg-config libgtest-dev
       libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
       libocct-data-exchange-dev libocct-ocaf-dev
       libtet1.5-dev libeigen3-dev libexodusii-dev libtbb-dev libcli11-dev nlohmann-json3-dev
-      libglpk-dev
+      libglpk-dev libtomlplusplus-dev
       gmsh python3-gmsh python3-numpy python3-meshio python3-netcdf4  # the peer and the checker
       libjs-three chromium freecad-python3)  # report 3D view (inlined), its headless test, FreeCAD macro test
 missing=()

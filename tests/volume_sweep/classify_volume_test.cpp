@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 
 #include "geometry/cad_model.h"
@@ -69,14 +71,31 @@ TEST(ClassifyVolume, SquareDuctSweepsThroughThreeSegments) {
   EXPECT_EQ(r.along_curves.size(), 12u);
 }
 
-TEST(ClassifyVolume, SteppedRevolvedShaftIsNotAOneToOneSweep) {
+TEST(ClassifyVolume, SteppedRevolvedShaftIsAMultisweep) {
   CadModel cad;
   if (!load("sg1_revolved.stp", cad)) GTEST_SKIP() << "sg1_revolved.stp absent";
   const VolumeRoute r = classify_volume(cad, 0);
-  // Four planar annuli (two ends, two steps): no single source/target pair; a rotational sweep
-  // about the axis is not implemented.
-  EXPECT_EQ(r.scheme, VolumeScheme::kGeode);
-  EXPECT_NE(r.reason.find("not four-sided"), std::string::npos) << r.reason;
+  // Four planar annuli (two ends, the collar's two sides): no single source/target pair, but a
+  // multisweep along the axis through the 12 half cylinders and cones.
+  EXPECT_EQ(r.scheme, VolumeScheme::kSweep) << r.reason;
+  EXPECT_EQ(r.caps.size(), 4u);
+  EXPECT_EQ(r.side_faces.size(), 12u);
+  EXPECT_NE(r.reason.find("multisweep"), std::string::npos) << r.reason;
+  // Its interval equations: past the CAD faces, among them the bore (one curve) against the
+  // five along curves of the stepped outside, and the collar's inner rims (two curves each).
+  IntervalProblem pb;
+  pb.faces.resize(cad.num_faces());
+  pb.curves.resize(cad.num_curves());
+  add_sweep_constraints(cad, {r}, pb);
+  bool bore = false, ring = false;
+  for (std::size_t f = cad.num_faces(); f < pb.faces.size(); ++f) {
+    const auto& sd = pb.faces[f].sides;
+    const std::size_t a = sd[0].size(), b = sd[2].size();
+    bore = bore || (std::min(a, b) == 1 && std::max(a, b) == 5);
+    ring = ring || (a == 2 && b == 2);
+  }
+  EXPECT_TRUE(bore);
+  EXPECT_TRUE(ring);
 }
 
 // The sweep's side-face constraints reach the interval program through the surface pipeline's

@@ -42,28 +42,14 @@ bool face_shared(const CadQuery& cad, Index volume, Index face) {
 
 }  // namespace
 
-bool sweepable(const CadQuery& cad, Index volume, Index source, Index target,
-               const std::vector<route::FaceCorners>& corners, VolumeRoute& r) {
-  (void)cad;
-  (void)volume;
-  std::map<Index, const route::FaceCorners*> side;
-  for (const route::FaceCorners& fc : corners)
-    if (fc.face != source && fc.face != target) side[fc.face] = &fc;
-  const route::FaceCorners *S = nullptr, *T = nullptr;
-  for (const route::FaceCorners& fc : corners) {
-    if (fc.face == source) S = &fc;
-    if (fc.face == target) T = &fc;
-  }
-  if (!S || !T) { r.reason = "source or target not a face of the volume"; return false; }
+namespace {
+
+// Propagates "cross" from the curves in `cross` through the side faces: in each side face the
+// logical side holding a cross curve and its opposite are cross, the two others along.
+bool propagate(const std::map<Index, const route::FaceCorners*>& side, std::set<Index>& cross,
+               std::set<Index>& along, std::string& why) {
   for (const auto& [f, fc] : side)
-    if (!fc->four_sided()) {
-      r.reason = "face " + std::to_string(f) + " is not four-sided";
-      return false;
-    }
-  std::set<Index> cross = curves_of_uses(*S), along;
-  const std::set<Index> tcurves = curves_of_uses(*T);
-  for (Index c : tcurves)
-    if (cross.count(c)) { r.reason = "source and target share a curve"; return false; }
+    if (!fc->four_sided()) { why = "face " + std::to_string(f) + " is not four-sided"; return false; }
   std::set<Index> done;
   bool changed = true;
   while (changed) {
@@ -79,8 +65,8 @@ bool sweepable(const CadQuery& cad, Index volume, Index source, Index target,
         const bool is_cross = (s - s0) % 2 == 0;
         for (Index c : side_curves(*fc, s)) {
           if (is_cross ? along.count(c) : cross.count(c)) {
-            r.reason = "curve " + std::to_string(c) + " runs both across and along (face " +
-                       std::to_string(f) + ")";
+            why = "curve " + std::to_string(c) + " runs both across and along (face " +
+                  std::to_string(f) + ")";
             return false;
           }
           (is_cross ? cross : along).insert(c);
@@ -91,17 +77,59 @@ bool sweepable(const CadQuery& cad, Index volume, Index source, Index target,
     }
   }
   if (done.size() != side.size()) {
-    r.reason = std::to_string(side.size() - done.size()) + " side faces not reached from the source";
+    why = std::to_string(side.size() - done.size()) + " side faces not reached from the source";
     return false;
   }
-  for (Index c : tcurves)
-    if (!cross.count(c)) { r.reason = "target curve " + std::to_string(c) + " is not a section"; return false; }
-  r.source = source;
-  r.target = target;
+  return true;
+}
+
+void fill(const std::map<Index, const route::FaceCorners*>& side, const std::set<Index>& cross,
+          const std::set<Index>& along, VolumeRoute& r) {
   r.side_faces.clear();
   for (const auto& [f, fc] : side) r.side_faces.push_back(f);
   r.cross_curves.assign(cross.begin(), cross.end());
   r.along_curves.assign(along.begin(), along.end());
+}
+
+}  // namespace
+
+bool sweepable(const CadQuery& cad, Index volume, Index source, Index target,
+               const std::vector<route::FaceCorners>& corners, VolumeRoute& r) {
+  (void)cad;
+  (void)volume;
+  std::map<Index, const route::FaceCorners*> side;
+  const route::FaceCorners *S = nullptr, *T = nullptr;
+  for (const route::FaceCorners& fc : corners) {
+    if (fc.face == source) S = &fc;
+    else if (fc.face == target) T = &fc;
+    else side[fc.face] = &fc;
+  }
+  if (!S || !T) { r.reason = "source or target not a face of the volume"; return false; }
+  std::set<Index> cross = curves_of_uses(*S), along;
+  const std::set<Index> tcurves = curves_of_uses(*T);
+  for (Index c : tcurves)
+    if (cross.count(c)) { r.reason = "source and target share a curve"; return false; }
+  if (!propagate(side, cross, along, r.reason)) return false;
+  for (Index c : tcurves)
+    if (!cross.count(c)) { r.reason = "target curve " + std::to_string(c) + " is not a section"; return false; }
+  r.source = source;
+  r.target = target;
+  fill(side, cross, along, r);
+  return true;
+}
+
+bool multisweepable(const std::vector<Index>& caps, const std::vector<route::FaceCorners>& corners,
+                    VolumeRoute& r) {
+  std::map<Index, const route::FaceCorners*> side;
+  std::set<Index> cross, along;
+  for (const route::FaceCorners& fc : corners) {
+    if (std::find(caps.begin(), caps.end(), fc.face) == caps.end()) { side[fc.face] = &fc; continue; }
+    const std::set<Index> c = curves_of_uses(fc);
+    cross.insert(c.begin(), c.end());
+  }
+  if (!propagate(side, cross, along, r.reason)) return false;
+  r.caps = caps;
+  fill(side, cross, along, r);
   return true;
 }
 
@@ -156,6 +184,18 @@ VolumeRoute classify_volume(const CadQuery& cad, Index volume, const RouteOption
         return t;
       }
       last = "faces " + std::to_string(a) + "->" + std::to_string(b) + ": " + t.reason;
+    }
+    if (caps.size() > 2) {
+      VolumeRoute t;
+      if (multisweepable(caps, corners, t)) {
+        for (Index c : caps) t.target_shared = t.target_shared || face_shared(cad, volume, c);
+        t.scheme = VolumeScheme::kSweep;
+        t.reason = "multisweep between " + std::to_string(caps.size()) + " caps through " +
+                   std::to_string(t.side_faces.size()) + " side faces" +
+                   (why_not_map.empty() ? "" : "; not map: " + why_not_map);
+        return t;
+      }
+      last = "multisweep over " + std::to_string(caps.size()) + " caps: " + t.reason;
     }
     r.reason = "not sweep: " + last;
   }

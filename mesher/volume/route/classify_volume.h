@@ -39,8 +39,18 @@ struct VolumeRoute {
   // face (sweep_volume.h), so the neighbour must then be meshed from the swept quads, not from
   // the surface mesh's; classify_volume() picks an unshared target whenever one of S, T is.
   bool target_shared = false;
+  // multisweep only (multisweep.h): the faces that are not sides, when there are more than two
+  // (source and target then kNone; which cap is which is found on the mesh). target_shared is
+  // set when any cap is shared.
+  std::vector<Index> caps;
   std::string reason;                    // one line: why this scheme (or why not the others)
 };
+
+// The multisweep test: every face that is not a cap four-sided and reached by propagating the
+// caps' curves as sections, no curve both across and along. Fills route.caps, side faces, cross
+// and along curves; false with route.reason when it fails.
+bool multisweepable(const std::vector<Index>& caps, const std::vector<route::FaceCorners>& corners,
+                    VolumeRoute& route);
 
 VolumeRoute classify_volume(const CadQuery& cad, Index volume, const RouteOptions& opt = {});
 

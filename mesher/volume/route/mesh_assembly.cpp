@@ -1,8 +1,12 @@
 // See mesh_assembly.h.
 #include "mesher/volume/route/mesh_assembly.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 
 #include "mesher/volume/geode/merge_volumes.h"
 #include "mesher/volume/geode/volume_boundary.h"
@@ -16,32 +20,47 @@ std::string volume_label(const AssemblyInput& in, Index v) {
   return "volume " + std::to_string(v) + (n.empty() ? "" : " (" + n + ")");
 }
 
-// One Geode volume from the surface quads as they are, joined by position.
-Status mesh_geode_volume(const CadQuery& cad, Index v, const AssemblyInput& in,
-                         const AssemblyOptions& opt, Mesh& out, AssemblyVolumeReport& rep,
-                         const Context& ctx) {
+// One volume by its route into a mesh of its own: Geode from the surface quads as they are (joined
+// later by position), map or sweep from `fine` (the surface or its refinement; joined by id).
+Status mesh_one_volume(const CadQuery& cad, Index v, const VolumeRoute& route,
+                       const AssemblyInput& in, const Mesh& fine, const AssemblyOptions& opt,
+                       const GeodeStageHook& hook, Mesh& part, AssemblyVolumeReport& rep,
+                       const Context& ctx) {
+  if (route.scheme != VolumeScheme::kGeode)
+    return mesh_volume_routed(cad, v, route, fine, opt.toolbox, part, &rep.toolbox, ctx);
   if (!in.templ) return Status::BadInput("mesh_assembly: a Geode route needs the template");
   const AssemblyVolume& av = in.volumes[v];
   const VolumeBoundary vb = volume_boundary(*in.surface, av.faces, av.flip);
-  Mesh part;
-  const Status s = mesh_volume_geode(vb.mesh, *in.templ, &cad, v, opt.geode, part, rep.geode,
-                                     in.geode_hook, ctx);
-  if (!s.ok()) return s;
-  rep.hexes = part.num_hexes();
-  append_volume_mesh(out, part, opt.merge_tol);
-  return Status::Ok();
+  return mesh_volume_geode(vb.mesh, *in.templ, &cad, v, opt.geode, part, rep.geode, hook, ctx);
 }
 
-// One map or sweep volume from `surface` (the model's, or its refinement), joined by id.
-Status mesh_toolbox_volume(const CadQuery& cad, Index v, const VolumeRoute& route,
-                           const Mesh& surface, const AssemblyOptions& opt, Mesh& out,
-                           AssemblyVolumeReport& rep, const Context& ctx) {
-  Mesh part;
-  Status s = mesh_volume_routed(cad, v, route, surface, opt.toolbox, part, &rep.toolbox, ctx);
-  if (!s.ok()) return s;
-  rep.hexes = part.num_hexes();
-  return append_volume_mesh(part, surface.nodes.size(), out);
-}
+// The per-volume callbacks and the context's sinks behind one mutex, for volumes meshed at once.
+struct Serialized {
+  std::mutex m;
+  GeodeStageHook hook;
+  Context ctx;
+  Serialized(const AssemblyInput& in, const Context& c) {
+    ctx = c;
+    ctx.threads = 1;  // one volume per worker
+    if (c.log) ctx.log = [this, c](std::string_view l) { std::lock_guard<std::mutex> g(m); c.log(l); };
+    if (c.progress)
+      ctx.progress = [this, c](std::string_view st, double f) {
+        std::lock_guard<std::mutex> g(m);
+        c.progress(st, f);
+      };
+    if (c.cancelled) ctx.cancelled = [this, c] { std::lock_guard<std::mutex> g(m); return c.cancelled(); };
+    if (in.geode_hook.begin)
+      hook.begin = [this, &in](const std::string& st) {
+        std::lock_guard<std::mutex> g(m);
+        in.geode_hook.begin(st);
+      };
+    if (in.geode_hook.done)
+      hook.done = [this, &in](const std::string& st, const Mesh* mesh, const TetMeshOutput* t) {
+        std::lock_guard<std::mutex> g(m);
+        in.geode_hook.done(st, mesh, t);
+      };
+  }
+};
 
 }  // namespace
 
@@ -59,9 +78,11 @@ Status route_volumes(const CadQuery& cad, SchemeRequest request, const RouteOpti
     }
     r = classify_volume(cad, v, o);
     if (r.scheme == VolumeScheme::kSweep && r.target_shared) {
-      const std::string why = "sweep " + std::to_string(r.source) + "->" +
-                              std::to_string(r.target) +
-                              " would re-mesh its target face, which another volume shares";
+      const std::string why = r.caps.empty()
+                                  ? "sweep " + std::to_string(r.source) + "->" +
+                                        std::to_string(r.target) +
+                                        " would re-mesh its target face, which another volume shares"
+                                  : "a multisweep re-meshes its targets and a cap is shared";
       if (request == SchemeRequest::kSweep)
         return Status::Failed("volume " + std::to_string(v) + " cannot be swept: " + why);
       r = VolumeRoute{};
@@ -104,29 +125,65 @@ Status mesh_assembly(const CadQuery& cad, const std::vector<VolumeRoute>& routes
   }
   start_assembly(*fine, out);
   report.volumes.resize(nv);
-  for (Index v = 0; v < nv; ++v) {
-    if (ctx.stop()) return Status::Failed("mesh_assembly: cancelled");
+  std::vector<Mesh> parts(nv);
+  std::vector<Status> status(nv);
+  auto one = [&](Index v, const GeodeStageHook& hook, const Context& c, std::mutex* m) {
     AssemblyVolumeReport& rep = report.volumes[v];
     rep.volume = v;
     rep.route = routes[v];
     rep.toolbox.scheme = routes[v].scheme;
-    if (in.volume_begin) in.volume_begin(v);
+    if (in.volume_begin) {
+      std::unique_lock<std::mutex> g;
+      if (m) g = std::unique_lock<std::mutex>(*m);
+      in.volume_begin(v);
+    }
     const auto t0 = std::chrono::steady_clock::now();
-    const Index first_block = static_cast<Index>(out.blocks.size());
-    const Status s = routes[v].scheme == VolumeScheme::kGeode
-                         ? mesh_geode_volume(cad, v, in, opt, out, rep, ctx)
-                         : mesh_toolbox_volume(cad, v, routes[v], *fine, opt, out, rep, ctx);
+    status[v] = c.stop() ? Status::Failed("mesh_assembly: cancelled")
+                         : mesh_one_volume(cad, v, routes[v], in, *fine, opt, hook, parts[v], rep, c);
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rep.hexes = parts[v].num_hexes();
+    if (status[v].ok() && in.volume_done) {
+      std::unique_lock<std::mutex> g;
+      if (m) g = std::unique_lock<std::mutex>(*m);
+      in.volume_done(rep);
+    }
+  };
+  if (opt.parallel && ctx.threads > 1 && nv > 1) {
+    // One task per volume; each volume's mesh does not depend on the others or on the threads,
+    // and the parts are joined below in id order, so the result is the same at any count.
+    Serialized ser(in, ctx);
+    tbb::task_arena arena(ctx.threads);
+    arena.execute([&] {
+      tbb::parallel_for(Index(0), nv, [&](Index v) { one(v, ser.hook, ser.ctx, &ser.m); });
+    });
+  } else {
+    for (Index v = 0; v < nv; ++v) {
+      one(v, in.geode_hook, ctx, nullptr);
+      if (!status[v].ok()) break;
+    }
+  }
+  for (Index v = 0; v < nv; ++v) {
+    const Status& s = status[v];
     if (!s.ok()) {
       report.failed_volume = v;
       return {s.code, volume_label(in, v) + ", " + to_string(routes[v].scheme) + ": " + s.message};
     }
+    const Index first_block = static_cast<Index>(out.blocks.size());
+    if (routes[v].scheme == VolumeScheme::kGeode) {
+      append_volume_mesh(out, parts[v], opt.merge_tol);
+    } else {
+      const Status a = append_volume_mesh(parts[v], fine->nodes.size(), out);
+      if (!a.ok()) {
+        report.failed_volume = v;
+        return {a.code, volume_label(in, v) + ", " + to_string(routes[v].scheme) + ": " + a.message};
+      }
+    }
+    parts[v] = Mesh{};
     for (Index b = first_block; b < static_cast<Index>(out.blocks.size()); ++b) {
       out.blocks[b].volume = v;
       out.blocks[b].scheme = to_string(routes[v].scheme);
       if (!in.volumes[v].name.empty()) out.blocks[b].name = in.volumes[v].name;
     }
-    if (in.volume_done) in.volume_done(rep);
   }
   const Index before = out.nodes.size();
   compact_unused_nodes(out);

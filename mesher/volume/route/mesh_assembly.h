@@ -49,6 +49,11 @@ struct AssemblyOptions {
   GeodeVolumeOptions geode;
   ToolboxOptions toolbox;
   double merge_tol = 0.0;            // absolute (model units): joining Geode blocks by position
+  // Volumes meshed at once, one oneTBB task each, when ctx.threads > 1 and there are several
+  // (each then on one thread; callbacks and the context's sinks serialized). The parts are joined
+  // in id order, so the mesh is the same either way. false: one after another, stopping at the
+  // first that fails (stage dumps need this).
+  bool parallel = true;
 };
 
 struct AssemblyVolumeReport {
@@ -58,7 +63,8 @@ struct AssemblyVolumeReport {
   GeodeVolumeReport geode;           // geode
   Index hexes = 0;
   double seconds = 0.0;              // wall clock of this volume's meshing
-  double peak_rss_mb = 0.0;          // filled by the caller's volume_done hook, if any
+  double peak_rss_mb = 0.0;          // filled by the caller's volume_done hook, if any (the
+                                     // process's peak so far; with volumes in parallel, shared)
 };
 
 struct AssemblyReport {

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "mesher/volume/sweep/multisweep.h"
+
 namespace geode {
 
 Status mesh_volume_routed(const CadQuery& cad, Index volume, const VolumeRoute& route,
@@ -16,8 +18,10 @@ Status mesh_volume_routed(const CadQuery& cad, Index volume, const VolumeRoute& 
     rep.min_sj = rep.map.min_sj;
     rep.mean_sj = rep.map.mean_sj;
   } else if (route.scheme == VolumeScheme::kSweep) {
-    s = mesh_volume_sweep(cad, volume, route.source, route.target, surface, opt.sweep, out,
-                          &rep.sweep, ctx);
+    s = route.caps.empty() ? mesh_volume_sweep(cad, volume, route.source, route.target, surface,
+                                               opt.sweep, out, &rep.sweep, ctx)
+                           : mesh_volume_multisweep(cad, volume, route.caps, surface, opt.sweep,
+                                                    out, &rep.sweep, ctx);
     rep.hexes = rep.sweep.hexes;
     rep.min_sj = rep.sweep.min_sj;
     rep.mean_sj = rep.sweep.mean_sj;

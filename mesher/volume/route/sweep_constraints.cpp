@@ -1,11 +1,14 @@
 #include "mesher/volume/route/sweep_constraints.h"
 
+#include "mesher/volume/route/multisweep_constraints.h"
+
 namespace geode {
 
 Index add_sweep_constraints(const CadQuery& cad, const std::vector<VolumeRoute>& routes,
                             IntervalProblem& pb, const RouteOptions& opt) {
   Index added = 0;
-  for (const VolumeRoute& r : routes) {
+  for (std::size_t v = 0; v < routes.size(); ++v) {
+    const VolumeRoute& r = routes[v];
     if (r.scheme != VolumeScheme::kSweep) continue;
     for (Index f : r.side_faces) {
       if (f < 0 || f >= static_cast<Index>(pb.faces.size()) || pb.faces[f].mapped()) continue;
@@ -17,6 +20,8 @@ Index add_sweep_constraints(const CadQuery& cad, const std::vector<VolumeRoute>&
       pb.faces[f].sides = sides;
       ++added;
     }
+    // A multisweep's level and loop equations, as extra rows past the CAD faces.
+    add_multisweep_constraints(cad, static_cast<Index>(v), r, pb, opt);
   }
   return added;
 }

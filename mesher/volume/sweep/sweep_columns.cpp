@@ -7,10 +7,8 @@
 #include "mesher/volume/map/volume_boundary.h"
 
 namespace geode::volume {
-namespace {
 
-// Walks the column of side quads from the source edge a->b; fills the nodes above a and b.
-Status walk(const std::vector<Quad>& side, const QuadEdgeMap& em, std::vector<char>& used,
+Status walk_column(const std::vector<Quad>& side, const QuadEdgeMap& em, std::vector<char>& used,
             Index a, Index b, std::vector<Index>& up_a, std::vector<Index>& up_b) {
   up_a = {a};
   up_b = {b};
@@ -34,8 +32,6 @@ Status walk(const std::vector<Quad>& side, const QuadEdgeMap& em, std::vector<ch
   }
   return Status::Ok();
 }
-
-}  // namespace
 
 Status sweep_columns(const std::vector<Quad>& quads, const std::vector<Index>& face, Index source,
                      Index target, SweepColumns& out) {
@@ -71,7 +67,7 @@ Status sweep_columns(const std::vector<Quad>& quads, const std::vector<Index>& f
   std::vector<std::vector<Index>> col(out.boundary.size());
   for (const auto& e : bedges) {
     std::vector<Index> ua, ub;
-    Status s = walk(side, em, used, e[0], e[1], ua, ub);
+    Status s = walk_column(side, em, used, e[0], e[1], ua, ub);
     if (!s.ok()) return s;
     if (ua.size() < 2) return Status::Failed("source edge " + std::to_string(e[0]) + "-" +
                                              std::to_string(e[1]) + " has no side quad");

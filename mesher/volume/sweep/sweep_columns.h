@@ -9,6 +9,7 @@
 
 #include "mesher/core/mesh.h"
 #include "mesher/core/status.h"
+#include "mesher/volume/map/volume_boundary.h"
 
 namespace geode::volume {
 
@@ -24,6 +25,12 @@ struct SweepColumns {
   std::vector<std::array<Index, 2>> edges;
   Index at(Index b, Index k) const { return column[b * (layers + 1) + k]; }
 };
+
+// Walks the column of side quads `side` (edge map `em`) up from the edge a->b of the face below
+// (the side quad above holds b->a); up_a, up_b get the nodes above a and b, layer 0 (a, b) to the
+// column's top. Marks the quads in `used`; kFailed if one is met twice or is oriented otherwise.
+Status walk_column(const std::vector<Quad>& side, const QuadEdgeMap& em, std::vector<char>& used,
+                   Index a, Index b, std::vector<Index>& up_a, std::vector<Index>& up_b);
 
 // `quads`, `face`: the volume boundary oriented outward (volume_boundary.h). Quads of `source`
 // are the source, quads of `target` are ignored, all others are sides.

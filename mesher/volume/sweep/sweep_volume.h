@@ -7,6 +7,8 @@
 // face's interior nodes are the projected source nodes snapped onto the target face (owner = the
 // target face with its (u, v)); the surface mesh's own quads of the target face are not used.
 #pragma once
+#include <vector>
+
 #include "mesher/core/cad_query.h"
 #include "mesher/core/context.h"
 #include "mesher/core/mesh.h"
@@ -39,6 +41,11 @@ struct SweepReport {
   bool improved = false;             // improve_hex_mesh ran (figures above are after it)
   Index nodes_moved = 0;
   bool swapped = false;              // the source face had no quads: swept from the target
+  // Multisweep only (multisweep.h): stretches of layers between caps, inner tracks pinned to a
+  // cap's rim, and the source / target faces as found on the mesh.
+  Index segments = 1;
+  Index pinned = 0;
+  std::vector<Index> sources, targets;
 };
 
 // `surface`: the model's conformal quad mesh (mesh_surfaces.h) with quad_face set; the side faces

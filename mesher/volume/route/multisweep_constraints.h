@@ -1,0 +1,26 @@
+// The interval constraints a multisweep needs (multisweep.h) beyond its mapped side faces: every
+// path of along curves between two levels has the same number of intervals (Shepherd, Mitchell,
+// Knupp and White, "Methods for multisweep automation", IMR 2000: the level graph), and a loop a
+// source carries into the volume (the rim of a collar's underside that the columns below end
+// on) has as many intervals as the target loop it ends on (the collar's top's inner rim).
+//  - The side faces are oriented from the caps' outward normals (a source's points against the
+//    sweep) and from one another (a side face sharing a cross curve with another lies beyond it);
+//  - levels are linear expressions in the along curves' counts, propagated over cross curves; a
+//    second path to a curve gives an equation;
+//  - a target's loop whose curves start side faces is paired with the source loop, ended on by
+//    side faces, whose centroid is nearest.
+// Each equation is one extra IntervalProblem::Face past the CAD faces, with no uses and sides[0] /
+// sides[2] the two sums (a curve listed k times has coefficient k).
+#pragma once
+#include "mesher/core/cad_query.h"
+#include "mesher/curve/intervals.h"
+#include "mesher/volume/route/classify_volume.h"
+
+namespace geode {
+
+// Appends the equations of route `r` (r.caps non-empty) of `volume` to pb.faces. Returns how
+// many were added.
+Index add_multisweep_constraints(const CadQuery& cad, Index volume, const VolumeRoute& r,
+                                 IntervalProblem& pb, const RouteOptions& opt = {});
+
+}  // namespace geode

@@ -1,0 +1,145 @@
+// `geode mesh` toolbox options (issue 6): volumes meshed in parallel give the same bytes at 1 and
+// 2 threads, with time and memory per volume in the JSON; `--config mesh.toml` forces a scheme
+// and the sweep's faces per volume (by id or STEP name) and fixes interval counts; a bad config is
+// one line naming the file and exits 2; a forced scheme the volume cannot take exits 3.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_geode.h"
+
+namespace fs = std::filesystem;
+
+namespace geode {
+namespace {
+
+struct MeshRun {
+  int exit_code = -1;
+  std::string err;
+  nlohmann::json j;
+};
+
+MeshRun mesh(const std::string& model, const fs::path& out, std::vector<std::string> extra) {
+  std::vector<std::string> args = {"mesh", model, "-o", out.string(), "--json", "-"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const test::RunResult r = test::run_geode(args, out.parent_path());
+  MeshRun m;
+  m.exit_code = r.exit_code;
+  m.err = r.err;
+  if (!r.out.empty() && r.out.front() == '{') m.j = nlohmann::json::parse(r.out);
+  return m;
+}
+
+fs::path write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string sample(const char* name) { return std::string(GEODE_SAMPLE_DIR) + "/" + name; }
+
+TEST(MeshToolbox, Boxes8InParallelIsByteIdenticalWithTimeAndMemoryPerVolume) {
+  const std::string model = std::string(GEODE_MODELS_DIR) + "/boxes8.brep";
+  if (!fs::exists(model)) GTEST_SKIP() << model << " not found (GEODE_MODELS_DIR)";
+  const fs::path dir = test::fresh_dir("toolbox_threads");
+  const MeshRun a = mesh(model, dir / "t1.vtu", {"--hexes", "4000", "--threads", "1"});
+  const MeshRun b = mesh(model, dir / "t2.vtu", {"--hexes", "4000", "--threads", "2"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string ta = test::slurp(dir / "t1.vtu"), tb = test::slurp(dir / "t2.vtu");
+  EXPECT_GT(ta.size(), 1000u);
+  EXPECT_TRUE(ta == tb) << "the .vtu differs between 1 and 2 threads";
+  ASSERT_EQ(b.j["routes"].size(), 8u);
+  for (const auto& r : b.j["routes"]) {
+    EXPECT_GT(r["hexes"].get<long>(), 0);
+    EXPECT_GE(r["time_s"].get<double>(), 0.0);
+    EXPECT_GT(r["peak_rss_mb"].get<double>(), 0.0);
+  }
+}
+
+TEST(MeshToolbox, ConfigForcesTheSweepFacesByName) {
+  const std::string model = sample("cylinder.step");
+  ASSERT_TRUE(fs::exists(model)) << "the sample models are built with the tests";
+  const fs::path dir = test::fresh_dir("toolbox_config");
+  const MeshRun a = mesh(model, dir / "auto.vtu", {"--hexes", "2000"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto& r0 = a.j["routes"][0];
+  ASSERT_EQ(r0["scheme"], "sweep");
+  const long src = r0["source_face"], tgt = r0["target_face"];
+  const std::string name = a.j["blocks"][0]["name"];
+  // The other way round, by name.
+  const fs::path cfg = write(dir / "mesh.toml", "[[volume]]\nname = \"" + name +
+                                                    "\"\nscheme = \"sweep\"\nsource = " +
+                                                    std::to_string(tgt) + "\ntarget = " +
+                                                    std::to_string(src) + "\n");
+  const MeshRun c = mesh(model, dir / "c.vtu", {"--hexes", "2000", "--config", cfg.string()});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(c.j["routes"][0]["scheme"], "sweep");
+  EXPECT_EQ(c.j["routes"][0]["source_face"].get<long>(), tgt);
+  EXPECT_EQ(c.j["routes"][0]["target_face"].get<long>(), src);
+  EXPECT_NE(c.j["routes"][0]["reason"].get<std::string>().find("mesh.toml"), std::string::npos);
+  EXPECT_EQ(c.j["quality"]["invalid"].get<long>(), 0);
+}
+
+TEST(MeshToolbox, ConfigFixesIntervalCounts) {
+  const std::string model = sample("cylinder.step");
+  ASSERT_TRUE(fs::exists(model)) << "the sample models are built with the tests";
+  const fs::path dir = test::fresh_dir("toolbox_intervals");
+  const MeshRun a = mesh(model, dir / "auto.vtu", {"--hexes", "2000"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const long layers = a.j["routes"][0]["layers"];
+  const auto along = a.j["routes"][0]["along_curves"];
+  ASSERT_FALSE(along.empty());
+  // Every curve along the sweep fixed at layers + 3: the sweep has that many layers.
+  std::string table = "[[volume]]\nid = 0\nintervals = { ";
+  for (std::size_t i = 0; i < along.size(); ++i)
+    table += (i ? ", " : "") + std::to_string(along[i].get<long>()) + " = " + std::to_string(layers + 3);
+  const fs::path cfg = write(dir / "mesh.toml", table + " }\n");
+  const MeshRun c = mesh(model, dir / "c.vtu", {"--hexes", "2000", "--config", cfg.string()});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(c.j["routes"][0]["layers"].get<long>(), layers + 3);
+  EXPECT_EQ(c.j["quality"]["invalid"].get<long>(), 0);
+}
+
+TEST(MeshToolbox, ConfigForcingMapOnACylinderExits3) {
+  const std::string model = sample("cylinder.step");
+  ASSERT_TRUE(fs::exists(model)) << "the sample models are built with the tests";
+  const fs::path dir = test::fresh_dir("toolbox_config_map");
+  const fs::path cfg = write(dir / "mesh.toml", "[[volume]]\nid = 0\nscheme = \"map\"\n");
+  const MeshRun m = mesh(model, dir / "m.vtu", {"--config", cfg.string()});
+  EXPECT_EQ(m.exit_code, 3);
+  EXPECT_NE(m.err.find("cannot be meshed by map"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("mesh.toml:1"), std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(dir / "m.vtu"));
+}
+
+TEST(MeshToolbox, BadConfigIsOneLineNamingTheFileAndExits2) {
+  const std::string model = sample("cylinder.step");
+  ASSERT_TRUE(fs::exists(model)) << "the sample models are built with the tests";
+  const fs::path dir = test::fresh_dir("toolbox_bad_config");
+  struct Case { const char* text; const char* says; };
+  const Case cases[] = {
+      {"[[volume]]\nid = 0\nschem = \"map\"\n", "unknown key \"schem\""},
+      {"[[volume]]\nid = 7\n", "volume id"},
+      {"[[volume]]\nname = \"nope\"\n", "no volume is named"},
+      {"[[volume]]\nid = 0\nscheme = \"pave\"\n", "scheme must be"},
+      {"[[volume]]\nid = 0\nsource = 0\n", "both source and target"},
+      {"[[volume]]\nid = 0\nintervals = { 999 = 3 }\n", "not a curve id"},
+      {"[[volume]\nid = 0\n", "mesh.toml:1"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    const fs::path cfg = write(dir / "mesh.toml", c.text);
+    const MeshRun m = mesh(model, dir / "x.vtu", {"--config", cfg.string()});
+    EXPECT_EQ(m.exit_code, 2);
+    EXPECT_NE(m.err.find(cfg.string() + ":"), std::string::npos) << m.err;
+    EXPECT_NE(m.err.find(c.says), std::string::npos) << m.err;
+    EXPECT_EQ(std::count(m.err.begin(), m.err.end(), '\n'), 1) << m.err;
+    EXPECT_FALSE(fs::exists(dir / "x.vtu"));
+  }
+}
+
+}  // namespace
+}  // namespace geode
