@@ -16,7 +16,7 @@
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
 #include "mesher/core/hex_table.h"
-#include "tests/cli/run_geode.h"
+#include "tests/cli/mesh_run.h"
 
 namespace fs = std::filesystem;
 
@@ -32,22 +32,8 @@ Key side_key(const Mesh& m, Index h, int s) {
   return k;
 }
 
-struct MeshRun {
-  int exit_code = -1;
-  std::string err;
-  nlohmann::json j;
-};
-
-MeshRun mesh(const std::string& model, const fs::path& out, std::vector<std::string> extra) {
-  std::vector<std::string> args = {"mesh", model, "-o", out.string(), "--json", "-"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  const test::RunResult r = test::run_geode(args, out.parent_path());
-  MeshRun m;
-  m.exit_code = r.exit_code;
-  m.err = r.err;
-  if (r.exit_code == 0 && !r.out.empty()) m.j = nlohmann::json::parse(r.out);
-  return m;
-}
+using test::mesh;
+using test::MeshRun;
 
 // The blocks' schemes in the JSON summary, one per volume.
 std::vector<std::string> schemes(const nlohmann::json& j) {

@@ -1,5 +1,5 @@
-// `geode mesh` toolbox options (issue 6): volumes meshed in parallel give the same bytes at 1 and
-// 2 threads, with time and memory per volume in the JSON; `--config mesh.toml` forces a scheme
+// `geode mesh` toolbox options (issue 6): the stepped shaft sg1_revolved multisweeps (two
+// sources, two targets); volumes meshed in parallel give the same bytes at 1 and 2 threads, with time and memory per volume in the JSON; `--config mesh.toml` forces a scheme
 // and the sweep's faces per volume (by id or STEP name) and fixes interval counts; a bad config is
 // one line naming the file and exits 2; a forced scheme the volume cannot take exits 3.
 #include <gtest/gtest.h>
@@ -9,29 +9,15 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "tests/cli/run_geode.h"
+#include "tests/cli/mesh_run.h"
 
 namespace fs = std::filesystem;
 
 namespace geode {
 namespace {
 
-struct MeshRun {
-  int exit_code = -1;
-  std::string err;
-  nlohmann::json j;
-};
-
-MeshRun mesh(const std::string& model, const fs::path& out, std::vector<std::string> extra) {
-  std::vector<std::string> args = {"mesh", model, "-o", out.string(), "--json", "-"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  const test::RunResult r = test::run_geode(args, out.parent_path());
-  MeshRun m;
-  m.exit_code = r.exit_code;
-  m.err = r.err;
-  if (!r.out.empty() && r.out.front() == '{') m.j = nlohmann::json::parse(r.out);
-  return m;
-}
+using test::mesh;
+using test::MeshRun;
 
 fs::path write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
@@ -57,6 +43,27 @@ TEST(MeshToolbox, Boxes8InParallelIsByteIdenticalWithTimeAndMemoryPerVolume) {
     EXPECT_GE(r["time_s"].get<double>(), 0.0);
     EXPECT_GT(r["peak_rss_mb"].get<double>(), 0.0);
   }
+}
+
+TEST(MeshToolbox, SteppedShaftMultisweepsValidNearTheHexCount) {
+  const std::string model = std::string(GEODE_MODELS_DIR) + "/sg1_revolved.stp";
+  if (!fs::exists(model)) GTEST_SKIP() << model << " not found (GEODE_MODELS_DIR)";
+  const fs::path dir = test::fresh_dir("toolbox_sg1");
+  const MeshRun r = mesh(model, dir / "s.vtu", {"--hexes", "8000"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto& route = r.j["routes"][0];
+  ASSERT_EQ(route["scheme"], "sweep") << route.dump();
+  // Sources: the bottom and the collar's underside; targets: the collar's top and the top.
+  EXPECT_EQ(route["multisweep"]["sources"].size(), 2u);
+  EXPECT_EQ(route["multisweep"]["targets"].size(), 2u);
+  EXPECT_EQ(route["multisweep"]["segments"].get<long>(), 3);
+  EXPECT_GT(route["multisweep"]["pinned"].get<long>(), 0);  // the collar's inner rim
+  EXPECT_EQ(r.j["quality"]["invalid"].get<long>(), 0);
+  EXPECT_GE(r.j["quality"]["scaled_jacobian"]["min"].get<double>(), 0.3);  // measured 0.361
+  EXPECT_TRUE(r.j["conformity"]["ok"].get<bool>());
+  EXPECT_TRUE(r.j["watertight"]["ok"].get<bool>());
+  EXPECT_LE(r.j["cad_distance"]["max_rel"].get<double>(), 1e-6);
+  EXPECT_NEAR(r.j["hexes"].get<double>() / 8000, 1.0, 0.25);
 }
 
 TEST(MeshToolbox, ConfigForcesTheSweepFacesByName) {

@@ -2,7 +2,10 @@
 // exact test (quality.h hex_valid_exact, Johnen, Weill and Remacle, IMR 2017) and Verdict's scaled
 // Jacobian (SAND2007-1751) with hexq.py's degenerate-edge tolerance (1e-14 of the bbox diagonal).
 #pragma once
+#include <string>
+
 #include "mesher/core/context.h"
+#include "mesher/core/status.h"
 #include "mesher/core/mesh.h"
 #include "mesher/volume/improve.h"
 
@@ -23,5 +26,23 @@ HexCheck check_hexes(const Mesh& mesh, Index first, const Context& ctx = {});
 // volumes does not move) and checks again. Returns whether it ran; `moved` gets the nodes moved.
 bool improve_if_needed(Mesh& mesh, bool enabled, double below_sj, const ImproveOptions& opt,
                        HexCheck& check, Index& moved, const Context& ctx = {});
+
+// check_hexes() and improve_if_needed() over the whole of `mesh`, the figures copied into `rep`
+// (a MapReport or SweepReport: hexes, invalid, first_invalid, min_sj, mean_sj, improved,
+// nodes_moved); kFailed "<where>N hexes not valid, first hex H" when some hex stays invalid.
+template <class Report>
+Status check_volume_hexes(Mesh& mesh, bool improve, double below_sj, const ImproveOptions& opt,
+                          const std::string& where, Report& rep, const Context& ctx = {}) {
+  HexCheck hc = check_hexes(mesh, 0, ctx);
+  rep.improved = improve_if_needed(mesh, improve, below_sj, opt, hc, rep.nodes_moved, ctx);
+  rep.hexes = hc.hexes;
+  rep.invalid = hc.invalid;
+  rep.first_invalid = hc.first_invalid;
+  rep.min_sj = hc.min_sj;
+  rep.mean_sj = hc.mean_sj;
+  if (hc.invalid == 0) return Status::Ok();
+  return Status::Failed(where + std::to_string(hc.invalid) + " hexes not valid, first hex " +
+                        std::to_string(hc.first_invalid));
+}
 
 }  // namespace geode::volume

@@ -181,19 +181,11 @@ Status mesh_volume_map(const CadQuery& cad, Index volume, const Mesh& surface,
   add_hexes(L, g, 0, out);
   out.quads = vb.quads;
   out.quad_face = vb.face;
-  volume::HexCheck hc = volume::check_hexes(out, 0, ctx);
-  rep.improved = volume::improve_if_needed(out, opt.improve, opt.improve_below_sj,
-                                           opt.improve_options, hc, rep.nodes_moved, ctx);
-  rep.hexes = hc.hexes;
-  rep.invalid = hc.invalid;
-  rep.first_invalid = hc.first_invalid;
-  rep.min_sj = hc.min_sj;
-  rep.mean_sj = hc.mean_sj;
+  const Status checked = volume::check_volume_hexes(out, opt.improve, opt.improve_below_sj,
+                                               opt.improve_options,
+                                               "volume " + std::to_string(volume) + ": map: ", rep, ctx);
   if (report) *report = rep;
-  if (hc.invalid > 0)
-    return Status::Failed("volume " + std::to_string(volume) + ": map: " + std::to_string(hc.invalid) +
-                          " hexes not valid, first hex " + std::to_string(hc.first_invalid));
-  return Status::Ok();
+  return checked;
 }
 
 }  // namespace geode

@@ -398,19 +398,10 @@ Status mesh_volume_multisweep(const CadQuery& cad, Index volume, const std::vect
                           " section quads reach no target at the top layer");
   rep.new_nodes = out.nodes.size() - first_new;
   out.blocks.push_back({1, "volume" + std::to_string(volume), volume, "sweep"});
-  volume::HexCheck hc = volume::check_hexes(out, 0, ctx);
-  rep.improved = volume::improve_if_needed(out, opt.improve, opt.improve_below_sj,
-                                           opt.improve_options, hc, rep.nodes_moved, ctx);
-  rep.hexes = hc.hexes;
-  rep.invalid = hc.invalid;
-  rep.first_invalid = hc.first_invalid;
-  rep.min_sj = hc.min_sj;
-  rep.mean_sj = hc.mean_sj;
+  s = volume::check_volume_hexes(out, opt.improve, opt.improve_below_sj, opt.improve_options,
+                                 where, rep, ctx);
   if (report) *report = rep;
-  if (hc.invalid > 0)
-    return Status::Failed(where + std::to_string(hc.invalid) + " hexes not valid, first hex " +
-                          std::to_string(hc.first_invalid));
-  return Status::Ok();
+  return s;
 }
 
 }  // namespace geode

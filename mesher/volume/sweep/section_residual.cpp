@@ -1,6 +1,8 @@
 // See section_residual.h.
 #include "mesher/volume/sweep/section_residual.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 
@@ -19,16 +21,31 @@ void SectionResidual::build(Index n, const std::vector<std::array<Index, 2>>& ed
     if (fixed[e[0]] && fixed[e[1]]) parent[find(e[0])] = find(e[1]);
   std::vector<Index> group(n, kNone);
   groups_.clear();
+  group_edges_.clear();
   for (Index i = 0; i < n; ++i) {
     if (!fixed[i]) continue;
     Index& g = group[find(i)];
     if (g == kNone) {
       g = static_cast<Index>(groups_.size());
       groups_.emplace_back();
+      group_edges_.emplace_back();
     }
     groups_[g].push_back(i);
   }
+  for (const auto& e : edges)
+    if (fixed[e[0]] && fixed[e[1]]) group_edges_[group[find(e[0])]].push_back(e);
 }
+
+namespace {
+
+// The nearest point of the segment ab to p: its parameter in [0, 1].
+double nearest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double l2 = d.squaredNorm();
+  return l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+}
+
+}  // namespace
 
 std::vector<Vec3> SectionResidual::spread(const std::vector<Vec3>& pos,
                                           const std::vector<Vec3>& val) const {
@@ -38,19 +55,21 @@ std::vector<Vec3> SectionResidual::spread(const std::vector<Vec3>& pos,
     Vec3 num = Vec3::Zero();
     double den = 0.0;
     bool hit = false;
-    for (const std::vector<Index>& g : groups_) {
-      Vec3 gn = Vec3::Zero();
-      double gd = 0.0, dmin = std::numeric_limits<double>::max();
-      for (Index j : g) {
+    for (std::size_t g = 0; g < groups_.size() && !hit; ++g) {
+      double best = std::numeric_limits<double>::max();
+      Vec3 u = Vec3::Zero();
+      for (Index j : groups_[g]) {  // nodes (a group may have no edges)
         const double d2 = (pos[i] - pos[j]).squaredNorm();
-        if (d2 <= 0) { out[i] = val[j]; hit = true; break; }
-        gn += val[j] / d2;
-        gd += 1.0 / d2;
-        dmin = std::min(dmin, d2);
+        if (d2 < best) { best = d2; u = val[j]; }
       }
-      if (hit) break;
-      const double w = 1.0 / std::sqrt(dmin);
-      num += w * gn / gd;
+      for (const auto& e : group_edges_[g]) {
+        const double t = nearest_on_segment(pos[i], pos[e[0]], pos[e[1]]);
+        const double d2 = (pos[i] - ((1 - t) * pos[e[0]] + t * pos[e[1]])).squaredNorm();
+        if (d2 < best) { best = d2; u = (1 - t) * val[e[0]] + t * val[e[1]]; }
+      }
+      if (best <= 0) { out[i] = u; hit = true; break; }
+      const double w = 1.0 / std::sqrt(best);
+      num += w * u;
       den += w;
     }
     if (!hit) out[i] = den > 0 ? Vec3(num / den) : Vec3(Vec3::Zero());

@@ -6,10 +6,10 @@
 // rim and turns over between the rims, which folds the nodes there; so the fixed nodes are split
 // into groups (connected through the section's edges: each rim loop, each pinned ring) and
 //   u(p) = sum_G u_G(p) / d_G(p) / sum_G 1 / d_G(p),
-// d_G the distance from p to the nearest node of G and u_G the inverse-distance (power 2)
-// residual within G. Between two loops this is the linear blend by distance, r' = r_in + (r -
-// r_in) (R'_out - r'_in) / (R_out - r_in) for concentric circles; with one loop it is the
-// inverse-distance weighting of lsq_projection.h.
+// d_G the distance from p to the nearest point of G's edges and u_G the residual there, linear
+// along the edge (not an average over G's nodes, which shortens a residual that turns with the
+// rim, such as a radial one). Between two loops this is the linear blend by distance, r' = r_in +
+// (r - r_in) (R'_out - r'_in) / (R_out - r_in) for concentric circles.
 #pragma once
 #include <array>
 #include <vector>
@@ -27,7 +27,8 @@ class SectionResidual {
   std::vector<Vec3> spread(const std::vector<Vec3>& pos, const std::vector<Vec3>& val) const;
 
  private:
-  std::vector<std::vector<Index>> groups_;  // fixed nodes, by connected group
+  std::vector<std::vector<Index>> groups_;                  // fixed nodes, by connected group
+  std::vector<std::vector<std::array<Index, 2>>> group_edges_;  // edges between them, per group
   std::vector<char> fixed_;
 };
 

@@ -175,19 +175,10 @@ Status mesh_volume_sweep(const CadQuery& cad, Index volume, Index source_face, I
     out.quads.push_back({node(q[0], L), node(q[3], L), node(q[2], L), node(q[1], L)});
     out.quad_face.push_back(target_face);
   }
-  volume::HexCheck hc = volume::check_hexes(out, 0, ctx);
-  rep.improved = volume::improve_if_needed(out, opt.improve, opt.improve_below_sj,
-                                           opt.improve_options, hc, rep.nodes_moved, ctx);
-  rep.hexes = hc.hexes;
-  rep.invalid = hc.invalid;
-  rep.first_invalid = hc.first_invalid;
-  rep.min_sj = hc.min_sj;
-  rep.mean_sj = hc.mean_sj;
+  const Status checked = volume::check_volume_hexes(out, opt.improve, opt.improve_below_sj,
+                                                opt.improve_options, where, rep, ctx);
   if (report) *report = rep;
-  if (hc.invalid > 0)
-    return Status::Failed(where + std::to_string(hc.invalid) + " hexes not valid, first hex " +
-                          std::to_string(hc.first_invalid));
-  return Status::Ok();
+  return checked;
 }
 
 }  // namespace geode
