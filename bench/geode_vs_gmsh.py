@@ -95,16 +95,22 @@ def hexq(path, cad=None, sample=0):
     return r
 
 
-def run_geode(a, name, f):
-    out = os.path.join(a.out, name + "_geode.vtu")
-    js = os.path.join(a.out, name + "_geode.json")
-    cmd = [a.geode, "mesh", f, "-o", out, "--scheme", "geode", "--hexes", str(a.hexes),
-           "--threads", str(a.threads), "--json", js]
-    rc, wall, rss = run_wait4(cmd, a.timeout, os.path.join(a.out, name + "_geode.stdout"))
+def run_geode_route(a, name, f, route, args):
+    """Runs `geode ARGS... -o NAME_ROUTE.vtu --hexes N --threads T --json ...` and measures the
+    output with hexq; one runner for every geode route of the benches (mesh, grid)."""
+    out = os.path.join(a.out, f"{name}_{route}.vtu")
+    js = os.path.join(a.out, f"{name}_{route}.json")
+    cmd = [a.geode] + args + ["-o", out, "--hexes", str(a.hexes), "--threads", str(a.threads),
+                              "--json", js]
+    rc, wall, rss = run_wait4(cmd, a.timeout, os.path.join(a.out, f"{name}_{route}.stdout"))
     row = {"rc": rc, "s": wall, "mb": rss}
     if rc == 0:
         row.update(hexq(out, f, a.cad_sample))
     return row
+
+
+def run_geode(a, name, f):
+    return run_geode_route(a, name, f, "geode", ["mesh", f, "--scheme", "geode"])
 
 
 def run_gmsh_once(f, out, h, timeout, log):

@@ -17,22 +17,14 @@ code (3: invalid hexes or a failed check; "timeout"). Nothing here is run by cte
 import argparse, os, sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from geode_vs_gmsh import hexq, run_gmsh, run_geode, run_wait4  # noqa: E402
+from geode_vs_gmsh import run_geode, run_geode_route, run_gmsh  # noqa: E402
 from surface_vs_gmsh import fmt, model_file  # noqa: E402
 
 DEFAULT_LIST = "torus,screw,gmsh_part,cylinder,cone,bent_pipe"
 
 
 def run_grid(a, name, f):
-    out = os.path.join(a.out, name + "_grid.vtu")
-    js = os.path.join(a.out, name + "_grid.json")
-    cmd = [a.geode, "grid", f, "-o", out, "--hexes", str(a.hexes), "--threads", str(a.threads),
-           "--json", js]
-    rc, wall, rss = run_wait4(cmd, a.timeout, os.path.join(a.out, name + "_grid.stdout"))
-    row = {"rc": rc, "s": wall, "mb": rss}
-    if rc == 0:
-        row.update(hexq(out, f, a.cad_sample))
-    return row
+    return run_geode_route(a, name, f, "grid", ["grid", f])
 
 
 def main():
