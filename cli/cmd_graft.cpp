@@ -92,9 +92,8 @@ int run_graft(const GraftArgs& a) {
   const ConformityReport c = check_conformity(mesh);
   const WatertightReport w = check_watertight(mesh);
   const double dist = owned_distance(mesh, cad);
-  j["conformity"] = {{"ok", c.ok()}, {"nonmanifold_faces", c.nonmanifold_faces},
-                     {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes}};
-  j["boundary"] = {{"closed", w.ok()}, {"faces", w.faces}, {"open_edges", w.open_edges}};
+  j["conformity"] = conformity_json(c);
+  j["boundary"] = boundary_json(w);
   j["branch_cad_distance"] = {{"max_rel", dist}};
   const bool checks_ok = c.ok() && w.ok() && dist <= 1e-6 && s.code != StatusCode::kFailed;
   FinishArgs fa{a.trunk, a.output, a.json, a.allow_invalid, checks_ok,

@@ -60,11 +60,8 @@ bool add_checks(const CadModel& cad, const Mesh& mesh, const HexQuality& hq, con
   CadCheckOptions co;
   co.bbox_diagonal = cad.bbox().diagonal();
   const CadCheckReport d = check_cad(mesh, cad, co, ctx);
-  j["conformity"] = {{"ok", c.ok()}, {"nonmanifold_faces", c.nonmanifold_faces},
-                     {"orientation_mismatch", c.orientation_mismatch},
-                     {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes}};
-  j["boundary"] = {{"closed", w.ok()}, {"faces", w.faces}, {"open_edges", w.open_edges},
-                   {"euler_characteristic", w.euler_characteristic}};
+  j["conformity"] = conformity_json(c);
+  j["boundary"] = boundary_json(w);
   j["cad_distance"] = cad_distance_json(d);
   double cad_volume = 0.0;
   for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
@@ -102,10 +99,8 @@ bool add_checks_stl(const TriangulatedPart& part, const Mesh& mesh, const HexQua
       sum += d;
       ++n;
     }
-  j["conformity"] = {{"ok", c.ok()}, {"nonmanifold_faces", c.nonmanifold_faces},
-                     {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes}};
-  j["boundary"] = {{"closed", w.ok()}, {"faces", w.faces}, {"open_edges", w.open_edges},
-                   {"euler_characteristic", w.euler_characteristic}};
+  j["conformity"] = conformity_json(c);
+  j["boundary"] = boundary_json(w);
   j["triangle_distance"] = {{"max_rel", max_d}, {"mean_rel", n ? sum / n : 0.0},
                             {"max_abs", max_d * diag}, {"nodes", n}};
   const double vol = enclosed_volume(part);

@@ -60,6 +60,17 @@ nlohmann::json cad_distance_json(const CadCheckReport& d) {
           {"max_owner_error_rel", d.max_owner_error}};
 }
 
+nlohmann::json conformity_json(const ConformityReport& c) {
+  return {{"ok", c.ok()}, {"nonmanifold_faces", c.nonmanifold_faces},
+          {"orientation_mismatch", c.orientation_mismatch},
+          {"duplicate_nodes", c.duplicate_nodes}, {"unused_nodes", c.unused_nodes}};
+}
+
+nlohmann::json boundary_json(const WatertightReport& w) {
+  return {{"closed", w.ok()}, {"faces", w.faces}, {"open_edges", w.open_edges},
+          {"euler_characteristic", w.euler_characteristic}};
+}
+
 nlohmann::json stats_json(const Stats& s) {
   nlohmann::json hist = nlohmann::json::array();
   for (std::size_t b = 0; b < s.histogram.size(); ++b) {

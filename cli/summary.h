@@ -38,6 +38,9 @@ double peak_rss_mb();
 nlohmann::json stats_json(const Stats& s);
 // The summary's `cad_distance` object (README "JSON summary") from a check_cad report.
 nlohmann::json cad_distance_json(const CadCheckReport& d);
+// The `conformity` and `boundary` objects of the mesh-making commands of issue 8 (grid, graft).
+nlohmann::json conformity_json(const ConformityReport& c);
+nlohmann::json boundary_json(const WatertightReport& w);
 // `input`, `nodes`, `hexes`, `quads`, `blocks`, and `quality` (hexes) or `quad_quality` (quads).
 nlohmann::json mesh_summary(const std::string& input, const Mesh& mesh, const HexQuality* hq,
                             const QuadQuality* qq);
