@@ -4,6 +4,7 @@
 
 #include "mesher/surface/local_mesh.h"
 #include "mesher/surface/map.h"
+#include "mesher/surface/split_flat_boundary.h"
 
 namespace geode {
 
@@ -49,7 +50,9 @@ Status pave_once(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, c
   // lowered the worst quad of tests/surface/sweep_test.cpp from 0.383 to 0.102.)
   const surface::LocalMesh before = lm;
   const double was = worst_sj(lm);
-  cleanup = surface::cleanup_local_mesh(lm, surface::boundary_ideal_valence(lm, loops), opt.cleanup);
+  const std::vector<int> ideal = surface::boundary_ideal_valence(lm, loops);
+  cleanup = surface::cleanup_local_mesh(lm, ideal, opt.cleanup);
+  surface::split_flat_boundary(cad, lm, ideal);  // a flat corner the swaps cannot repair
   surface::smooth_local_mesh(cad, lm, opt.smooth);
   const double now = worst_sj(lm);
   constexpr double kFlatSJ = 0.05;
