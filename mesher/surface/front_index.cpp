@@ -23,9 +23,14 @@ std::size_t FrontIndex::bucket_of(const std::array<std::int64_t, 3>& c) const {
 void FrontIndex::build(const LocalMesh& lm, const std::vector<FrontLoop>& loops, double cell) {
   cell_ = cell > 0 && std::isfinite(cell) ? cell : 1.0;
   entries_.clear();
-  for (Index l = 0; l < static_cast<Index>(loops.size()); ++l)
-    for (Index k = 0; k < static_cast<Index>(loops[l].size()); ++k)
-      entries_.push_back({l, k, loops[l][k]});
+  max_edge_ = 0.0;
+  for (Index l = 0; l < static_cast<Index>(loops.size()); ++l) {
+    const FrontLoop& L = loops[l];
+    for (Index k = 0; k < static_cast<Index>(L.size()); ++k) {
+      entries_.push_back({l, k, L[k]});
+      max_edge_ = std::max(max_edge_, (lm.p[L[(k + 1) % L.size()]] - lm.p[L[k]]).norm());
+    }
+  }
   const std::size_t n = entries_.size();
   std::size_t buckets = 16;
   while (buckets < 2 * n) buckets *= 2;

@@ -39,12 +39,16 @@ class FrontIndex {
 
   Index size() const { return static_cast<Index>(entries_.size()); }
   double cell() const { return cell_; }
+  // The longest front edge (3D length) of the loops at build(): a front edge passes within r of x
+  // only if one of its ends lies within r + max_edge() / 2 (front_clear() queries that far).
+  double max_edge() const { return max_edge_; }
 
  private:
   std::array<std::int64_t, 3> cell_of(const Vec3& x) const;
   std::size_t bucket_of(const std::array<std::int64_t, 3>& c) const;
 
   double cell_ = 1.0;
+  double max_edge_ = 0.0;
   std::vector<FrontEntry> entries_;                 // in (loop, position) order
   std::vector<std::array<std::int64_t, 3>> cells_;  // entries_[i]'s cell
   std::vector<Index> bucket_start_;                 // CSR: bucket b: items_[start[b], start[b+1])

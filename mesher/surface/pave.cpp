@@ -383,6 +383,17 @@ bool Paver::seam(Index l, Index k) {
         m = -2;
         break;
       }
+    // Nor may the quads now at the merged node reach over the front beyond it: its moved edges
+    // must cross no front edge and hold no front node (as1_assembly.stp face 110: a seam's quad
+    // stretched over a front and onto paved quads). Tested on the fronts as the seam leaves them.
+    if (m >= min_sj) {
+      std::vector<FrontLoop> after = loops;
+      for (FrontLoop& other : after) for (Index& i : other) if (i == gone) i = keep;
+      after[l] = r;
+      std::vector<LocalQuad> moved;
+      for (Index qi : at_keep) if (lm.quads[qi][0] != kNone) moved.push_back(lm.quads[qi]);
+      if (!quads_clear_at(lm, after, moved, keep)) m = -2;
+    }
   }
   if (!(m >= min_sj)) {
     const std::vector<Index>& at_gone = quads_at(gone);

@@ -1,5 +1,6 @@
 #include "mesher/surface/pave_front.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace geode::surface {
@@ -60,6 +61,19 @@ struct Clearance {
   bool near(Index i) const {
     return (lm.p[i] - lm.p[centre]).norm() <= radius && lm.n[i].dot(lm.n[centre]) > 0.2;
   }
+  // The front edge (u, w) is tested when an end is near, or when the segment itself passes within
+  // the radius and an end faces the same way: a long front edge whose ends both lie beyond the
+  // radius can still pass through the new quad (as1_assembly.stp face 110: a 6.6-long front edge
+  // among 0.4-long ones was crossed by an insert's quad, which was laid over paved ground).
+  bool edge_near(Index u, Index w) const {
+    if (near(u) || near(w)) return true;
+    const Vec3& x = lm.p[centre];
+    if (!(lm.n[u].dot(lm.n[centre]) > 0.2 || lm.n[w].dot(lm.n[centre]) > 0.2)) return false;
+    const Vec3 d = lm.p[w] - lm.p[u];
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((x - lm.p[u]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    return (lm.p[u] + t * d - x).norm() <= radius;
+  }
   bool crossed(Index u, Index w) const {
     const Eigen::Vector2d pu = f(lm.p[u]), pw = f(lm.p[w]);
     for (const auto& [s, e] : new_edges) {
@@ -68,13 +82,9 @@ struct Clearance {
     }
     return false;
   }
-  // True when front node L[k] (near the centre) lies strictly inside the quad, or one of its two
-  // front edges crosses a new edge. An edge is tested when one of its ends is near (front_clear):
-  // the edge after each near node, and the edge before it when the node before is not near.
-  bool blocked_at(const FrontLoop& L, std::size_t k) const {
-    const std::size_t n = L.size();
-    const Index u = L[k], prev = L[(k + n - 1) % n];
-    if (crossed(u, L[(k + 1) % n]) || (!near(prev) && crossed(prev, u))) return true;
+  // True when front node L[k] is near and lies strictly inside the quad.
+  bool inside(Index u) const {
+    if (!near(u)) return false;
     if (lm.same(u, q[0]) || lm.same(u, q[1]) || lm.same(u, q[2]) || lm.same(u, q[3])) return false;
     // Strictly inside the (counter-clockwise) quad: left of all four edges.
     const Eigen::Vector2d pu = f(lm.p[u]);
@@ -82,9 +92,15 @@ struct Clearance {
       if (!(orient(qp[e], qp[(e + 1) % 4], pu) > 0)) return false;
     return true;
   }
+  // True when front node L[k] lies inside the quad or the front edge after it (tested per
+  // edge_near) crosses a new edge.
+  bool blocked_at(const FrontLoop& L, std::size_t k) const {
+    const Index u = L[k], next = L[(k + 1) % L.size()];
+    return inside(u) || (edge_near(u, next) && crossed(u, next));
+  }
   bool blocked_by(const FrontLoop& L) const {
     for (std::size_t k = 0; k < L.size(); ++k)
-      if (near(L[k]) && blocked_at(L, k)) return true;
+      if (blocked_at(L, k)) return true;
     return false;
   }
 };
@@ -130,11 +146,34 @@ bool front_clear(const LocalMesh& lm, const std::vector<FrontLoop>& loops, const
                  const std::vector<std::pair<Index, Index>>& new_edges, const LocalQuad& q,
                  Index centre, double radius, const FrontLoop* extra) {
   const Clearance c{lm, new_edges, q, centre, radius};
+  // Every front edge passing within the radius has an end within reach (FrontIndex::max_edge); the
+  // edge before an entry is tested from it when its other end is out of reach (not queried).
+  const double reach = radius + 0.5 * index.max_edge();
   thread_local std::vector<FrontEntry> near;
-  index.query(lm, lm.p[centre], radius, near);
-  for (const FrontEntry& e : near)
-    if (c.near(e.node) && c.blocked_at(loops[e.loop], e.pos)) return false;
+  index.query(lm, lm.p[centre], reach, near);
+  for (const FrontEntry& e : near) {
+    const FrontLoop& L = loops[e.loop];
+    if (c.blocked_at(L, e.pos)) return false;
+    const Index prev = L[(e.pos + L.size() - 1) % L.size()];
+    if ((lm.p[prev] - lm.p[centre]).norm() > reach && c.edge_near(prev, e.node) &&
+        c.crossed(prev, e.node))
+      return false;
+  }
   return !(extra && c.blocked_by(*extra));
+}
+
+bool quads_clear_at(const LocalMesh& lm, const std::vector<FrontLoop>& loops,
+                    const std::vector<LocalQuad>& quads, Index v) {
+  for (const LocalQuad& q : quads) {
+    const int i = static_cast<int>(std::find(q.begin(), q.end(), v) - q.begin());
+    if (i == 4) continue;
+    // A front node inside q or a front edge crossing an edge at v lies within q's reach from v.
+    double reach = 0;
+    for (Index u : q) reach = std::max(reach, (lm.p[u] - lm.p[v]).norm());
+    if (!front_clear(lm, loops, {{q[(i + 3) % 4], v}, {v, q[(i + 1) % 4]}}, q, v, 1.01 * reach))
+      return false;
+  }
+  return true;
 }
 
 bool quad_in_wedges(const LocalMesh& lm, const std::vector<FrontLoop>& loops,

@@ -33,7 +33,9 @@ class FrontAngleMemo {
 // True when the new edges (pairs of local ids) cross no front edge and no front node lies inside
 // the quad q, all projected on the tangent plane at node `centre`. Only front items within
 // `radius` of the centre, on the same side of the surface (normals less than ~80 degrees apart),
-// are considered; edges sharing an end with a new edge are skipped.
+// are considered: nodes within the radius, and edges with an end within it or whose segment
+// passes within it (a long edge with both ends far away); edges sharing an end with a new edge
+// are skipped.
 bool front_clear(const LocalMesh& lm, const std::vector<FrontLoop>& loops,
                  const std::vector<std::pair<Index, Index>>& new_edges, const LocalQuad& q,
                  Index centre, double radius);
@@ -51,6 +53,12 @@ bool front_clear(const LocalMesh& lm, const std::vector<FrontLoop>& loops, const
 // paved ground beyond its front edges passes it; this test catches that (pump_housing.stp face 23).
 bool quad_in_wedges(const LocalMesh& lm, const std::vector<FrontLoop>& loops,
                     const FrontIndex& index, const LocalQuad& q);
+
+// True when every quad of `quads` (each using node v) passes front_clear() over `loops` with its
+// two edges at v as the new edges and v as the centre: after node v moved or took over another
+// node's quads (a seam, pave.h), those edges are the ones that changed.
+bool quads_clear_at(const LocalMesh& lm, const std::vector<FrontLoop>& loops,
+                    const std::vector<LocalQuad>& quads, Index v);
 
 // The front node nearest to point x (excluding nodes `same` as any of `skip`), its loop and
 // position, within `radius`; loop = kNone if none.
