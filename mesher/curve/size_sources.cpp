@@ -256,15 +256,22 @@ bool cone_facing(const FaceSamples& g, const Vec3& n) {
 }
 
 // Wall thickness at a face sample: the distance to a facing face of the same volume.
+// A sample on a curve that f shares with g (the face samples include the boundary of the
+// parameter box) lies on g: its distance to g is zero up to round-off (7.6e-12 on
+// sg1_revolved.stp's cone at the r = 40 cylinder, 6.4e-13 at the r = 20 one), and the direction
+// to that foot is noise, so it is no wall. Where f and g meet nearly tangentially (that cone and cylinder, 16 degrees; a
+// fillet) the noise passed the facing tests and the size fell to the floor along the shared
+// circle: ~10 rings of quads 11.4 around by 0.34 along. Distances at or below `contact` (model
+// units) are such contacts and are skipped.
 double thickness_size(const CadQuery& cad, const std::vector<FaceSamples>& fs,
                       const std::vector<Index>& faces, Index f, const FaceSample& s, double r_max,
-                      int across) {
+                      int across, double contact) {
   double best = r_max;
   for (Index g : faces) {
     if (g == f || fs[g].s.empty()) continue;
     if (box_gap(s.p, s.p, fs[g].lo, fs[g].hi) >= best || !cone_facing(fs[g], s.n)) continue;
     const Projection pr = cad.project_to_face(g, s.p);
-    if (!pr.ok || pr.distance >= best || pr.distance <= 0.0) continue;
+    if (!pr.ok || pr.distance >= best || pr.distance <= contact) continue;
     const Vec3 w = (pr.p - s.p) / pr.distance;
     if (std::abs(w.dot(s.n)) < kFacingCos) continue;
     const Vec3 ng = cad.eval_face(g, pr.u, pr.v).normal;
@@ -321,7 +328,8 @@ Status size_sources(const CadQuery& cad, const SizeOptions& opt, double H, SizeS
       for (Index f : faces) {
         parallel(ctx, static_cast<Index>(fs[f].s.size()), [&](Index i) {
           FaceSample& s = fs[f].s[i];
-          s.h = std::min(s.h, thickness_size(cad, fs, faces, f, s, r_max, opt.min_across));
+          s.h = std::min(s.h, thickness_size(cad, fs, faces, f, s, r_max, opt.min_across,
+                                             10 * tol));
         });
       }
     }
