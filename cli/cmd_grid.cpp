@@ -28,6 +28,7 @@ struct GridArgs {
   std::string input, output, json, overlap = "error";
   double size = 0.0;
   double inset = GridOptions{}.inset, depth = GridOptions{}.depth;
+  double wall_fraction = GridOptions{}.wall_fraction;
   Index hexes = 20000;
   int layers = 1;
   int threads = 1;
@@ -174,6 +175,7 @@ int run_grid(const GridArgs& a) {
   go.hold_demoted = a.hold_demoted;
   go.inset = a.inset;
   go.depth = a.depth;
+  go.wall_fraction = a.wall_fraction;
   go.sharp_angle_deg = a.sharp_angle;
   go.improve.max_rounds = a.improve_rounds;
   // A triangle surface gets its sharp edges and corners as curves and vertices (triangle_cad.h),
@@ -229,6 +231,9 @@ void add_grid(CLI::App& app, Runner& run) {
       ->check(CLI::NonNegativeNumber);
   c->add_option("--depth", a->depth, "Inner nodes of the boundary sheet DEPTH x H below the skin "
                 "(default 0.5; 0: they stay on the staircase)")->check(CLI::NonNegativeNumber);
+  c->add_option("--wall-fraction", a->wall_fraction, "Inner nodes of the boundary sheet at most "
+                "this fraction of the wall thickness below the skin (default 0: DEPTH alone)")
+      ->check(CLI::Range(0.0, 0.5));
   c->add_option("--overlap", a->overlap, "Overlapping solids: error (default), subtract or keep");
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
   c->add_option("--sharp-angle", a->sharp_angle, "Capture the CAD curves whose faces' normals "

@@ -3,11 +3,13 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
 #include "mesher/core/topology.h"
 #include "mesher/grid/cut_surface.h"
+#include "mesher/grid/wall_rays.h"
 #include "mesher/sheet/associate.h"
 #include "mesher/sheet/dice.h"
 #include "mesher/sheet/pillow.h"
@@ -95,21 +97,35 @@ std::vector<SkinQuad> collect_skin(const Mesh& mesh, const std::vector<PillowRan
   return skin;
 }
 
-// Inner nodes of each pillow sheet: depth below the skin along the mean outward normal of the
-// part's pillow-hex tops at the node.
-void place_inner_nodes(Mesh& mesh, const std::vector<PillowRange>& ranges, double depth) {
+// Inner nodes of each pillow sheet: `depth` below the skin along the mean outward normal of the
+// part's pillow-hex tops at the node, but at most `wall_fraction` of the wall under the skin node
+// (the distance along that normal to where the part is left, wall_rays.h): the sheets from the
+// two sides of a wall thinner than two depths would otherwise cross.
+void place_inner_nodes(Mesh& mesh, const std::vector<PillowRange>& ranges, double depth,
+                       const std::vector<TriangulatedPart>& parts, double wall_fraction) {
   std::vector<Vec3> normal(mesh.nodes.size(), Vec3::Zero());
   std::vector<Index> top(mesh.nodes.size(), kNone);
+  std::vector<int> part(mesh.nodes.size(), -1);
   for (const PillowRange& r : ranges)
     for (Index h = r.first; h < r.last; ++h) {
       const Hex& x = mesh.hexes[h];
       const Vec3 n = (mesh.nodes.point(x[6]) - mesh.nodes.point(x[4]))
                          .cross(mesh.nodes.point(x[7]) - mesh.nodes.point(x[5]));
-      for (int c = 0; c < 4; ++c) { normal[x[c]] += n; top[x[c]] = x[c + 4]; }
+      for (int c = 0; c < 4; ++c) { normal[x[c]] += n; top[x[c]] = x[c + 4]; part[x[c]] = r.part; }
     }
-  for (Index v = 0; v < mesh.nodes.size(); ++v)
-    if (top[v] != kNone && normal[v].norm() > 0)
-      mesh.nodes.set_point(v, mesh.nodes.point(top[v]) - depth * normal[v].normalized());
+  std::vector<std::unique_ptr<WallRays>> rays(parts.size());
+  const double reach = wall_fraction > 0 ? depth / wall_fraction : 0.0;
+  for (Index v = 0; v < mesh.nodes.size(); ++v) {
+    if (top[v] == kNone || !(normal[v].norm() > 0)) continue;
+    const Vec3 n = normal[v].normalized(), s = mesh.nodes.point(top[v]);
+    double d = depth;
+    if (reach > 0) {
+      auto& wr = rays[part[v]];
+      if (!wr) wr = std::make_unique<WallRays>(parts[part[v]].points, parts[part[v]].triangles, reach);
+      d = std::min(d, wall_fraction * wr->exit_distance(s, -n, reach));
+    }
+    mesh.nodes.set_point(v, s - d * n);
+  }
 }
 
 // Without a CAD: every skin node onto the nearest point of its part's triangles.
@@ -204,7 +220,7 @@ Status overlay_grid_mesh(const std::vector<TriangulatedPart>& parts, const std::
   } else {
     project_skin_on_triangles(out, skin, parts, held);
   }
-  if (opt.depth > 0) place_inner_nodes(out, ranges, opt.depth * rep.h);
+  if (opt.depth > 0) place_inner_nodes(out, ranges, opt.depth * rep.h, parts, opt.wall_fraction);
   out.quads.clear();
   out.quad_face.clear();
   for (const SkinQuad& q : skin)

@@ -9,8 +9,8 @@
 //  3. the skin nodes (the originals of the pillow surfaces) are given CAD owners and moved onto
 //     them (skin_owners.h): faces, the sharp curves between faces, the corners;
 //  4. the inner nodes of each pillow sheet are placed `depth` h below the skin along the mean
-//     outward normal of the part's skin quads (or, with depth 0, stay on the staircase, which an
-//     inset keeps inside the surface);
+//     outward normal of the part's skin quads, at most `wall_fraction` of the wall there (or,
+//     with depth 0, stay on the staircase, which an inset keeps inside the surface);
 //  5. improve_hex_mesh untangles and smooths with skin nodes sliding on their entities;
 //  6. with layers K > 1 each pillow sheet is diced into K (mesher/sheet/dice.h).
 // Without a CAD (a triangle-surface input) the skin nodes go to the nearest point of the part's
@@ -41,6 +41,13 @@ struct GridOptions {
   // Inner nodes of the boundary sheet this many h below the skin along its normal; 0: they stay
   // on the staircase (with an inset the sheet then spans the room between staircase and surface).
   double depth = 0.5;
+  // ... and at most this fraction of the wall under the skin node (the distance along the inward
+  // normal to the part's far side, wall_rays.h), so the sheets from the two sides of a thin wall
+  // leave a core between them; 0: depth alone. Off by default: measured at the default size,
+  // pump_housing ends with 54 invalid hexes at 0, 48 at 0.25 and 565 at 0.35 (the skin as placed
+  // has ~2,730 invalid in each; the improvement's outcome is what changes), and screw's min scaled
+  // Jacobian falls from 0.304 to 0.202 at 0.25 (its slot).
+  double wall_fraction = 0.0;
   // Skin nodes moved off a curve onto a face (skin_owners.h, "demoted") held where they were put
   // through the improvement; false: they slide on their face like the other face nodes.
   bool hold_demoted = false;

@@ -224,6 +224,35 @@ bool demote(Mesh& mesh, const SkinQuad& s, Index b, Index prev, Index next, Inde
   return true;
 }
 
+// A skin quad two opposite corners of which lie on one curve C while the other two lie on one face
+// F of C is folded: F lies on one side of C, and the quad's two other corners are on the two
+// sides of its diagonal. The one of them nearer C goes onto C's other face (demote). Found on
+// gmsh_part --hexes 8000, curve 58: a face-22 node 0.116 off the curve, both hexes on it inverted.
+Index demote_across_diagonal(Mesh& mesh, const SkinQuad& s, const CadQuery& cad,
+                             std::vector<Index>& held) {
+  const auto& od = mesh.nodes.owner_dim;
+  const auto& oi = mesh.nodes.owner_id;
+  for (int k = 0; k < 2; ++k) {
+    const Index a = s.q[k], b = s.q[k + 1], c = s.q[(k + 2) % 4], d = s.q[(k + 3) % 4];
+    const Index curve = od[a] == OwnerDim::kCurve ? oi[a] : od[c] == OwnerDim::kCurve ? oi[c] : kNone;
+    if (curve == kNone || !on_curve(mesh, cad, a, curve) || !on_curve(mesh, cad, c, curve)) continue;
+    if (od[b] != OwnerDim::kSurface || od[d] != OwnerDim::kSurface || oi[b] != oi[d]) continue;
+    const std::vector<Index> fs = cad.faces_of_curve(curve);
+    if (std::find(fs.begin(), fs.end(), oi[b]) == fs.end()) continue;
+    const Projection pb = cad.project_to_curve(curve, mesh.nodes.point(b));
+    const Projection pd = cad.project_to_curve(curve, mesh.nodes.point(d));
+    if (!pb.ok || !pd.ok) continue;
+    const Index x = pb.distance <= pd.distance ? b : d;
+    SkinQuad on_f = s;
+    on_f.face = oi[b];
+    if (demote(mesh, on_f, x, a, c, curve, cad)) {
+      held.push_back(x);
+      return 1;
+    }
+  }
+  return 0;
+}
+
 // A skin quad with two consecutive edges on one curve is flat at their common corner: (a) a curve
 // node between two nodes of its curve is moved off it; (b) at a CAD vertex whose two quad
 // neighbours lie on one curve (the chain doubles back), the farther of them is. The moved nodes
@@ -249,6 +278,7 @@ Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const
         if (demote(mesh, s, x, b, s.q[(k + 2) % 4], curve, cad)) { held.push_back(x); ++moved; }
       }
     }
+    moved += demote_across_diagonal(mesh, s, cad, held);
   }
   return moved;
 }

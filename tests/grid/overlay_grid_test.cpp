@@ -196,5 +196,31 @@ TEST(Grid, TriangleSurfaceWithFeatures) {
     }
 }
 
+// A slab 0.4 thick under cells of 0.5 is one cell thick: its inner sheet nodes at depth 0.25 from
+// both sides would cross (a core of -0.1, every core hex inverted before the improvement); capped
+// at 0.35 of the wall they leave a core of 0.12. Without the cap (wall_fraction 0, the default)
+// the skin as placed has inverted hexes, which is what the cap is for.
+TEST(Grid, ThinSlabKeepsACoreBetweenItsSheets) {
+  const test::AnalyticCad cad = test::make_box(4.0, 3.0, 0.4);
+  Block b;
+  b.id = 1;
+  b.volume = 0;
+  GridOptions o;
+  o.size = 0.5;
+  o.wall_fraction = 0.35;
+  Mesh m;
+  GridReport r;
+  Status s = overlay_grid_mesh({box_triangles(cad)}, {b}, &cad, o, m, &r);
+  ASSERT_NE(s.code, StatusCode::kBadInput) << s.message;
+  EXPECT_EQ(r.part_cells, 8 * 6);  // one layer of cells
+  EXPECT_EQ(r.improve.invalid_before, 0);
+  expect_valid(m);
+  EXPECT_NEAR(hex_quality(m).volume, 4.0 * 3.0 * 0.4, 2e-3 * 4.0 * 3.0 * 0.4);
+  o.wall_fraction = 0.0;
+  o.improve.max_rounds = 0;
+  s = overlay_grid_mesh({box_triangles(cad)}, {b}, &cad, o, m, &r);
+  EXPECT_GT(r.improve.invalid_before, 0);
+}
+
 }  // namespace
 }  // namespace geode
