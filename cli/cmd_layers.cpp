@@ -19,7 +19,7 @@ struct LayersArgs {
   std::string mesh, output, cad, json, face_type;
   std::vector<Index> faces;
   int count = 1;
-  double first_height = 0, ratio = 1.0, min_sj = 0.1;
+  double first_height = 0, ratio = 1.0, min_sj = 0.1, room_reach = MakeRoomOptions{}.reach;
   int threads = 1;
   bool no_improve = false;
 };
@@ -57,6 +57,7 @@ int run_layers(const LayersArgs& a) {
   o.ratio = a.ratio;
   o.improve = !a.no_improve;
   o.improve_min_sj = a.min_sj;
+  o.room.reach = a.room_reach;
   Mesh out;
   LayerReport r;
   s = insert_layers(in.mesh, sides, o, in.has_cad ? &in.cad : nullptr, out, &r, ctx);
@@ -84,7 +85,7 @@ int run_layers(const LayersArgs& a) {
                                   {"max_rel_error", std::max(std::abs(r.first_min - h),
                                                              std::abs(r.first_max - h)) / h}}},
                  {"deepest", r.total_max},
-                 {"room", {{"moved", r.room.moved}, {"kept", r.room.kept},
+                 {"room", {{"reach", r.room.reach}, {"moved", r.room.moved}, {"kept", r.room.kept},
                            {"invalid_before", r.room.invalid_before},
                            {"invalid_after", r.room.invalid_after}}},
                  {"improve_behind", {{"run", r.improved}, {"min_sj_target", a.min_sj},
@@ -118,6 +119,10 @@ void add_layers(CLI::App& app, Runner& run) {
   c->add_flag("--no-improve", a->no_improve, "Do not run improve_hex_mesh on invalid hexes");
   c->add_option("--improve-min-sj", a->min_sj, "Behind the layers, improve hexes below this scaled "
                 "Jacobian (layer nodes held; default 0.1; 0: untangle only)")->check(CLI::Range(0.0, 0.9));
+  c->add_option("--room-reach", a->room_reach, "Behind the layers, the old mesh within this many "
+                "times the layers' depth is compressed to make room (make_room.h; default 5, and 3 when that "
+                "leaves fewer hexes invalid)")
+      ->check(CLI::Range(1.01, 100.0));
   c->add_option("--threads", a->threads, "Worker threads")->check(CLI::PositiveNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->callback([a, &run] { run = [a] { return run_layers(*a); }; });

@@ -71,32 +71,21 @@ Index count_invalid(const Mesh& m, const std::vector<Index>& hexes) {
   return n;
 }
 
-}  // namespace
-
-Status make_room(Mesh& mesh, const std::vector<Index>& sources, const std::vector<Vec3>& displacement,
-                 Index first_new_hex, const CadQuery* cad, const MakeRoomOptions& o,
-                 MakeRoomReport* report, const Context& ctx) {
+// The morph at one reach: moves the nodes of the old hexes in place (flags in `moved`).
+void morph(Mesh& mesh, const Adjacency& adj, const std::vector<Index>& sources,
+           const std::vector<Vec3>& displacement, double reach, const std::vector<char>& on_boundary,
+           const CadQuery* cad, std::vector<char>& moved, MakeRoomReport& r) {
   const Index nn = mesh.nodes.size();
-  if (sources.size() != displacement.size() || first_new_hex < 0 || first_new_hex > mesh.num_hexes())
-    return Status::BadInput("make_room: sources and displacements differ in size, or bad hex range");
-  for (Index s : sources)
-    if (s < 0 || s >= nn) return Status::BadInput("make_room: source node out of range");
-  MakeRoomReport r;
-  const std::vector<Hex> old(mesh.hexes.begin(), mesh.hexes.begin() + first_new_hex);
   std::vector<double> dist;
   std::vector<Index> from;
-  spread(mesh, adjacency(old, nn, ctx), sources, displacement, o.reach, dist, from);
-  std::vector<char> on_boundary(nn, 0);
-  for (const Quad& q : boundary_faces(build_faces(mesh.hexes, ctx)).quads)
-    for (Index v : q) on_boundary[v] = 1;
+  spread(mesh, adj, sources, displacement, reach, dist, from);
   std::vector<char> is_source(nn, 0);
   for (Index s : sources) is_source[s] = 1;
-  Nodes saved = mesh.nodes;
-  std::vector<char> moved(nn, 0);
+  moved.assign(nn, 0);
   for (Index v = 0; v < nn; ++v) {
     if (is_source[v] || from[v] == kNone) continue;
     const Vec3 d = displacement[from[v]];
-    const double w = 1.0 - dist[v] / (o.reach * d.norm());
+    const double w = 1.0 - dist[v] / (reach * d.norm());
     if (!(w > 0) || mesh.nodes.owner_dim[v] == OwnerDim::kVertex) continue;
     const Vec3 x = mesh.nodes.point(v) + w * d;
     const OwnerDim od = mesh.nodes.owner_dim[v];
@@ -112,15 +101,60 @@ Status make_room(Mesh& mesh, const std::vector<Index>& sources, const std::vecto
     moved[v] = 1;
     ++r.moved;
   }
+}
+
+std::vector<Index> touched_hexes(const Mesh& mesh, Index first_new_hex, const std::vector<char>& moved) {
   std::vector<Index> touched;
   for (Index h = 0; h < first_new_hex; ++h)
     for (Index v : mesh.hexes[h])
       if (moved[v]) { touched.push_back(h); break; }
+  return touched;
+}
+
+}  // namespace
+
+Status make_room(Mesh& mesh, const std::vector<Index>& sources, const std::vector<Vec3>& displacement,
+                 Index first_new_hex, const CadQuery* cad, const MakeRoomOptions& o,
+                 MakeRoomReport* report, const Context& ctx) {
+  const Index nn = mesh.nodes.size();
+  if (sources.size() != displacement.size() || first_new_hex < 0 || first_new_hex > mesh.num_hexes())
+    return Status::BadInput("make_room: sources and displacements differ in size, or bad hex range");
+  for (Index s : sources)
+    if (s < 0 || s >= nn) return Status::BadInput("make_room: source node out of range");
+  const std::vector<Hex> old(mesh.hexes.begin(), mesh.hexes.begin() + first_new_hex);
+  const Adjacency adj = adjacency(old, nn, ctx);
+  std::vector<char> on_boundary(nn, 0);
+  for (const Quad& q : boundary_faces(build_faces(mesh.hexes, ctx)).quads)
+    for (Index v : q) on_boundary[v] = 1;
+  const Nodes saved = mesh.nodes;
+  MakeRoomReport r;
+  r.reach = o.reach;
+  std::vector<char> moved;
+  morph(mesh, adj, sources, displacement, o.reach, on_boundary, cad, moved, r);
+  std::vector<Index> touched = touched_hexes(mesh, first_new_hex, moved);
+  const bool fallback = o.fallback_reach > 1 && o.fallback_reach != o.reach;
+  if (o.guard || fallback) r.invalid_after = count_invalid(mesh, touched);
+  if (fallback && r.invalid_after > 0) {
+    Nodes first = std::move(mesh.nodes);
+    mesh.nodes = saved;
+    MakeRoomReport f;
+    f.reach = o.fallback_reach;
+    std::vector<char> fmoved;
+    morph(mesh, adj, sources, displacement, o.fallback_reach, on_boundary, cad, fmoved, f);
+    const std::vector<Index> ftouched = touched_hexes(mesh, first_new_hex, fmoved);
+    f.invalid_after = count_invalid(mesh, ftouched);
+    if (f.invalid_after < r.invalid_after) {
+      r = f;
+      touched = ftouched;
+    } else {
+      mesh.nodes = std::move(first);
+    }
+  }
   if (o.guard) {
-    r.invalid_after = count_invalid(mesh, touched);
-    std::swap(mesh.nodes, saved);
+    Nodes now = mesh.nodes;
+    mesh.nodes = saved;
     r.invalid_before = count_invalid(mesh, touched);
-    if (r.invalid_after <= r.invalid_before) std::swap(mesh.nodes, saved);
+    if (r.invalid_after <= r.invalid_before) mesh.nodes = std::move(now);
     else { r.kept = false; r.moved = 0; }
   }
   if (report) *report = r;

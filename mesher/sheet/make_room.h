@@ -21,7 +21,18 @@
 namespace geode {
 
 struct MakeRoomOptions {
-  double reach = 3.0;  // the weight falls to 0 at reach * |displacement| from the source (> 1)
+  // The weight falls to 0 at reach * |displacement| from the source (> 1). Five layers (ratio 1.2,
+  // first height 0.1, 0.744 deep) on the 8 cylindrical faces of a Geode mesh of the shared
+  // l_bracket.stp (31,242 hexes, min scaled Jacobian 0.0992; its necklace hexes at the holes' rims
+  // are about 0.8 thick): reach 3 left 922 hexes invalid for improve, min 0.046 after it; 5 left 121,
+  // min 0.0993 (every hex but the input's own worst at least 0.1); 6: 85, 0.098; 8: 63, 0.094;
+  // 10 and 15 moved nodes over the far side of the thin walls (improve ended with 104 and 154
+  // invalid). Hexq agrees on the 5 case.
+  double reach = 5.0;
+  // A reach longer than the part is thick pushes nodes through the far wall (a 3-hex-high grid
+  // under 1.49 of layers at reach 5): the morph is also made at fallback_reach, and the one that
+  // leaves fewer touched hexes invalid by the exact test is kept (ties: `reach`). 0: no fallback.
+  double fallback_reach = 3.0;
   // Keep the morph only if it leaves no more hexes invalid by the exact test (quality.h) among
   // the hexes it touched than there were before it.
   bool guard = true;
@@ -33,6 +44,7 @@ struct MakeRoomReport {
   Index invalid_before = 0;      // touched hexes invalid before / after
   Index invalid_after = 0;
   bool kept = true;              // false: the guard undid the morph
+  double reach = 0;              // the reach of the morph kept (options.reach or fallback_reach)
 };
 
 // `sources` are nodes of `mesh` that the old hexes [0, first_new_hex) see, already moved by
