@@ -104,6 +104,9 @@ Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTempla
   SurfaceMeshOptions so;
   const double factor = surface_size_factor(r.routes);
   so.size.size = factor * H;
+  // A cone apex gets a 4-quad fan on a surface for Geode (apex_cap.h): paving's valence-2 apex
+  // left the necklace invalid there (cone.brep, cone_ideas.igs).
+  so.apex_fan = factor > 1.0;
   // Proximity (size_field.h: a wall gets min_across elements across) stays at its default (2) on a
   // surface made at 2H, although it is diced 2 x 2 into the final mesh (4 hexes across a wall).
   // Geode's necklace is offset about one quad inward from every boundary quad (necklace_layer.h),

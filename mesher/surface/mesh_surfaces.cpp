@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "mesher/curve/face_boundaries.h"
+#include "mesher/surface/apex_cap.h"
 
 namespace geode {
 
@@ -189,7 +190,14 @@ void mesh_local(const CadQuery& cad, const FaceBoundary& b, const Nodes& nodes, 
     if (opt.face_time_limit_s > 0 && thread_cpu_seconds() > deadline) timed_out = true;
     return timed_out;
   };
-  out.status = mesh_face(cad, lb, size, opt.face, out.mesh, fctx, &out.report);
+  // A cone apex gets a fan of 4 quads and the rest of the face is meshed around it (apex_cap.h).
+  surface::ApexCap cap;
+  const bool capped = opt.apex_fan && surface::apex_cap(cad, lb, out.mesh, {}, cap);
+  out.status = mesh_face(cad, capped ? cap.rest : lb, size, opt.face, out.mesh, fctx, &out.report);
+  if (capped && out.status.ok()) {
+    out.mesh.quads.insert(out.mesh.quads.end(), cap.quads.begin(), cap.quads.end());
+    out.report.quads += static_cast<Index>(cap.quads.size());
+  }
   if (!out.status.ok() && timed_out)
     out.status = Status::Failed("time limit of " + std::to_string(opt.face_time_limit_s) +
                                 " s (CPU) exceeded (" + out.status.message + ")");

@@ -35,6 +35,12 @@ struct SurfaceMeshOptions {
   // (faces given sides here keep them) and kept when the map sides are dropped: e.g. the volume
   // toolbox's sweep side faces (mesher/volume/route/sweep_constraints.h). Empty = none.
   std::function<void(IntervalProblem&)> extra_constraints;
+  // A cone apex (a face's degenerate edge at a vertex whose total angle is below 0.9 x 2 pi) gets
+  // a fan of 4 quads and the rest of the face is meshed around its ring (apex_cap.h). Paving alone
+  // closes it with two quads folded onto each other (cone.brep, cone_ideas.igs), which Geode's
+  // necklace cannot offset; the fan's kites lower the surface's own minimum (cone.brep 0.46 ->
+  // 0.43), so it is off unless asked for (`geode mesh` asks when a volume is Geode).
+  bool apex_fan = false;
   // Mesh only these faces (ascending ids; the curves of every face are still meshed, so the
   // result is the same as in a full run restricted to them). Empty = every face. For diagnosis.
   std::vector<Index> only_faces;
