@@ -93,27 +93,37 @@ TriangleSurface::TriangleSurface(std::vector<Vec3> points, std::vector<std::arra
   for (int a = 0; a < 3; ++a) dims_[a] = std::clamp(static_cast<int>(std::ceil(ext[a] * per)), 1, 256);
   lo_ = lo;
   for (int a = 0; a < 3; ++a) cell_[a] = ext[a] / dims_[a];
-  const std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+  TriangleBuckets tb = bucket_triangles(pts_, tris_, lo_, cell_, dims_);
+  bucket_offsets_ = std::move(tb.offsets);
+  bucket_tris_ = std::move(tb.tris);
+}
+
+TriangleBuckets bucket_triangles(const std::vector<Vec3>& pts,
+                                 const std::vector<std::array<Index, 3>>& tris, const Vec3& lo,
+                                 const Vec3& cell, const std::array<int, 3>& dims) {
+  const std::size_t ncell = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
   std::vector<std::pair<Index, Index>> pairs;  // (cell, triangle)
-  for (Index t = 0; t < static_cast<Index>(tris_.size()); ++t) {
-    Vec3 a = pts_[tris_[t][0]], b = a;
-    for (int k = 1; k < 3; ++k) { a = a.cwiseMin(pts_[tris_[t][k]]); b = b.cwiseMax(pts_[tris_[t][k]]); }
+  for (Index t = 0; t < static_cast<Index>(tris.size()); ++t) {
+    Vec3 a = pts[tris[t][0]], b = a;
+    for (int k = 1; k < 3; ++k) { a = a.cwiseMin(pts[tris[t][k]]); b = b.cwiseMax(pts[tris[t][k]]); }
     std::array<int, 3> i0, i1;
     for (int d = 0; d < 3; ++d) {
-      i0[d] = std::clamp(static_cast<int>(std::floor((a[d] - lo_[d]) / cell_[d])), 0, dims_[d] - 1);
-      i1[d] = std::clamp(static_cast<int>(std::floor((b[d] - lo_[d]) / cell_[d])), 0, dims_[d] - 1);
+      i0[d] = std::clamp(static_cast<int>(std::floor((a[d] - lo[d]) / cell[d])), 0, dims[d] - 1);
+      i1[d] = std::clamp(static_cast<int>(std::floor((b[d] - lo[d]) / cell[d])), 0, dims[d] - 1);
     }
     for (int k = i0[2]; k <= i1[2]; ++k)
       for (int j = i0[1]; j <= i1[1]; ++j)
         for (int i = i0[0]; i <= i1[0]; ++i)
-          pairs.push_back({static_cast<Index>(i + dims_[0] * (j + dims_[1] * k)), t});
+          pairs.push_back({static_cast<Index>(i + dims[0] * (j + static_cast<Index>(dims[1]) * k)), t});
   }
   std::sort(pairs.begin(), pairs.end());
-  bucket_offsets_.assign(ncell + 1, 0);
-  for (const auto& pr : pairs) ++bucket_offsets_[pr.first + 1];
-  for (std::size_t c = 0; c < ncell; ++c) bucket_offsets_[c + 1] += bucket_offsets_[c];
-  bucket_tris_.reserve(pairs.size());
-  for (const auto& pr : pairs) bucket_tris_.push_back(pr.second);
+  TriangleBuckets out;
+  out.offsets.assign(ncell + 1, 0);
+  for (const auto& pr : pairs) ++out.offsets[pr.first + 1];
+  for (std::size_t c = 0; c < ncell; ++c) out.offsets[c + 1] += out.offsets[c];
+  out.tris.reserve(pairs.size());
+  for (const auto& pr : pairs) out.tris.push_back(pr.second);
+  return out;
 }
 
 double TriangleSurface::winding_number(const Vec3& p) const {

@@ -59,6 +59,15 @@ class CadFacesSurface : public CutSurface {
   std::vector<Index> faces_;
 };
 
+// Triangles bucketed on a uniform grid of `dims` cells of size `cell` from `lo`: CSR over the
+// cells (cell i + dims[0] (j + dims[1] k)), each triangle in every cell its bounding box meets.
+struct TriangleBuckets {
+  std::vector<Index> offsets, tris;
+};
+TriangleBuckets bucket_triangles(const std::vector<Vec3>& points,
+                                 const std::vector<std::array<Index, 3>>& triangles, const Vec3& lo,
+                                 const Vec3& cell, const std::array<int, 3>& dims);
+
 // A closed, consistently oriented triangle surface (outward normals). The sign is the generalized
 // winding number (Jacobson, Kavan and Sorkine-Hornung, "Robust inside-outside segmentation using
 // generalized winding numbers", SIGGRAPH 2013): inside where it is above 1/2. Queries scan a

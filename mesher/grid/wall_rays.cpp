@@ -5,6 +5,8 @@
 #include <cmath>
 #include <utility>
 
+#include "mesher/grid/cut_surface.h"
+
 namespace geode {
 
 WallRays::WallRays(const std::vector<Vec3>& points, const std::vector<std::array<Index, 3>>& triangles,
@@ -17,27 +19,9 @@ WallRays::WallRays(const std::vector<Vec3>& points, const std::vector<std::array
   // At most 128 cells an axis: the cell grows for a coarse call on a large part.
   cell_ = std::max({cell, 1e-300, (hi - lo).maxCoeff() / 128});
   for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, static_cast<int>(std::ceil((hi[a] - lo[a]) / cell_)));
-  const std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
-  std::vector<std::pair<Index, Index>> pairs;  // (cell, triangle)
-  for (Index t = 0; t < static_cast<Index>(tris_.size()); ++t) {
-    Vec3 a = pts_[tris_[t][0]], b = a;
-    for (int k = 1; k < 3; ++k) { a = a.cwiseMin(pts_[tris_[t][k]]); b = b.cwiseMax(pts_[tris_[t][k]]); }
-    std::array<int, 3> i0, i1;
-    for (int d = 0; d < 3; ++d) {
-      i0[d] = std::clamp(static_cast<int>(std::floor((a[d] - lo_[d]) / cell_)), 0, dims_[d] - 1);
-      i1[d] = std::clamp(static_cast<int>(std::floor((b[d] - lo_[d]) / cell_)), 0, dims_[d] - 1);
-    }
-    for (int k = i0[2]; k <= i1[2]; ++k)
-      for (int j = i0[1]; j <= i1[1]; ++j)
-        for (int i = i0[0]; i <= i1[0]; ++i)
-          pairs.push_back({static_cast<Index>(i + dims_[0] * (j + static_cast<Index>(dims_[1]) * k)), t});
-  }
-  std::sort(pairs.begin(), pairs.end());
-  offsets_.assign(ncell + 1, 0);
-  for (const auto& pr : pairs) ++offsets_[pr.first + 1];
-  for (std::size_t c = 0; c < ncell; ++c) offsets_[c + 1] += offsets_[c];
-  bucket_.reserve(pairs.size());
-  for (const auto& pr : pairs) bucket_.push_back(pr.second);
+  TriangleBuckets tb = bucket_triangles(pts_, tris_, lo_, Vec3::Constant(cell_), dims_);
+  offsets_ = std::move(tb.offsets);
+  bucket_ = std::move(tb.tris);
 }
 
 double WallRays::exit_distance(const Vec3& x, const Vec3& dir, double max_len) const {
