@@ -33,6 +33,37 @@ int corner(const LocalQuad& q, Index i) {
   return -1;
 }
 
+// A folded quad (a, b, c, b) or (a, b, a, d): two of its opposite corners are one node, so it has
+// no area and each of its edges is used twice by it (a closure whose centre fell back onto a
+// loop node makes one: gmsh_part.step face 24, edge 836-8268 used by it and by two quads). Deleting
+// it glues the quads across its edges to each other; it is deleted only when each of its two edges
+// then has at most two quads, or one at a boundary edge (both nodes fixed).
+int remove_folds(LocalMesh& lm) {
+  std::map<std::pair<Index, Index>, int> uses;  // undirected edge -> live quads using it
+  const auto key = [](Index a, Index b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  for (const LocalQuad& q : lm.quads)
+    if (q[0] != kNone)
+      for (int k = 0; k < 4; ++k) ++uses[key(q[k], q[(k + 1) % 4])];
+  int removed = 0;
+  for (LocalQuad& q : lm.quads) {
+    if (q[0] == kNone) continue;
+    int k = lm.same(q[1], q[3]) ? 0 : lm.same(q[0], q[2]) ? 1 : -1;
+    if (k < 0 || lm.same(q[k], q[(k + 2) % 4])) continue;  // no fold, or a quad of two nodes
+    // q = (x, m, y, m) read from k: edges {x, m} and {m, y}, each twice in q.
+    const Index x = q[k], m = q[(k + 1) % 4], y = q[(k + 2) % 4];
+    bool ok = true;
+    for (Index e : {x, y}) {
+      const int others = uses[key(e, m)] - 2;
+      ok = ok && (others == 0 || others == 2 || (others == 1 && lm.fixed(e) && lm.fixed(m)));
+    }
+    if (!ok) continue;
+    for (Index e : {x, y}) uses[key(e, m)] -= 2;
+    q[0] = kNone;
+    ++removed;
+  }
+  return removed;
+}
+
 int remove_doublets(LocalMesh& lm) {
   int removed = 0;
   const NodeQuads nq = node_quads(lm);
@@ -184,7 +215,7 @@ CleanupReport cleanup_local_mesh(LocalMesh& lm, const std::vector<int>& boundary
                                  const CleanupOptions& opt) {
   CleanupReport r;
   for (int pass = 0; pass < opt.passes; ++pass) {
-    const int d = remove_doublets(lm);
+    const int d = remove_folds(lm) + remove_doublets(lm);
     const int s = swap_round(lm, boundary_ideal, opt.min_sj) + repair_flat_boundary(lm, boundary_ideal);
     r.doublets += d;
     r.swaps += s;

@@ -1,6 +1,8 @@
 // Topological cleanup of a face's quads by node valence, after Canann, Muthukrishnan and Phillips,
 // "Topological improvement procedures for quadrilateral finite element meshes", Engineering with
 // Computers 14 (1998):
+// - fold removal: a quad two of whose opposite corners are one node (no area, each edge used twice)
+//   is deleted, which glues its neighbours to each other (often leaving a doublet);
 // - doublet removal: a free node in exactly two quads that share two edges is deleted and the two
 //   quads become one;
 // - diagonal swap (edge flip): the edge shared by two quads is replaced by one of the two other
@@ -24,7 +26,7 @@ struct CleanupOptions {
 };
 
 struct CleanupReport {
-  int doublets = 0;  // doublets removed
+  int doublets = 0;  // folded quads and doublets removed
   int swaps = 0;     // diagonals swapped
 };
 

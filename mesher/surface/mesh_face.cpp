@@ -65,8 +65,10 @@ Status pave_once(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, c
 
 // Paving is greedy; where it fails or leaves an inverted quad, variants of the options (no seams;
 // earlier bridging and joining; a stricter bar for new quads; fewer row ends; row height from the
-// front alone) often succeed. The first result
-// reaching FaceMeshOptions::pave_good_sj is kept, else the one with the best worst quad.
+// front alone) often succeed. The first result reaching FaceMeshOptions::pave_good_sj is kept.
+// When none does, the results whose worst quad is at or below untangle.below are untangled
+// (untangle.h) and the one with the best worst quad is kept. (Untangling each variant as it came
+// let a repaired 0.23 stop the search before a variant that paves at 0.58: gmsh_part.step face 8.)
 Status pave_with_retries(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh,
                          const SizeFn& size, const FaceMeshOptions& opt, surface::LocalMesh& lm,
                          surface::CleanupReport& cleanup, const Context& ctx) {
@@ -78,21 +80,36 @@ Status pave_with_retries(const CadQuery& cad, const FaceBoundary& b, const Mesh&
   variants[4].end_angle = 120.0;
   variants[5].size_blend = 0.0;
   Status first_error;
-  bool have = false;
-  double best = -std::numeric_limits<double>::infinity();
+  struct Trial {
+    surface::LocalMesh lm;
+    surface::CleanupReport cleanup;
+    double worst;
+  };
+  std::vector<Trial> done;
   for (const surface::PaveOptions& popt : variants) {
-    surface::LocalMesh trial;
-    surface::CleanupReport cr;
-    const Status s = pave_once(cad, b, mesh, size, opt, popt, trial, cr, ctx);
+    Trial t;
+    const Status s = pave_once(cad, b, mesh, size, opt, popt, t.lm, t.cleanup, ctx);
     if (!s.ok()) {
       if (first_error.ok()) first_error = s;
       continue;
     }
-    const double w = worst_sj(trial);
-    if (w > best) { best = w; lm = std::move(trial); cleanup = cr; have = true; }
-    if (best >= opt.pave_good_sj || ctx.stop()) break;
+    t.worst = worst_sj(t.lm);
+    done.push_back(std::move(t));
+    if (done.back().worst >= opt.pave_good_sj || ctx.stop()) break;
   }
-  return have ? Status::Ok() : first_error;
+  if (done.empty()) return first_error;
+  if (done.back().worst < opt.pave_good_sj)
+    for (Trial& t : done)
+      if (t.worst <= opt.untangle.below && !ctx.stop()) {
+        surface::untangle_local_mesh(cad, t.lm, opt.smooth, opt.untangle);
+        t.worst = worst_sj(t.lm);
+      }
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < done.size(); ++i)
+    if (done[i].worst > done[best].worst) best = i;
+  lm = std::move(done[best].lm);
+  cleanup = done[best].cleanup;
+  return Status::Ok();
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // has four logical sides with equal opposite interval counts (map.h), submapping when its outline
 // is a balanced lattice polygon (map_lattice.h), else paving (pave.h); then
 // topological cleanup (cleanup.h, paved faces only) and smoothing with untangling on the surface
-// (smooth.h). New nodes are owned by the face with their (u,v); boundary nodes are not modified.
+// (smooth.h), and for a paved face left with a near-flat or inverted quad, untangle.h. New nodes are owned by the face with their (u,v); boundary nodes are not modified.
 #pragma once
 #include <optional>
 #include <string>
@@ -16,6 +16,7 @@
 #include "mesher/surface/map_sides.h"
 #include "mesher/surface/pave.h"
 #include "mesher/surface/smooth.h"
+#include "mesher/surface/untangle.h"
 
 namespace geode {
 
@@ -37,6 +38,9 @@ struct FaceMeshOptions {
   // balanced counts is submapped, unless its worst quad after smoothing stays below map_min_sj.
   bool submap = true;
   surface::SubmapOptions submap_options;
+  // A paved face whose worst quad after cleanup and smoothing is at or below untangle.below gets
+  // untangle.h's line-search moves and swaps judged after smoothing (a below under -1 turns it off).
+  surface::UntangleOptions untangle;
 };
 
 struct FaceMeshReport {
