@@ -62,3 +62,32 @@ TEST(Cleanup, SwapsOnlyWhenValenceImproves) {
 
 }  // namespace
 }  // namespace geode::test
+
+namespace geode::test {
+namespace {
+
+// gmsh_part.step face 24's closure: a centre node m that fell back onto boundary vertex v, a folded
+// quad (f, m, w, m) and two quads (m, v, x, w), (w, y, v, m) around it. The fold is deleted, m is
+// then a doublet, and its removal leaves the one quad (v, x, w, y).
+TEST(Cleanup, RemovesAFoldedQuadAndTheDoubletItLeaves) {
+  LocalMesh lm;
+  lm.face = 0;
+  const Index y = add(lm, 0, 0, true), v = add(lm, 4, 0, true), x = add(lm, 3, 1.5, true),
+              w = add(lm, 1, 1.5, true), m = add(lm, 4, 0, false), f = add(lm, 2, 0.7, false);
+  lm.quads = {{m, v, x, w}, {w, y, v, m}, {f, m, w, m}};
+  std::vector<int> ideal(lm.size(), 2);
+  const auto r = surface::cleanup_local_mesh(lm, ideal);
+  EXPECT_EQ(r.doublets, 2);  // the fold, then the doublet
+  ASSERT_EQ(live_quads(lm), 1);
+  for (const auto& q : lm.quads)
+    if (q[0] != kNone) {
+      std::array<Index, 4> s = q, want{y, v, x, w};
+      std::sort(s.begin(), s.end());
+      std::sort(want.begin(), want.end());
+      EXPECT_EQ(s, want);
+      EXPECT_GT(surface::local_quad_sj(lm, q), 0.5);
+    }
+}
+
+}  // namespace
+}  // namespace geode::test

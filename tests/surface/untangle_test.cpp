@@ -1,0 +1,67 @@
+// Untangling by line-search moves and hexagon re-splits (untangle.h) on tiny inline plane meshes.
+#include "mesher/surface/untangle.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "tests/surface/analytic_faces.h"
+
+namespace geode::test {
+namespace {
+
+using surface::LocalMesh;
+
+Index add(const AnalyticCad& cad, LocalMesh& lm, double x, double y, bool fixed) {
+  return lm.add(cad.eval_face(0, x, y).p, {0, 0, 1}, x, y, fixed ? lm.size() + 1000 : kNone);
+}
+
+// A 3 x 1 rectangle whose top side has four nodes on one straight line (three edges) and whose
+// bottom has two: every split into two quads (and every split around one centre node) puts two
+// of the top edges into one quad, a 180-degree corner (scaled Jacobian 0), as gmsh_part.step face
+// 23's paving did next to an acute corner. Untangling must find the four-quad split on two new
+// nodes, where each top edge has its own quad.
+TEST(Untangle, ResplitsARunOfThreeStraightBoundaryEdges) {
+  AnalyticCad cad;
+  cad.faces.push_back({Surf::kPlane, 1.0, 0});
+  LocalMesh lm;
+  lm.face = 0;
+  const Index b0 = add(cad, lm, 0, 0, true), b1 = add(cad, lm, 3, 0, true),
+              t3 = add(cad, lm, 3, 1, true), t2 = add(cad, lm, 2, 1, true),
+              t1 = add(cad, lm, 1, 1, true), t0 = add(cad, lm, 0, 1, true);
+  lm.quads = {{b0, b1, t3, t2}, {t2, t1, t0, b0}};
+  ASSERT_NEAR(surface::local_quad_sj(lm, lm.quads[1]), 0.0, 1e-12);  // t1 is flat in its quad
+  const auto r = surface::untangle_local_mesh(cad, lm, {});
+  EXPECT_EQ(r.inverted, 0u);
+  EXPECT_GT(r.min_sj, 0.2);
+  Index live = 0;
+  for (const auto& q : lm.quads) {
+    if (q[0] == kNone) continue;
+    ++live;
+    EXPECT_GT(surface::local_quad_sj(lm, q), 0.2);
+    // No quad has two of the top edges: at most two of its nodes lie on the top line.
+    EXPECT_LE(std::count_if(q.begin(), q.end(), [&](Index i) { return lm.p[i].y() == 1.0; }), 2);
+  }
+  EXPECT_EQ(live, 4);
+  EXPECT_EQ(lm.size(), 8);  // two new nodes
+  EXPECT_GE(r.swaps, 1);
+}
+
+// A face whose worst quad is above UntangleOptions::below is left exactly as it was.
+TEST(Untangle, LeavesAGoodFaceAlone) {
+  AnalyticCad cad;
+  cad.faces.push_back({Surf::kPlane, 1.0, 0});
+  LocalMesh lm;
+  lm.face = 0;
+  const Index a = add(cad, lm, 0, 0, true), b = add(cad, lm, 1, 0, true),
+              c = add(cad, lm, 1.2, 1, true), d = add(cad, lm, 0, 1, true);
+  lm.quads = {{a, b, c, d}};
+  const LocalMesh before = lm;
+  const auto r = surface::untangle_local_mesh(cad, lm, {});
+  EXPECT_EQ(r.moves + r.swaps, 0);
+  EXPECT_EQ(lm.quads, before.quads);
+  EXPECT_EQ(lm.p, before.p);
+}
+
+}  // namespace
+}  // namespace geode::test
