@@ -7,14 +7,31 @@
 namespace geode::surface {
 namespace {
 
+// The oriented scaled Jacobian, but at most 0 for a quad with an edge shorter than
+// kMinEdgeRatio x its longest: each corner's value is the sine of its angle whatever the edge
+// lengths, so two nodes a hair apart make a quad that looks good, and maximising the minimum over
+// the patch ran two free nodes together (to 1e-13: pump_housing.stp face 37, SJ 0.30 reported
+// for a triangle).
+constexpr double kMinEdgeRatio = 1e-3;
+double quality(const LocalMesh& lm, const LocalQuad& q) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (int k = 0; k < 4; ++k) {
+    const double l = (lm.p[q[(k + 1) % 4]] - lm.p[q[k]]).norm();
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  const double sj = local_quad_sj(lm, q);
+  return lo < kMinEdgeRatio * hi ? std::min(sj, 0.0) : sj;
+}
+
 double patch_min(const LocalMesh& lm, const NodeQuads& nq, Index i) {
   double m = std::numeric_limits<double>::infinity();
-  for (Index s = nq.off[i]; s < nq.off[i + 1]; ++s)
-    m = std::min(m, local_quad_sj(lm, lm.quads[nq.idx[s]]));
+  for (Index s = nq.off[i]; s < nq.off[i + 1]; ++s) m = std::min(m, quality(lm, lm.quads[nq.idx[s]]));
   return m;
 }
 
-// What a repair is judged by: the quads at or below 0 (fewer is better), then the worst quad.
+// What a repair is judged by: the quads at or below UntangleOptions::flat (fewer is better), then
+// the worst quad.
 struct Score {
   std::size_t bad = 0;
   double worst = std::numeric_limits<double>::infinity();
@@ -23,13 +40,13 @@ struct Score {
   }
 };
 
-Score score(const LocalMesh& lm) {
+Score score(const LocalMesh& lm, double flat) {
   Score s;
   for (const LocalQuad& q : lm.quads) {
     if (q[0] == kNone) continue;
-    const double sj = local_quad_sj(lm, q);
+    const double sj = quality(lm, q);
     s.worst = std::min(s.worst, sj);
-    if (sj <= 0) ++s.bad;
+    if (sj <= flat) ++s.bad;
   }
   return s;
 }
@@ -89,7 +106,7 @@ int move_nodes(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt,
       for (Index k : *focus) todo[k] = !lm.fixed(k);
     } else {
       for (const LocalQuad& q : lm.quads)
-        if (q[0] != kNone && local_quad_sj(lm, q) <= opt.below)
+        if (q[0] != kNone && quality(lm, q) <= opt.below)
           for (Index k : q) todo[k] = !lm.fixed(k);
     }
     int moved = 0;
@@ -179,11 +196,11 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
                int& moves) {
   std::vector<Index> bad;
   for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
-    if (lm.quads[q][0] != kNone && local_quad_sj(lm, lm.quads[q]) <= opt.swap_below) bad.push_back(q);
+    if (lm.quads[q][0] != kNone && quality(lm, lm.quads[q]) <= opt.flat) bad.push_back(q);
   int swaps = 0;
   static const std::vector<Split> splits = hexagon_splits();
   for (Index q1 : bad) {
-    if (lm.quads[q1][0] == kNone || local_quad_sj(lm, lm.quads[q1]) > opt.swap_below) continue;
+    if (lm.quads[q1][0] == kNone || quality(lm, lm.quads[q1]) > opt.flat) continue;
     std::map<std::pair<Index, Index>, std::pair<Index, int>> half;
     for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
       if (lm.quads[q][0] != kNone)
@@ -199,7 +216,7 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
         LocalMesh trial = lm;
         const std::vector<Index> focus = apply_split(cad, trial, q1, q2, hx, sp);
         const int m = move_nodes(cad, trial, opt, &focus);
-        const Score s = score(trial);
+        const Score s = score(trial, opt.flat);
         if (s.better_than(best_score)) {
           best_score = s;
           best = std::move(trial);
@@ -221,7 +238,7 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
 UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const SmoothOptions& smooth,
                                    const UntangleOptions& opt) {
   UntangleReport r;
-  Score current = score(lm);
+  Score current = score(lm, opt.flat);
   if (current.worst > opt.below) {
     r.min_sj = current.worst;
     return r;
@@ -230,21 +247,21 @@ UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const Smo
   {
     LocalMesh trial = lm;
     const int m = move_nodes(cad, trial, opt);
-    const Score s = score(trial);
+    const Score s = score(trial, opt.flat);
     if (s.better_than(current)) {
       lm = std::move(trial);
       current = s;
       r.moves += m;
     }
   }
-  for (int round = 0; round < opt.swap_rounds && current.worst <= opt.swap_below; ++round) {
+  for (int round = 0; round < opt.swap_rounds && current.worst <= opt.flat; ++round) {
     const int s = swap_round(cad, lm, opt, current, r.moves);
     r.swaps += s;
     if (s == 0) break;
   }
   LocalMesh trial = lm;
   smooth_local_mesh(cad, trial, smooth);
-  if (const Score s = score(trial); !current.better_than(s)) {
+  if (const Score s = score(trial, opt.flat); !current.better_than(s)) {
     lm = std::move(trial);
     current = s;
   }

@@ -10,13 +10,16 @@
 //    segments to each node of its patch (the quads around it), and the mean of its edge
 //    neighbours, and keeps the one that most raises the minimum oriented scaled Jacobian of the
 //    patch (the objective of smooth.h's untangling, Knupp 2001). The segments follow the sliver.
-// 2. Edge swaps judged after smoothing. Each edge a bad quad shares with a neighbour is swapped to
-//    either other diagonal of their hexagon (Canann, Muthukrishnan and Phillips 1998; this
-//    includes the split through a flat boundary node that cleanup.h's repair makes), the nodes
-//    around are moved as in 1 and the face smoothed; the swap is kept when the face then has fewer
-//    quads at or below 0, or as many and a better worst quad. cleanup.h judges its swaps before
-//    smoothing, where a good repair often still looks inverted (gmsh_part.step face 23: a quad
-//    with three nodes on one straight curve).
+// 2. Hexagon re-splits judged after node moves. The hexagon of a quad at or below
+//    UntangleOptions::flat and a neighbour across one of its edges is split anew: by either other
+//    diagonal (the swaps of Canann, Muthukrishnan and Phillips 1998, which include the split
+//    through a flat boundary node that cleanup.h's repair makes), into three quads around a new
+//    node, or into four quads on two new nodes (each hexagon edge in its own quad: what a run of
+//    three straight boundary edges needs, gmsh_part.step face 23 next to an acute corner). The
+//    hexagon's free nodes and the new ones are moved as in 1, and the split is kept when the face
+//    then has fewer quads at or below flat, or as many and a better worst quad. cleanup.h judges
+//    its swaps before any move, where a good repair often still looks inverted. The face is
+//    smoothed (smooth.h) once at the end, kept if that does not make it worse.
 #pragma once
 #include "mesher/core/cad_query.h"
 #include "mesher/surface/local_mesh.h"
@@ -29,15 +32,18 @@ struct UntangleOptions {
                          // left alone; quads at or below it are the bad quads repaired
   int move_sweeps = 10;  // sweeps of node moves over the free nodes of bad quads
   int samples = 8;       // points tried on each segment (at k / (samples + 1), k = 1..samples)
-  int swap_rounds = 3;   // rounds of hexagon re-splits over the quads at or below swap_below
-  double swap_below = 0.0;  // oriented scaled Jacobian: the quads re-split (inverted or flat)
+  int swap_rounds = 3;   // rounds of hexagon re-splits over the quads at or below flat
+  // Oriented scaled Jacobian at or below which a quad counts as inverted or flat: the quads
+  // re-split and counted as bad. Not 0: a quad with three nodes on one straight curve has a
+  // 180-degree corner and a scaled Jacobian of 1e-14 by rounding (pump_housing.stp faces 10, 37, 45).
+  double flat = 1e-9;
 };
 
 struct UntangleReport {
   int moves = 0;          // node moves kept
   int swaps = 0;          // edge swaps kept
   double min_sj = 0.0;    // worst oriented scaled Jacobian after
-  std::size_t inverted = 0;  // quads at or below 0 after
+  std::size_t inverted = 0;  // quads at or below UntangleOptions::flat after
 };
 
 UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const SmoothOptions& smooth,
