@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <thread>
 
 #include "cli/command.h"
@@ -197,6 +198,13 @@ nlohmann::json routes_json(const Run& r) {
       e["target_face"] = v.route.target;
       e["layers"] = v.toolbox.sweep.layers;
       e["along_curves"] = v.route.along_curves;
+      if (v.route.revolve) {
+        const RevolveSpec& rs = v.route.revolve_spec;
+        e["revolve"] = {{"caps", rs.caps}, {"side_faces", v.route.side_faces},
+                        {"axis_point", {rs.origin.x(), rs.origin.y(), rs.origin.z()}},
+                        {"axis", {rs.axis.x(), rs.axis.y(), rs.axis.z()}},
+                        {"section_quads", v.toolbox.sweep.source_quads}};
+      }
       if (!v.route.caps.empty())
         e["multisweep"] = {{"caps", v.route.caps}, {"sources", v.toolbox.sweep.sources},
                            {"targets", v.toolbox.sweep.targets},
@@ -357,9 +365,26 @@ int run_mesh(const MeshArgs& a) {
   // The 26-hex transition template (template.h).
   const CanonicalTemplate templ = transition_template(0);
   Run best;  // with --hexes: the run closest to N so far (its surface, mesh and reports)
+  // With --hexes: a Geode volume that fails at some H is tried again on a finer surface (H /
+  // 1.25, at most kGeodeRetries times), and no later run of the search goes back above that size.
+  // box_sphere_imprint --overlap subtract at 8,000 hexes: the surface made at 2H (~287 quads) has
+  // a near-flat and an inverted paved quad on face 8 (SJ 0.001, -0.002) that no necklace can
+  // follow (4 necklace hexes stay invalid); a finer surface meshes. N is then missed, as said.
+  constexpr int kGeodeRetries = 3;
+  int geode_retries = 0;
+  double h_cap = std::numeric_limits<double>::infinity();
+  std::vector<std::string> failed_runs;
   for (;;) {
     s = run_volumes(a, cad, templ, H, clock, ctx, r);
     const Index failed = r.assembly.failed_volume;
+    if (!s.ok() && target > 0 && a.size <= 0 && failed != kNone &&
+        r.routes[failed].scheme == VolumeScheme::kGeode && geode_retries < kGeodeRetries) {
+      ++geode_retries;
+      failed_runs.push_back("size " + std::to_string(H) + ": " + s.message);
+      h_cap = H / 1.25;
+      H = h_cap;
+      continue;
+    }
     if (!s.ok() && request == SchemeRequest::kAuto && failed != kNone && !forced[failed] &&
         r.routes[failed].scheme != VolumeScheme::kGeode) {
       // A map or sweep that failed on this surface mesh: Geode for that volume, and again, with the
@@ -383,11 +408,22 @@ int run_mesh(const MeshArgs& a) {
     if (search.best() == static_cast<int>(search.runs().size()) - 1) keep_run(r, best);
     if (done) break;
     H = search.next_size();
+    if (H > h_cap) {
+      if (run.size >= h_cap) break;  // already at the largest size that meshed
+      H = h_cap;
+    }
   }
   if (target > 0 && best.H > 0) keep_run(best, r);  // the closest run (often the last)
   nlohmann::json j;
   if (target > 0) {
     j["hex_count"] = hex_count_json(search);
+    if (!failed_runs.empty()) {
+      j["hex_count"]["failed_runs"] = failed_runs;
+      if (!a.out.quiet)
+        error_line("warning: " + a.input + ": " + std::to_string(failed_runs.size()) +
+                   " run(s) of the --hexes search failed and a finer surface was used; first: " +
+                   failed_runs.front());
+    }
     // Also in the JSON; on stderr unless --quiet (a warning, not an error: the mesh is made).
     if (!search.note().empty() && !a.out.quiet)
       error_line("warning: " + a.input + ": " + search.note());

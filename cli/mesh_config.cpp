@@ -175,7 +175,9 @@ Status config_route(const CadModel& cad, const VolumeConfig& vc, VolumeRoute& r)
     r.reason = vc.where + ": " + r.reason;
   }
   if (r.scheme == VolumeScheme::kSweep) {
-    const std::vector<Index> shared = r.caps.empty() ? std::vector<Index>{r.target} : r.caps;
+    const std::vector<Index> shared = r.revolve       ? r.revolve_spec.caps
+                                      : r.caps.empty() ? std::vector<Index>{r.target}
+                                                       : r.caps;
     for (Index f : shared)
       if (cad.faces()[f].volumes.size() > 1)
         return Status::Failed(who + ": the sweep would re-mesh face " + std::to_string(f) +

@@ -13,6 +13,7 @@
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepPrimAPI_MakeRevol.hxx>
 #include <GC_MakeArcOfCircle.hxx>
 #include <Interface_Static.hxx>
 #include <STEPCAFControl_Writer.hxx>
@@ -177,6 +178,18 @@ TopoDS_Shape square_duct() {
 
 // A Boolean's result is a compound holding one solid: write the solid itself, so the product
 // is the part and not an anonymous "COMPOUND" inside it.
+// A hollow stepped shaft revolved about z (issue 6's rotational sweep): bore r = 8, a collar
+// r = 30 (z 0..10), a cone to r = 18 at z = 40, r = 18 to z = 55, a ring r = 24 to z = 70.
+TopoDS_Shape ring_shaft() {
+  BRepBuilderAPI_MakePolygon p;
+  for (const auto& [r, z] : std::vector<std::pair<double, double>>{
+           {8, 0}, {30, 0}, {30, 10}, {18, 40}, {18, 55}, {24, 55}, {24, 70}, {8, 70}})
+    p.Add(gp_Pnt(r, 0, z));
+  p.Close();
+  const TopoDS_Face section = BRepBuilderAPI_MakeFace(p.Wire(), true).Face();
+  return BRepPrimAPI_MakeRevol(section, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1))).Shape();
+}
+
 TopoDS_Shape single_solid(const TopoDS_Shape& s) {
   TopoDS_Shape solid;
   int n = 0;
@@ -193,6 +206,7 @@ std::vector<std::pair<std::string, std::vector<Part>>> all_models() {
   m.push_back({"square_duct", {{"square_duct", square_duct(), {}}}});
   // Truncated cone: base radius 30, top radius 10, height 50.
   m.push_back({"cone", {{"cone", BRepPrimAPI_MakeCone(30, 10, 50).Shape(), {}}}});
+  m.push_back({"ring_shaft", {{"ring_shaft", ring_shaft(), {}}}});
   // Base plate 140 x 100 x 10, a 40 x 40 x 30 block on it at (30, 30) and a boss r = 10, h = 50
   // on it beside the block (axis at x = 105, y = 50): each part is modelled at its own origin and
   // placed by the assembly. Routed by `geode mesh` (issue 6): the block maps, the boss sweeps and

@@ -1,4 +1,5 @@
 #include "mesher/volume/route/classify_volume.h"
+#include "mesher/volume/route/revolve_route.h"
 
 #include <algorithm>
 #include <map>
@@ -260,6 +261,24 @@ VolumeRoute classify_volume(const CadQuery& cad, Index volume, const RouteOption
       return t;
     }
     if (!why_not_multi.empty()) last += "; " + why_not_multi;
+    // The rotational sweep after the multisweep (tried first where both apply, as on
+    // sg1_revolved). Measured on sg1_revolved: multisweep --hexes 8000 7,660 hexes, min 0.362;
+    // revolve at size 8 (tests/volume_sweep/revolve_volume_test.cpp) 1,728 hexes, min 0.569
+    // (0.216 on the surface of main before 6f2cccf). Putting it first is not measured yet.
+    {
+      VolumeRoute rv;
+      std::string why_not_revolve;
+      if (route::revolvable(cad, volume, corners, rv.revolve_spec, rv.side_faces, why_not_revolve)) {
+        rv.scheme = VolumeScheme::kSweep;
+        rv.revolve = true;
+        rv.reason = "revolve sweep about the axis through " + std::to_string(rv.side_faces.size()) +
+                    " side faces, " + std::to_string(rv.revolve_spec.caps.size()) +
+                    " annular caps re-meshed" + (why_not_map.empty() ? "" : "; not map: " + why_not_map);
+        return rv;
+      }
+      last += "; not revolve: " + why_not_revolve;
+    }
+
     r.reason = "not sweep: " + last;
   }
   if (!why_not_map.empty()) r.reason = "not map: " + why_not_map + "; " + r.reason;

@@ -10,6 +10,8 @@
 //    along the sweep; every other face must be reached, T's curves must all be cross and no curve
 //    may be both (the one-to-one sweepability test of Blacker's Cooper tool, IMR 1996, restricted
 //    to one source);
+//  - rotational sweep (revolve_route.h), tried after the one-to-one pairs and before the
+//    multisweep: a solid of revolution off its axis, its section swept once around;
 //  - else Geode.
 #pragma once
 #include <string>
@@ -17,6 +19,7 @@
 
 #include "mesher/core/cad_query.h"
 #include "mesher/volume/route/face_corners.h"
+#include "mesher/volume/sweep/revolve_volume.h"
 
 namespace geode {
 
@@ -46,6 +49,11 @@ struct VolumeRoute {
   // multisweep only: the caps another volume shares; they must come out as sources (kept), which
   // mesh_volume_multisweep checks on the mesh. Listed first in `caps`, so the walk starts there.
   std::vector<Index> keep_caps;
+  // rotational sweep only (revolve_volume.h, revolve_route.h): the axis, the cut and the annular
+  // caps it re-meshes; side_faces are the surfaces of revolution. source, target and caps stay
+  // empty (kNone), so nothing else takes it for a one-to-one sweep or a multisweep.
+  bool revolve = false;
+  RevolveSpec revolve_spec;
   std::string reason;                    // one line: why this scheme (or why not the others)
 };
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "mesher/volume/sweep/multisweep.h"
+#include "mesher/volume/sweep/revolve_volume.h"
 
 namespace geode {
 
@@ -18,7 +19,9 @@ Status mesh_volume_routed(const CadQuery& cad, Index volume, const VolumeRoute& 
     rep.min_sj = rep.map.min_sj;
     rep.mean_sj = rep.map.mean_sj;
   } else if (route.scheme == VolumeScheme::kSweep) {
-    s = route.caps.empty() ? mesh_volume_sweep(cad, volume, route.source, route.target, surface,
+    s = route.revolve ? mesh_volume_revolve(cad, volume, route.revolve_spec, surface, opt.sweep,
+                                            out, &rep.sweep, ctx)
+        : route.caps.empty() ? mesh_volume_sweep(cad, volume, route.source, route.target, surface,
                                                opt.sweep, out, &rep.sweep, ctx)
                            : mesh_volume_multisweep(cad, volume, route.caps, surface, opt.sweep,
                                                     out, &rep.sweep, ctx, route.keep_caps);

@@ -1,6 +1,7 @@
 #include "mesher/volume/route/sweep_constraints.h"
 
 #include "mesher/volume/route/multisweep_constraints.h"
+#include "mesher/volume/route/revolve_route.h"
 
 namespace geode {
 
@@ -22,6 +23,8 @@ Index add_sweep_constraints(const CadQuery& cad, const std::vector<VolumeRoute>&
     }
     // A multisweep's level and loop equations, as extra rows past the CAD faces.
     add_multisweep_constraints(cad, static_cast<Index>(v), r, pb, opt);
+    // A rotational sweep's caps: inner and outer arcs of one sector equal.
+    if (r.revolve) route::add_revolve_constraints(cad, r.revolve_spec, pb);
   }
   return added;
 }
