@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <iterator>
 #include <memory>
 #include <unordered_map>
 #include <utility>
@@ -190,21 +191,29 @@ Status repair_manifold(const GridSpec& g, std::vector<int>& label, ManifoldRepai
   return Status::Failed("grid: the part labels did not become manifold in 64 passes");
 }
 
+std::vector<Index> free_faces(const std::vector<TriangulatedPart>& parts, std::size_t p) {
+  std::vector<Index> others, own;
+  for (std::size_t q = 0; q < parts.size(); ++q)
+    for (Index f : parts[q].triangle_face)
+      if (f != kNone) (q == p ? own : others).push_back(f);
+  for (std::vector<Index>* v : {&others, &own}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  std::vector<Index> out;
+  std::set_difference(own.begin(), own.end(), others.begin(), others.end(), std::back_inserter(out));
+  return out;
+}
+
 namespace {
 
 // The triangles of part p whose CAD face no other part has (all of them without CAD faces).
 std::vector<std::array<Index, 3>> free_triangles(const std::vector<TriangulatedPart>& parts, std::size_t p) {
-  std::vector<Index> others;
-  for (std::size_t q = 0; q < parts.size(); ++q)
-    if (q != p)
-      for (Index f : parts[q].triangle_face)
-        if (f != kNone) others.push_back(f);
-  std::sort(others.begin(), others.end());
-  others.erase(std::unique(others.begin(), others.end()), others.end());
+  const std::vector<Index> mine = free_faces(parts, p);
   std::vector<std::array<Index, 3>> tris;
   for (std::size_t t = 0; t < parts[p].triangles.size(); ++t) {
     const Index f = t < parts[p].triangle_face.size() ? parts[p].triangle_face[t] : kNone;
-    if (f == kNone || !std::binary_search(others.begin(), others.end(), f)) tris.push_back(parts[p].triangles[t]);
+    if (f == kNone || std::binary_search(mine.begin(), mine.end(), f)) tris.push_back(parts[p].triangles[t]);
   }
   return tris;
 }

@@ -53,6 +53,10 @@ struct ManifoldRepair {
 // Repairs `labels` (see the header comment). kFailed when 64 passes do not settle.
 Status repair_manifold(const GridSpec& grid, std::vector<int>& labels, ManifoldRepair* report = nullptr);
 
+// The CAD faces of part p's triangles that no other part's triangles carry (sorted, unique): its
+// free surface; the faces it shares with another part are the interfaces.
+std::vector<Index> free_faces(const std::vector<TriangulatedPart>& parts, std::size_t p);
+
 // Leaves room for the boundary sheet: a labelled cell is dropped (-1) when one of its corners is
 // outside its part or nearer than `inset` to the part's free surface (its triangles whose CAD face
 // no other part has; all of them without a CAD). Cells exposed by a drop are tested in turn. The

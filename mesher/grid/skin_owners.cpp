@@ -169,6 +169,13 @@ void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& par
           if (std::find(g.begin(), g.end(), f) != g.end()) faces.push_back(f);
         }
         std::sort(faces.begin(), faces.end());
+      } else {
+        // An outer quad only takes a free face of its part: a face the part shares with another
+        // lies under that part's interface quads. Taking it, the side quads next to an interface
+        // labelled it (as1_assembly: an L-bracket's foot sides, 1.0 above the plate's top while
+        // 1.15 from their own side face), and the skin nodes a cell above the interface went onto
+        // the interface's rim curve too, on top of the interface nodes: 16 duplicate nodes.
+        faces = free_faces(parts, static_cast<std::size_t>(s.part));
       }
       std::vector<Index> tf;
       auto ts = sub_surface(parts[s.part], faces, tf);

@@ -35,7 +35,8 @@ struct SkinOwnerReport {
 };
 
 // Labels every skin quad (its centre as the mesh nodes now are) with a CAD face: for an outer quad
-// the face of the nearest triangle of its part, for an interface quad the nearest among the faces
+// the face of the nearest triangle of its part's free surface (grid_labels.h free_faces; all its
+// triangles when it has none), for an interface quad the nearest among the faces
 // its two parts share (the part's nearest when they share none).
 void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& parts,
                       const CadQuery& cad, const std::vector<Index>& part_volume,

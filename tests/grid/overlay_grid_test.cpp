@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "mesher/core/quality.h"
 #include "mesher/core/topology.h"
@@ -220,6 +221,108 @@ TEST(Grid, ThinSlabKeepsACoreBetweenItsSheets) {
   o.improve.max_rounds = 0;
   s = overlay_grid_mesh({box_triangles(cad)}, {b}, &cad, o, m, &r);
   EXPECT_GT(r.improve.invalid_before, 0);
+}
+
+// A narrow box [a,b] x [0,ly] x [0,z1] (part 0) under a wide one [0,lx] x [0,ly] x [z1,z2]
+// (part 1), as an imprinted CAD gives them: the wide box's bottom split into the shared face
+// (listed last) and two strips, its y sides passing through the shared face's corners.
+struct TouchingBoxes {
+  test::AnalyticCad cad;
+  std::vector<TriangulatedPart> parts{2};
+  Index shared = kNone;
+};
+
+TouchingBoxes touching_boxes(double a, double b, double lx, double ly, double z1, double z2) {
+  TouchingBoxes tb;
+  test::AnalyticCad& cad = tb.cad;
+  std::map<std::array<double, 3>, Index> ids;
+  auto vx = [&](double x, double y, double z) {
+    const auto it = ids.find({x, y, z});
+    if (it != ids.end()) return it->second;
+    return ids[{x, y, z}] = cad.add_vertex(Vec3(x, y, z));
+  };
+  std::array<std::vector<Index>, 2> vol;
+  // A convex planar face, corners in order from one off the straight runs (the triangle fan's
+  // centre), outward normal n for part `in` (and reversed for part `also`, when >= 0).
+  auto face = [&](std::vector<Index> c, const Vec3& n, int in, int also) {
+    const Vec3 o = cad.verts[c[0]];
+    if ((cad.verts[c[1]] - o).cross(cad.verts[c.back()] - o).dot(n) < 0) std::reverse(c.begin() + 1, c.end());
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const Index u = c[k], w = c[(k + 1) % c.size()];
+      bool have = false;
+      for (const auto& cv : cad.curves) have |= (cv.v[0] == u && cv.v[1] == w) || (cv.v[0] == w && cv.v[1] == u);
+      if (!have) cad.add_line(u, w);
+    }
+    const Index f = cad.add_plane_polygon(c);
+    for (int part : {in, also}) {
+      if (part < 0) continue;
+      TriangulatedPart& tp = tb.parts[part];
+      for (std::size_t k = 1; k + 1 < c.size(); ++k) {
+        tp.triangles.push_back(part == also ? std::array<Index, 3>{c[0], c[k + 1], c[k]}
+                                            : std::array<Index, 3>{c[0], c[k], c[k + 1]});
+        tp.triangle_face.push_back(f);
+      }
+      vol[part].push_back(f);
+    }
+    return f;
+  };
+  const Vec3 X = Vec3::UnitX(), Y = Vec3::UnitY(), Z = Vec3::UnitZ();
+  face({vx(a, 0, 0), vx(b, 0, 0), vx(b, ly, 0), vx(a, ly, 0)}, -Z, 0, -1);
+  for (double x : {a, b}) face({vx(x, 0, 0), vx(x, ly, 0), vx(x, ly, z1), vx(x, 0, z1)}, x == a ? -X : X, 0, -1);
+  for (double y : {0.0, ly}) face({vx(a, y, 0), vx(b, y, 0), vx(b, y, z1), vx(a, y, z1)}, y == 0 ? -Y : Y, 0, -1);
+  face({vx(0, 0, z1), vx(a, 0, z1), vx(a, ly, z1), vx(0, ly, z1)}, -Z, 1, -1);
+  face({vx(b, 0, z1), vx(lx, 0, z1), vx(lx, ly, z1), vx(b, ly, z1)}, -Z, 1, -1);
+  face({vx(0, 0, z2), vx(lx, 0, z2), vx(lx, ly, z2), vx(0, ly, z2)}, Z, 1, -1);
+  for (double x : {0.0, lx}) face({vx(x, 0, z1), vx(x, ly, z1), vx(x, ly, z2), vx(x, 0, z2)}, x == 0 ? -X : X, 1, -1);
+  for (double y : {0.0, ly})
+    face({vx(lx, y, z2), vx(0, y, z2), vx(0, y, z1), vx(a, y, z1), vx(b, y, z1), vx(lx, y, z1)}, y == 0 ? -Y : Y, 1, -1);
+  tb.shared = face({vx(a, 0, z1), vx(b, 0, z1), vx(b, ly, z1), vx(a, ly, z1)}, Z, 0, 1);
+  for (auto& p : tb.parts) p.points = cad.verts;
+  cad.add_volume(vol[0]);
+  cad.add_volume(vol[1]);
+  return tb;
+}
+
+// Pairs of distinct nodes of m nearer than tol.
+int coincident_nodes(const Mesh& m, double tol) {
+  int n = 0;
+  for (Index a = 0; a < m.nodes.size(); ++a)
+    for (Index b = a + 1; b < m.nodes.size(); ++b)
+      n += (m.nodes.point(a) - m.nodes.point(b)).norm() < tol;
+  return n;
+}
+
+// The narrow box's sides 0.3 h inside the staircase (grid_around: planes at (k - 2.207) h from
+// the wide box's corner, cell centres at (k - 1.707) h, -1.577 in z) and the shared face 0.05 h
+// above a row of cell centres: the narrow box's side quads in the row under the interface have
+// their centres 0.05 h from the shared face and 0.3 h from their own sides. Labelled with the
+// nearest face of all the part's triangles, they took the shared face, and their lower nodes went
+// onto the interface's rim curve, onto the interface nodes above them (as1_assembly: an
+// L-bracket's foot on the plate, 16 duplicate nodes). Outer quads take free faces only
+// (grid_labels.h free_faces): no two skin nodes meet.
+TEST(Grid, TouchingBoxesKeepTheirSidesOffTheInterface) {
+  for (double h : {0.5, 0.4}) {
+    const double a = (3 - 1.507) * h, b = (8 - 1.907) * h, z1 = (4 - 1.577 + 0.05) * h;
+    TouchingBoxes tb = touching_boxes(a, b, 10 * h, 1.7, z1, z1 + 4 * h);
+    std::vector<Block> blocks(2);
+    for (int p = 0; p < 2; ++p) { blocks[p].id = p + 1; blocks[p].volume = p; }
+    GridOptions o;
+    o.size = h;
+    o.improve.max_rounds = 0;
+    Mesh m;
+    GridReport r;
+    const Status s = overlay_grid_mesh(tb.parts, blocks, &tb.cad, o, m, &r);
+    ASSERT_NE(s.code, StatusCode::kBadInput) << s.message;
+    EXPECT_GT(r.interface_quads, 0);
+    EXPECT_EQ(coincident_nodes(m, 1e-6 * h), 0) << "h " << h;
+    // Improved, h 0.4 ends valid; h 0.5 still ends with 2 invalid hexes at a rim corner (not fixed).
+    if (h == 0.4) {
+      o.improve.max_rounds = ImproveOptions{}.max_rounds;
+      overlay_grid_mesh(tb.parts, blocks, &tb.cad, o, m, &r);
+      EXPECT_EQ(r.invalid, 0);
+      expect_valid(m);
+    }
+  }
 }
 
 }  // namespace
