@@ -325,5 +325,40 @@ TEST(Grid, TouchingBoxesKeepTheirSidesOffTheInterface) {
   }
 }
 
+// A skin quad a b c d on the bottom face z = 0 of a box (face 4) whose corners a and c lie on
+// the edge y = z = 0 (curve between faces 4 and 2, y = 0) while b and d lie on face 4 on one side
+// of it is folded over its diagonal a c: b and d cannot both stay on face 4. The nearer of them
+// to the edge (d) goes onto face 2, 0.1 of its quad edges up it, and is held (skin_owners.cpp
+// demote_across_diagonal); without that d stays on face 4 and the quad stays folded.
+TEST(Grid, FoldAcrossTheDiagonalDemoted) {
+  const test::AnalyticCad cad = test::make_box(2.0, 2.0, 2.0);
+  Mesh m;
+  const Index a = m.nodes.add(Vec3(0.8, 0.0, 0.0)), b = m.nodes.add(Vec3(1.0, 0.1, 0.0));
+  const Index c = m.nodes.add(Vec3(1.2, 0.0, 0.0)), d = m.nodes.add(Vec3(1.0, 0.05, 0.0));
+  std::vector<SkinQuad> skin(3);
+  skin[0].q = {a, b, c, d};
+  skin[0].face = 4;
+  // a and c also carry face 2 (y = 0), through a quad each up that face: they own the edge.
+  for (int k = 0; k < 2; ++k) {
+    const Index e = k ? c : a;
+    const Vec3 x = m.nodes.point(e);
+    const double s = k ? 0.2 : -0.2;
+    skin[1 + k].q = {e, m.nodes.add(x + Vec3(s, 0, 0.05)), m.nodes.add(x + Vec3(s, 0, 0.25)),
+                     m.nodes.add(x + Vec3(0, 0, 0.2))};
+    skin[1 + k].face = 2;
+  }
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, cad, 0.2, rep);
+  EXPECT_EQ(m.nodes.owner_dim[a], OwnerDim::kCurve);
+  EXPECT_EQ(m.nodes.owner_dim[c], OwnerDim::kCurve);
+  EXPECT_EQ(m.nodes.owner(b).dim, OwnerDim::kSurface);
+  EXPECT_EQ(m.nodes.owner_id[b], 4);
+  EXPECT_EQ(m.nodes.owner_id[d], 2);  // d demoted onto face 2
+  EXPECT_NEAR(m.nodes.point(d).y(), 0.0, 1e-12);
+  EXPECT_GT(m.nodes.point(d).z(), 0.01);
+  EXPECT_EQ(rep.demoted, 1);
+  EXPECT_NE(std::find(rep.held.begin(), rep.held.end(), d), rep.held.end());
+}
+
 }  // namespace
 }  // namespace geode
