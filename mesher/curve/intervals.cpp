@@ -53,6 +53,7 @@ struct Model {
   bool start_given = false;
   double lp_bound = 0.0;
   int lp_ret = 0, lp_status = 0, mip_ret = 0;  // GLPK codes of the last solve, for messages
+  bool lp_solved = false;               // the relaxation has an optimum
   ~Model() { glp_delete_prob(lp); }
   int col(int kind, int type, double lb, double ub, double cost) {
     const int j = glp_add_cols(lp, 1);
@@ -241,8 +242,9 @@ void make_start(const IntervalProblem& pb, const Component& comp, const std::vec
   }
 }
 
+// With `lp_only` the relaxation's status is returned (GLP_OPT: read glp_get_col_prim).
 int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
-          const std::function<void(Model&)>& start = {}) {
+          const std::function<void(Model&)>& start = {}, bool lp_only = false) {
   glp_smcp sm;
   glp_init_smcp(&sm);
   sm.msg_lev = GLP_MSG_OFF;
@@ -261,6 +263,8 @@ int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
     if (glp_simplex(m.lp, &sm) != 0 || glp_get_status(m.lp) != GLP_OPT) return GLP_NOFEAS;
   }
   m.lp_bound = glp_get_obj_val(m.lp);
+  m.lp_solved = true;
+  if (lp_only) return GLP_OPT;
   if (start) start(m);
   glp_iocp parm;
   glp_init_iocp(&parm);
@@ -283,7 +287,11 @@ int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
 
 // Elastic filter: solve the elastic program, harden the constraints whose slacks it used, and
 // repeat until the hardened set alone is infeasible; that set holds an irreducible conflict.
-std::string diagnose(const IntervalProblem& pb, const Component& comp, const IntervalOptions& opt) {
+// When the LP relaxation is infeasible (`lp_infeasible`) the filter runs on relaxations only, as
+// in Chinneck's original: its conflict is one of the integer program too, and no round needs
+// branch and cut.
+std::string diagnose(const IntervalProblem& pb, const Component& comp, const IntervalOptions& opt,
+                     bool lp_infeasible) {
   std::vector<char> hard;
   for (int round = 0; round < 25; ++round) {
     Model m;
@@ -291,12 +299,13 @@ std::string diagnose(const IntervalProblem& pb, const Component& comp, const Int
     std::vector<Named> named;
     build(pb, comp, true, hard, m, ncol, named);
     hard.resize(named.size(), 0);
-    const int st = solve(m, opt);
+    const int st = solve(m, opt, nullptr, {}, lp_infeasible);
     if (st != GLP_OPT && st != GLP_FEAS) break;  // the hardened set conflicts by itself
     bool grew = false;
     for (std::size_t i = 0; i < named.size(); ++i) {
       double sum = 0.0;
-      for (int j : named[i].slacks) sum += glp_mip_col_val(m.lp, j);
+      for (int j : named[i].slacks)
+        sum += lp_infeasible ? glp_get_col_prim(m.lp, j) : glp_mip_col_val(m.lp, j);
       if (sum > 1e-6) { hard[i] = 1; grew = true; }
     }
     if (!grew) break;
@@ -426,12 +435,14 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
       break;
     }
     if (st != GLP_OPT && st != GLP_FEAS) {
+      const bool lp_infeasible = !m.lp_solved;
       status = Status::Failed("interval assignment infeasible (component of curve " +
                               std::to_string(comp.curves.front()) + ", " +
                               std::to_string(comp.curves.size()) + " curves; GLPK simplex " +
                               std::to_string(m.lp_ret) + "/" + std::to_string(m.lp_status) +
                               ", intopt " + std::to_string(m.mip_ret) + "); conflicting: " +
-                              diagnose(pb, comp, opt));
+                              (opt.diagnose ? diagnose(pb, comp, opt, lp_infeasible)
+                                            : std::string("(not diagnosed)")));
       break;
     }
     if (st != GLP_OPT) out.optimal = false;

@@ -47,6 +47,12 @@ struct IntervalOptions {
   double time_limit_s = 20.0;
   double mip_gap = 1e-6;         // relative MIP gap at which branch and cut stops
   bool decompose = true;         // one program per independent component
+  // Name the constraints in conflict when a component is infeasible (Chinneck's elastic filter:
+  // up to 25 more solves; branch and cut ones, each up to time_limit_s, when the LP relaxation
+  // itself is feasible). Off: the failure message says only that the program is infeasible,
+  // which is what a caller that retries with fewer constraints wants (pocket_block.stp spent 80 s
+  // of its 82 naming the conflict of a program it then dropped).
+  bool diagnose = true;
 };
 
 struct IntervalResult {

@@ -134,11 +134,15 @@ Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMes
   if (opt.extra_constraints) opt.extra_constraints(pb);
   IntervalProblem plain = pb;
   if (opt.map_constraints) rep.mapped_constraints = add_map_sides(cad, size, opt, pb, ctx);
-  s = assign_intervals(pb, opt.intervals, rep.intervals, ctx);
+  // Programs that are retried with fewer constraints are not diagnosed (intervals.h); the last
+  // one is, when it fails.
+  IntervalOptions quick = opt.intervals;
+  quick.diagnose = false;
+  s = assign_intervals(pb, quick, rep.intervals, ctx);
   if (!s.ok() && rep.mapped_constraints > 0) {
     rep.map_constraints_dropped = true;
     ctx.info("intervals: infeasible with mapping constraints (" + s.message + "); retrying without");
-    s = assign_intervals(plain, opt.intervals, rep.intervals, ctx);
+    s = assign_intervals(plain, quick, rep.intervals, ctx);
   }
   // Hole-loop parity rows (after the faces, interval_problem.h) are a help to paving, not a
   // need: dropped when the program is infeasible with them.
@@ -146,8 +150,10 @@ Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMes
     rep.loop_parity_dropped = true;
     ctx.info("intervals: infeasible with even hole loops (" + s.message + "); retrying without");
     plain.faces.resize(cad.num_faces());
-    s = assign_intervals(plain, opt.intervals, rep.intervals, ctx);
+    s = assign_intervals(plain, quick, rep.intervals, ctx);
   }
+  if (!s.ok() && opt.intervals.diagnose)
+    s = assign_intervals(plain, opt.intervals, rep.intervals, ctx);  // names the conflict
   if (!s.ok()) return s;
   count = rep.intervals.count;
   return s;

@@ -238,6 +238,40 @@ TEST(Intervals, RandomGridParityAndMapping) {
   EXPECT_LE(r.lower_bound, r.objective + 1e-9);
 }
 
+// pocket_block.stp's pattern: a chain of mapped faces that forces a curve to 0 against its
+// minimum, inside a parity component. The LP relaxation is infeasible, so the elastic
+// filter needs no branch and cut. With branch and cut in every round (as before) this program
+// took 30 s (3 rounds at the 10 s limit) against 0.24 s; pocket_block spent 80 s there.
+TEST(Intervals, LpInfeasibleConflictIsNamedWithoutBranchAndCut) {
+  IntervalProblem pb = grid_problem(6, 12, 0.1, 5);
+  IntervalProblem::Face a, b;  // grid curves 0, 1 (bottom row), 40 (next row), 70 (one more)
+  a.uses = {0, 1, 40, 70};
+  a.sides = {std::vector<Index>{0, 1}, {70}, {40}, {70}};
+  b.uses = {40, 70, 0, 70};
+  b.sides = {std::vector<Index>{40}, {70}, {0}, {70}};
+  pb.faces.push_back(a);
+  pb.faces.push_back(b);
+  const Index fa = static_cast<Index>(pb.faces.size()) - 2;
+  IntervalOptions opt;
+  opt.time_limit_s = 10.0;
+  IntervalResult r;
+  auto t0 = std::chrono::steady_clock::now();
+  Status st = assign_intervals(pb, opt, r, {});
+  const double named_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(st.code, StatusCode::kFailed);
+  EXPECT_NE(st.message.find("curve 1 min"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("face " + std::to_string(fa) + " mapped sides 0/2"), std::string::npos)
+      << st.message;
+  EXPECT_NE(st.message.find("face " + std::to_string(fa + 1) + " mapped sides 0/2"),
+            std::string::npos) << st.message;
+  EXPECT_LT(named_s, 3.0) << st.message;
+  opt.diagnose = false;
+  st = assign_intervals(pb, opt, r, {});
+  EXPECT_EQ(st.code, StatusCode::kFailed);
+  EXPECT_NE(st.message.find("(not diagnosed)"), std::string::npos) << st.message;
+  std::cout << "[ conflict ] named in " << named_s << " s: " << st.message << "\n";
+}
+
 TEST(Intervals, ScaleHundredThousandCurves) {
   // 224 x 223 grid: 100,127 curves, 49,952 faces, one component.
   const IntervalProblem pb = grid_problem(224, 223, 0.05, 11);
