@@ -33,7 +33,10 @@ Status load_sheet_input(const std::string& mesh_path, const std::string& cad_pat
                     {"on_vertex", r.on_vertex}, {"without_face", r.without_face},
                     {"boundary_quads", r.boundary_quads},
                     {"quads_by_nearest", r.quads_by_nearest},
-                    {"max_snap_rel", r.max_snap}, {"worst_node", r.worst_node}};
+                    {"max_snap_rel", r.max_snap}, {"worst_node", r.worst_node},
+                    {"kept", r.kept}, {"snaps_refused", r.snaps_refused},
+                    {"vertex_taken", r.vertex_taken}, {"left_unowned", r.left_unowned},
+                    {"first_unowned", r.first_unowned}};
   return Status::Ok();
 }
 

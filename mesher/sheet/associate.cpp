@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mesher/core/quality.h"
 #include "mesher/core/topology.h"
 
 namespace geode {
@@ -101,9 +102,18 @@ struct NodeOwner {
   bool found = false;
 };
 
-// Owner of a boundary node on the faces `faces` (its quads' CAD faces, ascending, distinct).
+// A node's owner and its fallbacks, tried in turn when the owner is refused (a taken vertex, or
+// a snap that would make a valid hex invalid): for a vertex its nearest curve within tolerance,
+// for a vertex or curve its nearest face.
+struct NodeOwners {
+  NodeOwner main, curve, face;
+};
+
+// Owner of a boundary node on the faces `faces` (its quads' CAD faces, ascending, distinct),
+// looking at vertices, curves and faces from `lowest` on.
+enum class Lowest { kVertex, kCurve, kFace };
 NodeOwner boundary_owner(const CadQuery& cad, const Vec3& x, const std::vector<Index>& faces,
-                         double tol) {
+                         double tol, Lowest lowest = Lowest::kVertex) {
   NodeOwner r;
   if (faces.empty()) return r;
   auto try_vertex = [&](const std::vector<Index>& curves) {
@@ -116,7 +126,7 @@ NodeOwner boundary_owner(const CadQuery& cad, const Vec3& x, const std::vector<I
       }
     return r.found;
   };
-  if (faces.size() >= 2) {
+  if (faces.size() >= 2 && lowest != Lowest::kFace) {
     std::vector<Index> curves;  // curves shared by at least two of the faces
     for (std::size_t a = 0; a < faces.size(); ++a)
       for (std::size_t b = a + 1; b < faces.size(); ++b)
@@ -124,7 +134,7 @@ NodeOwner boundary_owner(const CadQuery& cad, const Vec3& x, const std::vector<I
           curves.push_back(c);
     std::sort(curves.begin(), curves.end());
     curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
-    if (try_vertex(curves)) return r;
+    if (lowest == Lowest::kVertex && try_vertex(curves)) return r;
     double bd = std::numeric_limits<double>::max();
     for (Index c : curves) {
       const Projection p = cad.project_to_curve(c, x);
@@ -139,6 +149,103 @@ NodeOwner boundary_owner(const CadQuery& cad, const Vec3& x, const std::vector<I
     if (p.ok && p.distance < bd) { bd = p.distance; r = {{OwnerDim::kSurface, f, p.u, p.v}, p.p, true}; }
   }
   return r;
+}
+
+// boundary_owner() with its fallbacks (NodeOwners).
+NodeOwners owner_with_fallback(const CadQuery& cad, const Vec3& x, const std::vector<Index>& faces,
+                               double tol) {
+  NodeOwners r;
+  r.main = boundary_owner(cad, x, faces, tol);
+  if (r.main.found && r.main.owner.dim == OwnerDim::kVertex) {
+    r.curve = boundary_owner(cad, x, faces, tol, Lowest::kCurve);
+    if (r.curve.owner.dim != OwnerDim::kCurve) r.curve.found = false;
+  }
+  if (r.main.found && r.main.owner.dim != OwnerDim::kSurface)
+    r.face = boundary_owner(cad, x, faces, tol, Lowest::kFace);
+  return r;
+}
+
+// Node -> incident hexes (CSR: hexes of node v are at[start[v] .. start[v+1])).
+struct NodeHexes {
+  std::vector<Index> start, at;
+};
+
+NodeHexes node_hexes(const Mesh& m) {
+  NodeHexes r;
+  r.start.assign(m.nodes.size() + 1, 0);
+  for (const Hex& h : m.hexes)
+    for (Index v : h) ++r.start[v + 1];
+  for (Index v = 0; v < m.nodes.size(); ++v) r.start[v + 1] += r.start[v];
+  r.at.resize(r.start.back());
+  std::vector<Index> fill(r.start.begin(), r.start.end() - 1);
+  for (Index h = 0; h < m.num_hexes(); ++h)
+    for (Index v : m.hexes[h]) r.at[fill[v]++] = h;
+  return r;
+}
+
+// Moves node v to p unless that makes a hex around it invalid that was valid (exact test,
+// quality.h); returns whether it moved.
+bool guarded_move(Mesh& m, const NodeHexes& nh, Index v, const Vec3& p) {
+  const Vec3 old = m.nodes.point(v);
+  std::vector<char> was_valid;
+  for (Index k = nh.start[v]; k < nh.start[v + 1]; ++k)
+    was_valid.push_back(hex_valid_exact(m.hex_points(nh.at[k])));
+  m.nodes.set_point(v, p);
+  for (Index k = nh.start[v]; k < nh.start[v + 1]; ++k)
+    if (was_valid[k - nh.start[v]] && !hex_valid_exact(m.hex_points(nh.at[k]))) {
+      m.nodes.set_point(v, old);
+      return false;
+    }
+  return true;
+}
+
+
+// Gives each boundary node its owner (associate.h): a vertex goes to the nearest node that has it
+// (ties: the lower node), the others fall back to a curve or face; a node within keep_tol of its
+// entity stays where it is; a snap that would make a valid hex invalid is refused and the
+// fallback tried; a node no candidate fits is left unowned where it is. In node order, so the
+// result does not depend on the thread count.
+void apply_owners(Mesh& mesh, const CadQuery& cad, const std::vector<Index>& bnodes,
+                  const std::vector<NodeOwners>& owners, const AssociateOptions& o, double ref,
+                  AssociateReport& r) {
+  std::vector<std::pair<double, Index>> vertex_best(cad.num_vertices(), {std::numeric_limits<double>::max(), kNone});
+  for (std::size_t i = 0; i < bnodes.size(); ++i)
+    if (owners[i].main.found && owners[i].main.owner.dim == OwnerDim::kVertex) {
+      const double d = (owners[i].main.p - mesh.nodes.point(bnodes[i])).norm();
+      auto& b = vertex_best[owners[i].main.owner.id];
+      b = std::min(b, std::make_pair(d, bnodes[i]));
+    }
+  const NodeHexes nh = node_hexes(mesh);
+  for (std::size_t i = 0; i < bnodes.size(); ++i) {
+    const Index v = bnodes[i];
+    const NodeOwner& w = owners[i].main;
+    if (!w.found) { ++r.without_face; mesh.nodes.set_owner(v, {OwnerDim::kNone, kNone, 0, 0}); continue; }
+    std::vector<std::pair<Owner, Vec3>> tries = {{w.owner, w.p}};
+    for (const NodeOwner* f : {&owners[i].curve, &owners[i].face})
+      if (f->found) tries.push_back({f->owner, f->p});
+    bool placed = false;
+    for (const auto& [owner, p] : tries) {
+      if (owner.dim == OwnerDim::kVertex && vertex_best[owner.id].second != v) { ++r.vertex_taken; continue; }
+      const double move = (p - mesh.nodes.point(v)).norm() / ref;
+      if (move <= o.keep_tol) {
+        ++r.kept;
+      } else if (o.snap) {
+        if (!guarded_move(mesh, nh, v, p)) { ++r.snaps_refused; continue; }
+        if (move > r.max_snap) { r.max_snap = move; r.worst_node = v; }
+      }
+      if (owner.dim == OwnerDim::kVertex) ++r.on_vertex;
+      else if (owner.dim == OwnerDim::kCurve) ++r.on_curve;
+      else ++r.on_face;
+      mesh.nodes.set_owner(v, owner);
+      placed = true;
+      break;
+    }
+    if (!placed) {
+      ++r.left_unowned;
+      if (r.first_unowned == kNone) r.first_unowned = v;
+      mesh.nodes.set_owner(v, {OwnerDim::kNone, kNone, 0, 0});
+    }
+  }
 }
 
 }  // namespace
@@ -212,12 +319,12 @@ Status associate_cad(Mesh& mesh, const CadQuery& cad, const AssociateOptions& o,
   for (std::size_t i = 0; i < bf.quads.size(); ++i)
     if (qface[i] != kNone)
       for (Index v : bf.quads[i]) nfaces[slot[v]].push_back(qface[i]);
-  std::vector<NodeOwner> owners(bnodes.size());
+  std::vector<NodeOwners> owners(bnodes.size());
   parallel_nodes(static_cast<Index>(bnodes.size()), ctx, [&](Index i) {
     auto& f = nfaces[i];
     std::sort(f.begin(), f.end());
     f.erase(std::unique(f.begin(), f.end()), f.end());
-    owners[i] = boundary_owner(cad, mesh.nodes.point(bnodes[i]), f, tol);
+    owners[i] = owner_with_fallback(cad, mesh.nodes.point(bnodes[i]), f, tol);
   });
   AssociateReport r;
   r.boundary_nodes = static_cast<Index>(bnodes.size());
@@ -229,18 +336,7 @@ Status associate_cad(Mesh& mesh, const CadQuery& cad, const AssociateOptions& o,
     if (b.volume == kNone && cad.num_volumes() == 1) b.volume = 0;
   for (Index v = 0; v < mesh.nodes.size(); ++v)
     if (slot[v] == kNone) mesh.nodes.set_owner(v, {OwnerDim::kVolume, volume, 0, 0});
-  for (std::size_t i = 0; i < bnodes.size(); ++i) {
-    const Index v = bnodes[i];
-    const NodeOwner& w = owners[i];
-    if (!w.found) { ++r.without_face; mesh.nodes.set_owner(v, {OwnerDim::kNone, kNone, 0, 0}); continue; }
-    const double move = (w.p - mesh.nodes.point(v)).norm() / ref;
-    if (move > r.max_snap) { r.max_snap = move; r.worst_node = v; }
-    if (w.owner.dim == OwnerDim::kVertex) ++r.on_vertex;
-    else if (w.owner.dim == OwnerDim::kCurve) ++r.on_curve;
-    else ++r.on_face;
-    mesh.nodes.set_owner(v, w.owner);
-    if (o.snap) mesh.nodes.set_point(v, w.p);
-  }
+  apply_owners(mesh, cad, bnodes, owners, o, ref, r);
   mesh.quads = bf.quads;
   mesh.quad_face = qface;
   if (report) *report = r;

@@ -10,7 +10,17 @@
 // boundary quads (DESIGN.md "a node's owner is (dim, id, params)"): one face -> that face; two ->
 // the curve they share that is nearest; three or more, or a curve end within tolerance -> the
 // vertex; volume nodes -> the volume. Owned nodes are snapped onto their entity at the projected
-// parameters (the owner invariant of validate.h then holds exactly).
+// parameters (the owner invariant of validate.h then holds exactly), except that association
+// never spoils the mesh it reads:
+// - a node within keep_tol of its entity is not moved (only its owner parameters are set);
+// - a vertex is owned by one node, the nearest; other nodes near it take their nearest curve
+//   within tolerance, else their nearest face;
+// - a snap that would make a hex around the node invalid (exact test, quality.h) that was valid
+//   is refused; the node then tries the same fallbacks (curve for a vertex, then face), and is
+//   left unowned where it is when none fits (counted in left_unowned).
+// Measured (issue 7): main's `geode grid` mesh of pump_housing (31,588 hexes, 52 inverted) had 18
+// valid hexes made invalid by the snaps before these rules (nodes moved up to 1e-4 x diagonal
+// onto curves, several onto one vertex).
 #pragma once
 #include <vector>
 
@@ -30,6 +40,9 @@ struct AssociateOptions {
   // 5% of its diagonal plus the tolerance, so that the sampled surface covers the trimmed face).
   int bbox_samples = 24;
   bool snap = true;  // move owned nodes onto their entity (else the owner parameters only)
+  // A node within keep_tol * reference length of its entity is not moved (dimensionless; below
+  // the owner invariant tolerance of validate.h, 1e-6, so that check_cad holds).
+  double keep_tol = 1e-7;
 };
 
 struct AssociateReport {
@@ -40,6 +53,11 @@ struct AssociateReport {
   Index quads_by_nearest = 0;      // quads whose 4 nodes share no candidate face
   double max_snap = 0.0;           // largest node move / reference length
   Index worst_node = kNone;        // the node of max_snap
+  Index kept = 0;                  // owned nodes left in place (within keep_tol)
+  Index snaps_refused = 0;         // snaps refused: they would have made a valid hex invalid
+  Index vertex_taken = 0;          // nodes near a vertex another node owns (given a curve/face)
+  Index left_unowned = 0;          // boundary nodes no owner fitted without an invalid hex
+  Index first_unowned = kNone;     // the first of those
 };
 
 // Sets the owners of every node of `mesh` (boundary nodes on the CAD faces, curves and vertices,

@@ -141,7 +141,9 @@ TEST(DiceGolden, GeodeCylinderMeshOnTheCad) {
   ASSERT_TRUE(associate_cad(m, cad, ao).ok());
   DiceOptions o;
   o.copies = 2;
-  expect_hash(m, o, &cad, 0x1679ead396dec297ull, "cylinder_geode.exo by 2 on the CAD");
+  // Hash changed in issue 7's second wave: association no longer rounds nodes already within
+  // keep_tol of the CAD onto it, and gives each vertex to one node (associate.h).
+  expect_hash(m, o, &cad, 0x096fd3ad5d205085ull, "cylinder_geode.exo by 2 on the CAD");
 }
 
 }  // namespace
