@@ -9,6 +9,7 @@
 #include "io/mesh_io.h"
 #include "mesher/core/quality.h"
 #include "mesher/core/validate.h"
+#include "tests/sheet/geode_case.h"
 #include "tests/sheet/sheet_meshes.h"
 
 namespace geode {
@@ -100,19 +101,15 @@ TEST(Associate, ThinCornerLayerStaysValid) {
 TEST(Associate, GeodeMeshOnItsCadKeepsItsNodes) {
   const std::string brep = std::string(GEODE_MODELS_DIR) + "/cylinder.brep";
   if (!std::filesystem::exists(brep)) GTEST_SKIP() << "no cylinder.brep in " << GEODE_MODELS_DIR;
-  Mesh m;
-  ASSERT_TRUE(read_mesh(std::string(GEODE_TEST_DATA) + "/cylinder_geode.exo", m).ok());
+  const std::string file = std::string(GEODE_TEST_DATA) + "/cylinder_geode.exo";
+  Mesh before, m;
+  ASSERT_TRUE(read_mesh(file, before).ok());
+  const Index invalid_before = count_invalid(before);
   CadModel cad;
-  ImprintOptions io;
-  io.overlap = OverlapPolicy::kKeep;
-  ImprintReport ir;
-  ASSERT_TRUE(CadModel::load(brep, cad).ok() && cad.imprint_merge(io, ir).ok());
-  const Mesh before = m;
-  const Index invalid_before = count_invalid(m);
-  AssociateOptions ao;
-  ao.reference_length = cad.bbox().diagonal();
   AssociateReport r;
-  ASSERT_TRUE(associate_cad(m, cad, ao, &r).ok());
+  ASSERT_TRUE(test::load_geode_case(file, brep, m, cad, r));  // read, imprint, associate_cad
+  AssociateOptions ao;
+  ao.reference_length = cad.bbox().diagonal();  // as load_geode_case
   EXPECT_LE(max_move(before, m), ao.keep_tol * ao.reference_length);
   EXPECT_LE(count_invalid(m), invalid_before);
   EXPECT_EQ(r.kept, r.on_face + r.on_curve + r.on_vertex);
