@@ -14,8 +14,9 @@
 // - Row generation (section 3.2 of the paper) for whole loops without row ends or reversals: one
 //   new node per side node, three per corner, a quad per front edge plus one per corner. A row is
 //   kept only if every quad is valid, clear of all fronts and not near another front, and the new
-//   row's length stays within 0.6 to 1.3 target sizes per node. Rows are laid first, from every
-//   loop, as long as they are accepted.
+//   row's length stays within 0.6 to 1.3 target sizes per node. A front edge longer than
+//   wedge_ratio target sizes at its midpoint gets a wedge (below) in the row. Rows are laid first,
+//   from every loop, as long as they are accepted.
 // - Then the front advances one quad at a time at the node of smallest angle (so a row is laid
 //   node by node from a row end along the sides):
 //   * seam: a node below seam_angle has its two neighbours merged (front -2);
@@ -27,6 +28,11 @@
 //   * side, corner, reversal: a quad on the edge (b, c) with two new nodes (front +2, the
 //     wedge-like growth of an expanding front) at the row height, along the bisector or square to
 //     the edge at corners and reversals, so that a corner gets three quads and a reversal four;
+//   * wedge (the paper's section 3.4, laid while the row grows): a side, corner or reversal
+//     whose front edge (b, c) is longer than wedge_ratio target sizes at its midpoint gets two
+//     quads on it instead of one, (b, c, nc, m) and the wedge (b, m, w, nb) at b (or mirrored at
+//     c), so the new row has three edges over the long one and a coarse front grades down to a
+//     fine one (as1_assembly.stp face 110: edges 3 to 6 long meeting rows of 0.3 to 0.5);
 //   * fronts that meet: a quad bridging the edge (b, c) to an opposite front edge (x, y) less than
 //     bridge_gap row heights away; it splits a loop into two even loops or merges two loops (a
 //     hole's front into the outer one). A loop split must leave small parts closable (scaled
@@ -63,6 +69,8 @@ struct PaveOptions {
   double min_new_sj = 0.2;    // scaled Jacobian a new quad must reach (a stuck front lowers it)
   double min_closure_sj = 0.3;  // a loop split must leave parts of <= 10 nodes closable this well
   double size_blend = 0.5;    // row height = blend * size(p) + (1 - blend) * local front edge
+  double wedge_ratio = 1.6;   // x size at the edge's midpoint: a longer front edge gets a wedge
+                              // (two quads, front +4) instead of one quad (0 = off)
   Index max_quads = 2000000;  // hard stop
   double max_quads_per_node2 = 0.25;  // and stop at this x (boundary nodes)^2 + 4 x (area of
                                       // the boundary's (u,v) box) / (mean boundary edge)^2 + 200
