@@ -40,6 +40,7 @@ namespace geode::cli {
 namespace {
 
 constexpr long kDefaultHexes = 20000;  // when neither --size nor --hexes is given
+constexpr int kGeodeRetries = 3;       // --hexes: finer-surface retries of Geode failures, in all
 
 struct MeshArgs {
   std::string input, output, json, scheme = "auto", overlap = "error", config, dump_stage;
@@ -70,6 +71,9 @@ struct Run {
   AssemblyReport assembly;
   Index current = kNone;  // the volume being meshed (for the stage dumps)
   double H = 0.0;
+  bool improved = false;  // improve_run() ran on `mesh` (finish() then does not again)
+  ImproveReport improve;
+  Status improve_status;
 };
 
 // Moves what a run made (surface, mesh, reports, size, routes) from `from` into `to`.
@@ -80,6 +84,19 @@ void keep_run(Run& from, Run& to) {
   to.assembly = std::move(from.assembly);
   to.routes = from.routes;
   to.H = from.H;
+  to.improved = from.improved;
+  to.improve = from.improve;
+  to.improve_status = from.improve_status;
+}
+
+// Local improvement of the mesh (improve.h), once; the report is kept in the run.
+void improve_run(const MeshArgs& a, const CadModel& cad, Run& r, const Context& ctx) {
+  ImproveOptions io;
+  io.max_rounds = a.improve_rounds;
+  io.revert_worse_rounds = true;  // a round never leaves more invalid hexes (improve.h)
+  r.improve = {};
+  r.improve_status = improve_hex_mesh(r.mesh, &cad, io, r.improve, ctx);
+  r.improved = true;
 }
 
 // The --hexes search (hex_count.h): N, every run's size and count, whether the mesh kept is
@@ -101,6 +118,7 @@ Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTempla
   r.surface_report = {};
   r.assembly = {};
   r.H = H;
+  r.improved = false;
   clock.start("surface");
   SurfaceMeshOptions so;
   const double factor = surface_size_factor(r.routes);
@@ -246,11 +264,9 @@ double children_peak_rss_mb() {
 int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, const Context& ctx,
            OutputRun& out, nlohmann::json& j) {
   clock.start("smoothed");
-  ImproveOptions io;
-  io.max_rounds = a.improve_rounds;
-  io.revert_worse_rounds = true;  // a round never leaves more invalid hexes (improve.h)
-  ImproveReport ir;
-  const Status is = improve_hex_mesh(r.mesh, &cad, io, ir, ctx);
+  if (!r.improved) improve_run(a, cad, r, ctx);
+  const ImproveReport& ir = r.improve;
+  const Status& is = r.improve_status;
   if (a.dump_stage == "smoothed") {
     WriteOptions wo;
     wo.cell_quality = hex_quality(r.mesh, ctx).scaled_jacobian;
@@ -316,6 +332,42 @@ int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, co
   return 0;
 }
 
+// With --hexes: where a volume is Geode, the kept run is improved here, and a mesh the improvement
+// leaves invalid is made again on a finer surface (H / 1.25; kGeodeRetries in all with the failed
+// runs of the search). Each retry is listed in `retried` ({size, hexes}; the mesh kept is the
+// last) and in `failed_runs`. A retry whose meshing fails keeps the invalid mesh (exit 3 later).
+// box_sphere_imprint --overlap subtract --hexes 8000 (main 27d4a4c): the search stops at its count
+// floor, H 17.4 (9,912 hexes; H 13.3 gives 10,000, H 11.5 11,262). There the surface made at 2H
+// has ~3 quads along a cube edge and its Geode box's void a 0.25 degree triangle; 2 interior hexes
+// of the box (all 8 nodes volume-owned, ~7 below its top, not at an interface) stay invalid after
+// improvement (min -0.112; with 8 or 16 rounds the same). H 13.3 and 11.5 are valid.
+void retry_invalid(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ,
+                   StageClock& clock, const Context& ctx, int& retries,
+                   std::vector<std::string>& failed_runs, nlohmann::json& retried, Run& r) {
+  const bool geode = std::any_of(r.routes.begin(), r.routes.end(), [](const VolumeRoute& v) {
+    return v.scheme == VolumeScheme::kGeode;
+  });
+  while (geode) {
+    clock.start("smoothed");
+    improve_run(a, cad, r, ctx);
+    if (r.improve.invalid_after == 0 || retries >= kGeodeRetries) return;
+    ++retries;
+    failed_runs.push_back("size " + std::to_string(r.H) + ": " +
+                          std::to_string(r.improve.invalid_after) +
+                          " hexes invalid after improvement");
+    Run next;
+    next.config = r.config;
+    next.routes = r.routes;
+    const Status s = run_volumes(a, cad, templ, r.H / 1.25, clock, ctx, next);
+    if (!s.ok()) {
+      failed_runs.push_back("size " + std::to_string(r.H / 1.25) + ": " + s.message);
+      return;
+    }
+    keep_run(next, r);
+    retried.push_back({{"size", r.H}, {"hexes", r.mesh.num_hexes()}});
+  }
+}
+
 int run_mesh(const MeshArgs& a) {
   StageClock clock;
   if (mesh_format_of(a.output) == MeshFormat::kUnknown) {
@@ -370,7 +422,6 @@ int run_mesh(const MeshArgs& a) {
   // box_sphere_imprint --overlap subtract at 8,000 hexes: the surface made at 2H (~287 quads) has
   // a near-flat and an inverted paved quad on face 8 (SJ 0.001, -0.002) that no necklace can
   // follow (4 necklace hexes stay invalid); a finer surface meshes. N is then missed, as said.
-  constexpr int kGeodeRetries = 3;
   int geode_retries = 0;
   double h_cap = std::numeric_limits<double>::infinity();
   std::vector<std::string> failed_runs;
@@ -387,10 +438,17 @@ int run_mesh(const MeshArgs& a) {
     }
     if (!s.ok() && request == SchemeRequest::kAuto && failed != kNone && !forced[failed] &&
         r.routes[failed].scheme != VolumeScheme::kGeode) {
-      // A map or sweep that failed on this surface mesh: Geode for that volume, and again, with the
-      // count search started over (the model's terms changed).
-      r.routes[failed] = VolumeRoute{};
-      r.routes[failed].reason = "the routed scheme failed: " + s.message;
+      // A map or sweep that failed on this surface mesh: Geode for that volume (a failed revolve:
+      // the multisweep when it applies), and again, with the count search started over (the
+      // model's terms changed).
+      RouteOptions no_revolve;
+      no_revolve.allow_revolve = false;
+      VolumeRoute next = r.routes[failed].revolve ? classify_volume(cad, failed, no_revolve)
+                                                  : VolumeRoute{};
+      if (next.scheme != VolumeScheme::kSweep || next.target_shared) next = VolumeRoute{};
+      next.reason = "the routed scheme failed: " + s.message + "; " +
+                    (next.scheme == VolumeScheme::kSweep ? next.reason : std::string("geode"));
+      r.routes[failed] = std::move(next);
       search = HexCountSearch(count_model(), target > 0 ? target : 1.0);
       if (a.size <= 0) H = search.first_size();
       continue;
@@ -414,9 +472,13 @@ int run_mesh(const MeshArgs& a) {
     }
   }
   if (target > 0 && best.H > 0) keep_run(best, r);  // the closest run (often the last)
+  nlohmann::json retried = nlohmann::json::array();
+  if (target > 0 && a.size <= 0)
+    retry_invalid(a, cad, templ, clock, ctx, geode_retries, failed_runs, retried, r);
   nlohmann::json j;
   if (target > 0) {
     j["hex_count"] = hex_count_json(search);
+    if (!retried.empty()) j["hex_count"]["retried_after_invalid"] = retried;
     if (!failed_runs.empty()) {
       j["hex_count"]["failed_runs"] = failed_runs;
       if (!a.out.quiet)

@@ -1,5 +1,6 @@
-// `geode mesh` toolbox options (issue 6): the stepped shaft sg1_revolved multisweeps (two
-// sources, two targets); volumes meshed in parallel give the same bytes at 1 and 2 threads, with time and memory per volume in the JSON; `--config mesh.toml` forces a scheme
+// `geode mesh` toolbox options (issue 6): the stepped shaft sg1_revolved revolves about its axis;
+// volumes meshed in parallel give the same bytes at 1 and 2 threads, with time and memory per
+// volume in the JSON; `--config mesh.toml` forces a scheme
 // and the sweep's faces per volume (by id or STEP name) and fixes interval counts; a bad config is
 // one line naming the file and exits 2; a forced scheme the volume cannot take exits 3.
 #include <gtest/gtest.h>
@@ -45,21 +46,25 @@ TEST(MeshToolbox, Boxes8InParallelIsByteIdenticalWithTimeAndMemoryPerVolume) {
   }
 }
 
-TEST(MeshToolbox, SteppedShaftMultisweepsValidNearTheHexCount) {
+// auto routes the stepped shaft to the rotational sweep (tried before the multisweep): its
+// meridian section turned about the axis, the 4 annular caps re-meshed as polar grids.
+TEST(MeshToolbox, SteppedShaftRevolvesValidNearTheHexCount) {
   const std::string model = std::string(GEODE_MODELS_DIR) + "/sg1_revolved.stp";
   if (!fs::exists(model)) GTEST_SKIP() << model << " not found (GEODE_MODELS_DIR)";
   const fs::path dir = test::fresh_dir("toolbox_sg1");
   const MeshRun r = mesh(model, dir / "s.vtu", {"--hexes", "8000"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.j["routes"].size(), 1u);
   const auto& route = r.j["routes"][0];
   ASSERT_EQ(route["scheme"], "sweep") << route.dump();
-  // Sources: the bottom and the collar's underside; targets: the collar's top and the top.
-  EXPECT_EQ(route["multisweep"]["sources"].size(), 2u);
-  EXPECT_EQ(route["multisweep"]["targets"].size(), 2u);
-  EXPECT_EQ(route["multisweep"]["segments"].get<long>(), 3);
-  EXPECT_GT(route["multisweep"]["pinned"].get<long>(), 0);  // the collar's inner rim
+  ASSERT_TRUE(route.contains("revolve")) << route.dump();
+  EXPECT_FALSE(route.contains("multisweep")) << route.dump();
+  EXPECT_EQ(route["revolve"]["caps"].size(), 4u);
+  EXPECT_EQ(route["revolve"]["side_faces"].size(), 12u);
+  EXPECT_GT(route["revolve"]["section_quads"].get<long>(), 0);
   EXPECT_EQ(r.j["quality"]["invalid"].get<long>(), 0);
-  EXPECT_GE(r.j["quality"]["scaled_jacobian"]["min"].get<double>(), 0.3);  // measured 0.361
+  // Measured 7,632 hexes, min 0.625 (the multisweep it replaced: 7,660, min 0.362).
+  EXPECT_GE(r.j["quality"]["scaled_jacobian"]["min"].get<double>(), 0.3);
   EXPECT_TRUE(r.j["conformity"]["ok"].get<bool>());
   EXPECT_TRUE(r.j["watertight"]["ok"].get<bool>());
   EXPECT_LE(r.j["cad_distance"]["max_rel"].get<double>(), 1e-6);

@@ -71,12 +71,29 @@ TEST(ClassifyVolume, SquareDuctSweepsThroughThreeSegments) {
   EXPECT_EQ(r.along_curves.size(), 12u);
 }
 
-TEST(ClassifyVolume, SteppedRevolvedShaftIsAMultisweep) {
+// auto tries the rotational sweep before the multisweep: sg1_revolved revolves (its 4 annuli are
+// the re-meshed caps, the 12 half cylinders and cones the sides).
+TEST(ClassifyVolume, SteppedRevolvedShaftRevolves) {
   CadModel cad;
   if (!load("sg1_revolved.stp", cad)) GTEST_SKIP() << "sg1_revolved.stp absent";
   const VolumeRoute r = classify_volume(cad, 0);
+  EXPECT_EQ(r.scheme, VolumeScheme::kSweep) << r.reason;
+  EXPECT_TRUE(r.revolve) << r.reason;
+  EXPECT_EQ(r.revolve_spec.caps.size(), 4u);
+  EXPECT_EQ(r.side_faces.size(), 12u);
+  EXPECT_TRUE(r.caps.empty());
+  EXPECT_NE(r.reason.find("revolve"), std::string::npos) << r.reason;
+}
+
+TEST(ClassifyVolume, SteppedRevolvedShaftIsAMultisweepWithoutTheRevolve) {
+  CadModel cad;
+  if (!load("sg1_revolved.stp", cad)) GTEST_SKIP() << "sg1_revolved.stp absent";
+  RouteOptions opt;
+  opt.allow_revolve = false;
+  const VolumeRoute r = classify_volume(cad, 0, opt);
   // Four planar annuli (two ends, the collar's two sides): no single source/target pair, but a
   // multisweep along the axis through the 12 half cylinders and cones.
+  EXPECT_FALSE(r.revolve);
   EXPECT_EQ(r.scheme, VolumeScheme::kSweep) << r.reason;
   EXPECT_EQ(r.caps.size(), 4u);
   EXPECT_EQ(r.side_faces.size(), 12u);

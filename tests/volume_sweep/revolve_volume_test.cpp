@@ -34,8 +34,8 @@ struct Revolved {
 void mesh_revolved(const std::string& path, double h, Revolved& out) {
   CadModel cad;
   ASSERT_TRUE(CadModel::load(path, cad).ok());
-  // The route as classify_volume() makes it when the multisweep does not apply (it is tried
-  // first and applies to both parts here).
+  // The route as classify_volume() makes it (the revolve is tried before the multisweep), built
+  // here from route::revolvable() itself.
   std::vector<route::FaceCorners> corners;
   std::vector<Index> faces = cad.faces_of_volume(0);
   std::sort(faces.begin(), faces.end());

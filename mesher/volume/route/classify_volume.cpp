@@ -1,4 +1,5 @@
 #include "mesher/volume/route/classify_volume.h"
+#include "mesher/volume/route/face_shared.h"
 #include "mesher/volume/route/revolve_route.h"
 
 #include <algorithm>
@@ -31,15 +32,7 @@ std::vector<Index> side_curves(const route::FaceCorners& fc, int s) {
   return out;
 }
 
-// Whether `face` bounds a volume other than `volume`.
-bool face_shared(const CadQuery& cad, Index volume, Index face) {
-  for (Index v = 0; v < cad.num_volumes(); ++v) {
-    if (v == volume) continue;
-    const std::vector<Index> fs = cad.faces_of_volume(v);
-    if (std::find(fs.begin(), fs.end(), face) != fs.end()) return true;
-  }
-  return false;
-}
+using route::face_shared;
 
 }  // namespace
 
@@ -251,21 +244,14 @@ VolumeRoute classify_volume(const CadQuery& cad, Index volume, const RouteOption
       }
       last = "faces " + std::to_string(a) + "->" + std::to_string(b) + ": " + t.reason;
     }
-    VolumeRoute t;
-    std::string why_not_multi;
-    if (try_multisweep(cad, volume, caps, true, corners, t, why_not_multi)) {
-      t.scheme = VolumeScheme::kSweep;
-      t.reason = "multisweep between " + std::to_string(t.caps.size()) + " caps through " +
-                 std::to_string(t.side_faces.size()) + " side faces" +
-                 (why_not_map.empty() ? "" : "; not map: " + why_not_map);
-      return t;
-    }
-    if (!why_not_multi.empty()) last += "; " + why_not_multi;
-    // The rotational sweep after the multisweep (tried first where both apply, as on
-    // sg1_revolved). Measured on sg1_revolved: multisweep --hexes 8000 7,660 hexes, min 0.362;
-    // revolve at size 8 (tests/volume_sweep/revolve_volume_test.cpp) 1,728 hexes, min 0.569
-    // (0.216 on the surface of main before 6f2cccf). Putting it first is not measured yet.
-    {
+    // The rotational sweep before the multisweep, which also applies to a solid of revolution cut
+    // into side faces (sg1_revolved: 4 annular caps, 8 half-revolution sides). The revolve meshes
+    // one meridian section and turns it about the axis, so every hex of a layer has the same shape;
+    // the multisweep between the annuli stretches its layers across the steps. Measured on
+    // sg1_revolved (geode mesh --hexes, hexq agrees): at 8000 revolve 7,632 hexes, min 0.625, p1
+    // 0.690 against multisweep 7,660, 0.362, 0.404; at 47316 (Geode's count floor there) revolve
+    // 47,360, 0.596 against multisweep 49,954, 0.313 and --scheme geode 47,316, 0.272.
+    if (opt.allow_revolve) {
       VolumeRoute rv;
       std::string why_not_revolve;
       if (route::revolvable(cad, volume, corners, rv.revolve_spec, rv.side_faces, why_not_revolve)) {
@@ -279,6 +265,16 @@ VolumeRoute classify_volume(const CadQuery& cad, Index volume, const RouteOption
       last += "; not revolve: " + why_not_revolve;
     }
 
+    VolumeRoute t;
+    std::string why_not_multi;
+    if (try_multisweep(cad, volume, caps, true, corners, t, why_not_multi)) {
+      t.scheme = VolumeScheme::kSweep;
+      t.reason = "multisweep between " + std::to_string(t.caps.size()) + " caps through " +
+                 std::to_string(t.side_faces.size()) + " side faces" +
+                 (why_not_map.empty() ? "" : "; not map: " + why_not_map);
+      return t;
+    }
+    if (!why_not_multi.empty()) last += "; " + why_not_multi;
     r.reason = "not sweep: " + last;
   }
   if (!why_not_map.empty()) r.reason = "not map: " + why_not_map + "; " + r.reason;

@@ -30,6 +30,10 @@ struct RouteOptions {
   route::CornerOptions corners;
   bool allow_map = true;
   bool allow_sweep = true;
+  // With allow_sweep: try the rotational sweep (revolve_route.h) before the multisweep. Off, a
+  // solid of revolution with several annular caps multisweeps (geode mesh falls back so when the
+  // revolve fails on a surface mesh).
+  bool allow_revolve = true;
 };
 
 struct VolumeRoute {

@@ -1,4 +1,5 @@
 #include "mesher/volume/route/revolve_route.h"
+#include "mesher/volume/route/face_shared.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -72,15 +73,6 @@ bool revolves_curve(const CadQuery& cad, Index face, Index curve, const Axis& ax
   return true;
 }
 
-bool shared(const CadQuery& cad, Index volume, Index face) {
-  for (Index v = 0; v < cad.num_volumes(); ++v) {
-    if (v == volume) continue;
-    const std::vector<Index> fs = cad.faces_of_volume(v);
-    if (std::find(fs.begin(), fs.end(), face) != fs.end()) return true;
-  }
-  return false;
-}
-
 double angle(const Axis& ax, const Vec3& e1, const Vec3& p) {
   const Vec3 d = ax.perp(p);
   return std::atan2(d.dot(ax.a.cross(e1)), d.dot(e1));
@@ -152,7 +144,7 @@ bool revolvable(const CadQuery& cad, Index volume, const std::vector<FaceCorners
     }
     if (all_arcs) {
       if (fc.loops.size() != 2) { why = f + " reaches the axis (not an annulus)"; return false; }
-      if (shared(cad, volume, fc.face)) { why = f + " is a cap another volume shares"; return false; }
+      if (face_shared(cad, volume, fc.face)) { why = f + " is a cap another volume shares"; return false; }
       caps.push_back(fc.face);
       continue;
     }
