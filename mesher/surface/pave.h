@@ -69,8 +69,10 @@ struct PaveOptions {
   double min_new_sj = 0.2;    // scaled Jacobian a new quad must reach (a stuck front lowers it)
   double min_closure_sj = 0.3;  // a loop split must leave parts of <= 10 nodes closable this well
   double size_blend = 0.5;    // row height = blend * size(p) + (1 - blend) * local front edge
-  double wedge_ratio = 1.6;   // x size at the edge's midpoint: a longer front edge gets a wedge
-                              // (two quads, front +4) instead of one quad (0 = off)
+  double wedge_ratio = 0.0;   // x size at the edge's midpoint: a longer front edge gets a wedge
+                              // (two quads, front +4) instead of one quad (0 = off, the
+                              // default: 1.6 lowered sg1_revolved.stp's min SJ 0.6007 -> 0.6002
+                              // and as1_assembly.stp's mean 0.960 -> 0.950, hexq)
   Index max_quads = 2000000;  // hard stop
   double max_quads_per_node2 = 0.25;  // and stop at this x (boundary nodes)^2 + 4 x (area of
                                       // the boundary's (u,v) box) / (mean boundary edge)^2 + 200

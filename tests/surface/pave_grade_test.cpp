@@ -62,7 +62,7 @@ Paved pave(double wedge_ratio) {
 }
 
 TEST(PaveGrade, CoarseFrontGradesToAFineHole) {
-  const Paved with = pave(surface::PaveOptions{}.wedge_ratio), without = pave(0.0);
+  const Paved with = pave(1.6), without = pave(0.0);  // wedges are off by default
   ASSERT_TRUE(with.pave.ok()) << with.pave.message;
   ASSERT_TRUE(with.mesh.ok()) << with.mesh.message;
   EXPECT_EQ(with.f.inverted, 0);
