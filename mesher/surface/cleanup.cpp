@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "mesher/surface/half_edges.h"
 #include "mesher/surface/pave_front.h"
 #include "mesher/surface/smooth.h"
 
@@ -94,10 +95,7 @@ int swap_round(LocalMesh& lm, const std::vector<int>& ideal_of, double min_sj) {
   std::vector<int> val = valences(lm);
   const auto ideal = [&](Index i) { return lm.fixed(i) ? ideal_of[i] : 4; };
   // Edge -> (quad, corner of the edge start) for edges walked in quad order.
-  std::map<std::pair<Index, Index>, std::pair<Index, int>> half;
-  for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
-    if (lm.quads[q][0] != kNone)
-      for (int k = 0; k < 4; ++k) half[{lm.quads[q][k], lm.quads[q][(k + 1) % 4]}] = {q, k};
+  const HalfEdges half = half_edges(lm);
   std::vector<char> dirty(lm.quads.size(), 0);
   int swaps = 0;
   for (const auto& [e, qk] : half) {
@@ -151,10 +149,7 @@ int swap_round(LocalMesh& lm, const std::vector<int>& ideal_of, double min_sj) {
 // repair by swapping). Smoothing then fixes the free nodes.
 int repair_flat_boundary(LocalMesh& lm, const std::vector<int>& ideal_of) {
   const NodeQuads nq = node_quads(lm);
-  std::map<std::pair<Index, Index>, Index> half;
-  for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
-    if (lm.quads[q][0] != kNone)
-      for (int k = 0; k < 4; ++k) half[{lm.quads[q][k], lm.quads[q][(k + 1) % 4]}] = q;
+  const HalfEdges half = half_edges(lm);
   std::vector<char> dirty(lm.quads.size(), 0);
   int repaired = 0;
   for (Index b1 = 0; b1 < lm.size(); ++b1) {
@@ -169,8 +164,8 @@ int repair_flat_boundary(LocalMesh& lm, const std::vector<int>& ideal_of) {
     for (int side : {1, 2}) {  // far edges Q[k+1]->Q[k+2] and Q[k+2]->Q[k+3]
       const Index s0 = Q[(k + side) % 4], s1 = Q[(k + side + 1) % 4];
       const auto it = half.find({s1, s0});
-      if (it == half.end() || dirty[it->second]) continue;
-      const LocalQuad& R = lm.quads[it->second];
+      if (it == half.end() || dirty[it->second.first]) continue;
+      const LocalQuad& R = lm.quads[it->second.first];
       const int r = corner(R, s1);  // R = (s1, s0, y, z)
       const Index y = R[(r + 2) % 4], z = R[(r + 3) % 4];
       // Hexagon from b1: Q's nodes up to s0, then y, z (R), then Q's nodes from s1 on.
@@ -185,7 +180,7 @@ int repair_flat_boundary(LocalMesh& lm, const std::vector<int>& ideal_of) {
       std::sort(sorted.begin(), sorted.end());
       if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
       const double now = std::min(local_quad_sj(lm, n1), local_quad_sj(lm, n2));
-      if (now > best) { best = now; out = {n1, n2}; other = it->second; }
+      if (now > best) { best = now; out = {n1, n2}; other = it->second.first; }
     }
     if (other == kNone) continue;
     lm.quads[qi] = out[0];

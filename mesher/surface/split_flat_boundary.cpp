@@ -2,8 +2,8 @@
 #include "mesher/surface/split_flat_boundary.h"
 
 #include <algorithm>
-#include <map>
 
+#include "mesher/surface/half_edges.h"
 #include "mesher/surface/smooth.h"
 
 namespace geode::surface {
@@ -49,10 +49,7 @@ Index blended_node(const CadQuery& cad, LocalMesh& lm, Index a, Index b, Index c
 int split_flat_boundary(const CadQuery& cad, LocalMesh& lm, const std::vector<int>& ideal_of) {
   const Index n0 = std::min(lm.size(), static_cast<Index>(ideal_of.size()));
   const NodeQuads nq = node_quads(lm);
-  std::map<std::pair<Index, Index>, Index> half;
-  for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
-    if (lm.quads[q][0] != kNone)
-      for (int k = 0; k < 4; ++k) half[{lm.quads[q][k], lm.quads[q][(k + 1) % 4]}] = q;
+  const HalfEdges half = half_edges(lm);
   std::vector<char> dirty(lm.quads.size(), 0);
   int repaired = 0;
   for (Index b = 0; b < n0; ++b) {
@@ -68,8 +65,8 @@ int split_flat_boundary(const CadQuery& cad, LocalMesh& lm, const std::vector<in
     bool best_rev = false;
     for (int side : {1, 2}) {  // R across c-d: hexagon (b, c, e, f, d, a); across d-a: mirrored
       const auto it = side == 1 ? half.find({d, c}) : half.find({a, d});
-      if (it == half.end() || dirty[it->second]) continue;
-      const LocalQuad& R = lm.quads[it->second];
+      if (it == half.end() || dirty[it->second.first]) continue;
+      const LocalQuad& R = lm.quads[it->second.first];
       const int r = corner_of(R, side == 1 ? d : a);
       const Index y = R[(r + 2) % 4], z = R[(r + 3) % 4];
       const std::array<Index, 6> h = side == 1 ? std::array<Index, 6>{b, c, y, z, d, a}
@@ -77,7 +74,7 @@ int split_flat_boundary(const CadQuery& cad, LocalMesh& lm, const std::vector<in
       const double sj = local_quad_sj(lm, R);
       if (!distinct(lm, h) || sj <= best_sj) continue;
       best_sj = sj;
-      best_r = it->second;
+      best_r = it->second.first;
       best_h = h;
       best_rev = side == 2;
     }

@@ -4,6 +4,8 @@
 #include <limits>
 #include <map>
 
+#include "mesher/surface/half_edges.h"
+
 namespace geode::surface {
 namespace {
 
@@ -151,7 +153,7 @@ std::vector<Split> hexagon_splits() {
 // q1 = (a, b, c, d), q2 = (b, a, f, g)); false when the edge is on the boundary or the hexagon
 // repeats a node.
 bool hexagon_of(const LocalMesh& lm,
-                const std::map<std::pair<Index, Index>, std::pair<Index, int>>& half, Index q1,
+                const HalfEdges& half, Index q1,
                 int ka, Index& q2, std::array<Index, 6>& hx) {
   const LocalQuad& A = lm.quads[q1];
   const auto it = half.find({A[(ka + 1) % 4], A[ka]});
@@ -201,10 +203,7 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
   static const std::vector<Split> splits = hexagon_splits();
   for (Index q1 : bad) {
     if (lm.quads[q1][0] == kNone || quality(lm, lm.quads[q1]) > opt.flat) continue;
-    std::map<std::pair<Index, Index>, std::pair<Index, int>> half;
-    for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
-      if (lm.quads[q][0] != kNone)
-        for (int k = 0; k < 4; ++k) half[{lm.quads[q][k], lm.quads[q][(k + 1) % 4]}] = {q, k};
+    const HalfEdges half = half_edges(lm);
     LocalMesh best;
     Score best_score = current;
     int best_moves = 0;

@@ -1,8 +1,9 @@
-// Tests of the necklace map (necklace.h necklace_point): corners, the flat void-side triangles on
+// Tests of the necklace maps (necklace.h necklace_point, best_necklace_map): corners, the flat void-side triangles on
 // the top, and the trilinear map on the sides, where neighbouring necklace hexes meet.
 #include <gtest/gtest.h>
 
 #include "mesher/volume/geode/necklace.h"
+#include "mesher/volume/geode/template.h"
 #include "mesher/volume/geode/trilinear.h"
 
 namespace geode {
@@ -36,6 +37,34 @@ TEST(NecklacePoint, CornersTopTrianglesAndSides) {
   EXPECT_EQ(template_top_parents({0.5, 0.5, 1}), (std::vector<int>{4, 6}));
   EXPECT_EQ(template_top_parents({0.5, 0, 1}), (std::vector<int>{4, 5}));
   EXPECT_TRUE(template_top_parents({0.5, 0.5, 0.5}).empty());
+}
+
+// best_necklace_map: on a box both maps place the template alike (a tie: the flat top); on a
+// warped hex the map chosen fits at least as well as either, and its fit is the one reported.
+TEST(NecklacePoint, BestMapIsTheBetterFit) {
+  const CanonicalTemplate templ = transition_template(0);
+  std::array<int, 8> frame;
+  ASSERT_TRUE(necklace_frame(5, 4, frame));
+  std::array<Vec3, 8> box;
+  for (int k = 0; k < 8; ++k)
+    box[k] = Vec3(2.0 * kHexCornerRef[k][0], kHexCornerRef[k][1], 0.5 * kHexCornerRef[k][2]);
+  TemplateFit fit;
+  EXPECT_EQ(best_necklace_map(box, frame, templ, &fit), NecklaceMap::kFlatTop);
+  EXPECT_EQ(fit.invalid, 0);
+  EXPECT_GT(fit.min_sj, 0.0);
+  for (double lift : {0.05, 0.3, 0.6}) {
+    auto c = warped();
+    c[6].z() += lift;
+    const TemplateFit flat = template_fit(map_template(c, frame, templ), templ);
+    const TemplateFit tri = template_fit(map_template(c, frame, templ, NecklaceMap::kTrilinear), templ);
+    const NecklaceMap m = best_necklace_map(c, frame, templ, &fit);
+    const TemplateFit& want = m == NecklaceMap::kFlatTop ? flat : tri;
+    EXPECT_EQ(fit.invalid, want.invalid);
+    EXPECT_DOUBLE_EQ(fit.min_sj, want.min_sj);
+    EXPECT_LE(fit.invalid, std::min(flat.invalid, tri.invalid));
+    if (fit.invalid == flat.invalid && fit.invalid == tri.invalid)
+      EXPECT_GE(fit.min_sj, std::max(flat.min_sj, tri.min_sj) - 1e-9);
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mesher/core/hex_table.h"
+#include "mesher/core/quality.h"
 #include "mesher/volume/geode/trilinear.h"
 
 namespace geode {
@@ -85,8 +86,12 @@ std::vector<int> template_top_parents(const Vec3& p) {
   return x > y ? std::vector<int>{4, 5, 6} : std::vector<int>{4, 6, 7};
 }
 
+Vec3 necklace_map_point(NecklaceMap map, const std::array<Vec3, 8>& c, const Vec3& p) {
+  return map == NecklaceMap::kTrilinear ? trilinear_point(c, p) : necklace_point(c, p);
+}
+
 std::vector<Vec3> map_template(const std::array<Vec3, 8>& corners, const std::array<int, 8>& frame,
-                               const CanonicalTemplate& templ) {
+                               const CanonicalTemplate& templ, NecklaceMap map) {
   std::array<Vec3, 8> c;
   for (int k = 0; k < 8; ++k) c[k] = corners[frame[k]];
   std::vector<Vec3> out;
@@ -95,9 +100,32 @@ std::vector<Vec3> map_template(const std::array<Vec3, 8>& corners, const std::ar
     const std::vector<int> par = template_top_parents(p);
     Vec3 x = Vec3::Zero();
     for (int k : par) x += c[k];
-    out.push_back(par.empty() ? necklace_point(c, p) : Vec3(x / static_cast<double>(par.size())));
+    out.push_back(par.empty() ? necklace_map_point(map, c, p)
+                              : Vec3(x / static_cast<double>(par.size())));
   }
   return out;
+}
+
+TemplateFit template_fit(const std::vector<Vec3>& p, const CanonicalTemplate& templ) {
+  TemplateFit f;
+  for (const auto& th : templ.hexes) {
+    std::array<Vec3, 8> x;
+    for (int k = 0; k < 8; ++k) x[k] = p[th[k]];
+    f.min_sj = std::min(f.min_sj, hex_scaled_jacobian(x));
+    if (!hex_valid_exact(x)) ++f.invalid;
+  }
+  return f;
+}
+
+NecklaceMap best_necklace_map(const std::array<Vec3, 8>& corners, const std::array<int, 8>& frame,
+                              const CanonicalTemplate& templ, TemplateFit* fit) {
+  const TemplateFit flat = template_fit(map_template(corners, frame, templ), templ);
+  const TemplateFit tri =
+      template_fit(map_template(corners, frame, templ, NecklaceMap::kTrilinear), templ);
+  const bool use_tri = tri.invalid < flat.invalid ||
+                       (tri.invalid == flat.invalid && tri.min_sj > flat.min_sj + 1e-9);  // ties: flat
+  if (fit) *fit = use_tri ? tri : flat;
+  return use_tri ? NecklaceMap::kTrilinear : NecklaceMap::kFlatTop;
 }
 
 void choose_void_diagonals(const Mesh& host, std::vector<NecklaceHex>& necklace) {
@@ -131,10 +159,12 @@ Status fill_necklace(const Mesh& host, const std::vector<NecklaceHex>& necklace,
     std::vector<Index> local(np);
     std::array<Vec3, 8> corners;
     for (int k = 0; k < 8; ++k) corners[k] = hp[frame[k]];
+    const NecklaceMap map = best_necklace_map(hp, frame, templ);
+    out.trilinear_hexes += map == NecklaceMap::kTrilinear;
     for (int i = 0; i < np; ++i) {
       const std::array<double, 8> w = trilinear_weights(templ.points[i]);
       NodeName name;
-      const Vec3 x = necklace_point(corners, templ.points[i]);
+      const Vec3 x = necklace_map_point(map, corners, templ.points[i]);
       for (int k = 0; k < 8; ++k) {
         const long long q = std::llround(w[k] * 1e6);
         if (q != 0) name.emplace_back(h[frame[k]], q);

@@ -38,6 +38,7 @@ struct NecklaceResult {
   // Necklace hex k, template point i -> node of `mesh`: template_nodes[k * #points + i]
   // (the merged node, so shared sides give the same id from both hosts).
   std::vector<Index> template_nodes;
+  Index trilinear_hexes = 0;  // necklace hexes whose template best_necklace_map placed trilinearly
 };
 
 // For each necklace hex whose diagonal_from is -1, chooses the top corner with the smallest
@@ -62,14 +63,41 @@ std::vector<int> template_top_parents(const Vec3& p);
 // the template's top layer under a warped top that is thin (square_duct.brep).
 Vec3 necklace_point(const std::array<Vec3, 8>& c, const Vec3& p);
 
-// The template points mapped into host hex `corners` (VTK order) by necklace_point through
-// `frame` (necklace_frame), the top points where the tet dicing puts them (template_top_parents,
-// as the assembly does); the bottom points are not projected onto the CAD.
-std::vector<Vec3> map_template(const std::array<Vec3, 8>& corners, const std::array<int, 8>& frame,
-                               const CanonicalTemplate& templ);
+// The two maps a necklace hex's template can be placed by: kFlatTop is necklace_point, kTrilinear
+// the trilinear map of the host hex (it follows the bilinear top). They agree on the hex's sides,
+// so neighbours share their side nodes whichever each uses, and the top points go where the tet
+// dicing puts them in both (the assembly places them), so only the inside nodes differ. Neither
+// is better everywhere: the flat top keeps square_duct.brep's thin warped tops from folding (855 ->
+// 138 invalid before smoothing at 20 k), the trilinear map gave cube_iges_faces.igs at 100 k a
+// mesh that improves to min 0.300 where the flat top's stays at 0.203 (one template hex on a
+// vertical cube edge).
+enum class NecklaceMap { kFlatTop, kTrilinear };
+Vec3 necklace_map_point(NecklaceMap map, const std::array<Vec3, 8>& c, const Vec3& p);
 
-// Maps the template into every necklace hex (necklace_point) and merges nodes by their weights. Fails (kBadInput)
-// when a host hex or side is out of range.
+// The template points mapped into host hex `corners` (VTK order) by `map` through `frame`
+// (necklace_frame), the top points where the tet dicing puts them (template_top_parents, as the
+// assembly does); the bottom points are not projected onto the CAD.
+std::vector<Vec3> map_template(const std::array<Vec3, 8>& corners, const std::array<int, 8>& frame,
+                               const CanonicalTemplate& templ,
+                               NecklaceMap map = NecklaceMap::kFlatTop);
+
+// The template's hexes at mapped points p: how many fail the exact validity test (quality.h) and
+// their minimum scaled Jacobian.
+struct TemplateFit {
+  int invalid = 0;
+  double min_sj = 1.0;
+};
+TemplateFit template_fit(const std::vector<Vec3>& p, const CanonicalTemplate& templ);
+
+// The map whose template fits host hex `corners` better: fewer invalid hexes, then the larger
+// minimum scaled Jacobian by more than 1e-9 (kFlatTop on a tie: on a parallelepiped they agree
+// but for rounding); *fit (if given) gets that map's fit.
+NecklaceMap best_necklace_map(const std::array<Vec3, 8>& corners, const std::array<int, 8>& frame,
+                              const CanonicalTemplate& templ, TemplateFit* fit = nullptr);
+
+// Maps the template into every necklace hex by the better of the two maps for that hex
+// (best_necklace_map) and merges nodes by their weights. Fails (kBadInput) when a host hex or side
+// is out of range.
 Status fill_necklace(const Mesh& host, const std::vector<NecklaceHex>& necklace,
                      const CanonicalTemplate& templ, NecklaceResult& out);
 

@@ -92,17 +92,10 @@ bool template_fails(const Mesh& host, Index h, int from, const CanonicalTemplate
   std::array<int, 8> frame;
   *worst = -1;
   if (!necklace_frame(5, from, frame)) return true;
-  const std::vector<Vec3> p = map_template(host.hex_points(h), frame, templ);
-  bool fail = false;
-  *worst = 1;
-  for (const auto& th : templ.hexes) {
-    std::array<Vec3, 8> x;
-    for (int k = 0; k < 8; ++k) x[k] = p[th[k]];
-    const double sj = hex_scaled_jacobian(x);
-    *worst = std::min(*worst, sj);
-    if (sj < min_sj || !hex_valid_exact(x)) fail = true;
-  }
-  return fail;
+  TemplateFit fit;
+  best_necklace_map(host.hex_points(h), frame, templ, &fit);  // the map fill_necklace will use
+  *worst = fit.min_sj;
+  return fit.invalid > 0 || fit.min_sj < min_sj;
 }
 
 // Hexes failing the validity / quality bound, or whose mapped template does (opt.templ); fills
