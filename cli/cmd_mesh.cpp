@@ -74,6 +74,7 @@ struct Run {
   bool improved = false;  // improve_run() ran on `mesh` (finish() then does not again)
   ImproveReport improve;
   Status improve_status;
+  bool best_fit_map = true;  // Geode necklace map (necklace_layer.h NecklaceLayerOptions)
 };
 
 // Moves what a run made (surface, mesh, reports, size, routes) from `from` into `to`.
@@ -87,6 +88,7 @@ void keep_run(Run& from, Run& to) {
   to.improved = from.improved;
   to.improve = from.improve;
   to.improve_status = from.improve_status;
+  to.best_fit_map = from.best_fit_map;
 }
 
 // Local improvement of the mesh (improve.h), once; the report is kept in the run.
@@ -180,6 +182,7 @@ Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTempla
   ao.geode.tet_edge = 2 * H;
   ao.geode.tets.timeout_s = a.tet_timeout;
   ao.geode.necklace.thickness_factor = a.necklace_thickness;
+  ao.geode.necklace.best_fit_map = r.best_fit_map;
   ao.merge_tol = 1e-9 * cad.bbox().diagonal();
   ao.parallel = a.dump_stage.empty();  // a stage dump names the volume being meshed
   s = mesh_assembly(cad, r.routes, in, ao, r.mesh, r.assembly, ctx);
@@ -260,11 +263,40 @@ double children_peak_rss_mb() {
   return static_cast<double>(ru.ru_maxrss) / 1024.0;
 }
 
-// Improvement, quality, checks, write and summary, once the mesh exists.
-int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, const Context& ctx,
-           OutputRun& out, nlohmann::json& j) {
+// improve_run, and when the improved mesh of a run with Geode volumes whose necklaces took the
+// best-fit map (necklace.h best_necklace_map) stays invalid, the volumes are meshed again at the
+// same size with the flat-top map everywhere and improved; the run with fewer invalid hexes (then
+// the higher minimum scaled Jacobian) is kept. Neither map is the better one after improvement
+// everywhere: best-fit measured cube_iges_faces.igs 100 k min 0.203 -> 0.300 and l_bracket.stp
+// --hexes 30000 exit 3 -> 0, but l_bracket --hexes 20000 exit 0 -> 3 (4 invalid); the retry
+// costs a second improvement only where the first stays invalid, and comes before retry_invalid's
+// finer surface (the count is kept).
+void improve_run_or_flat(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ,
+                         StageClock& clock, const Context& ctx, Run& r) {
+  improve_run(a, cad, r, ctx);
+  const bool geode = std::any_of(r.routes.begin(), r.routes.end(), [](const VolumeRoute& v) {
+    return v.scheme == VolumeScheme::kGeode;
+  });
+  if (r.improve.invalid_after == 0 || !r.best_fit_map || !geode) return;
+  Run flat;
+  flat.config = r.config;
+  flat.routes = r.routes;
+  flat.best_fit_map = false;
+  if (!run_volumes(a, cad, templ, r.H, clock, ctx, flat).ok()) return;
   clock.start("smoothed");
-  if (!r.improved) improve_run(a, cad, r, ctx);
+  improve_run(a, cad, flat, ctx);
+  const ImproveReport &f = flat.improve, &b = r.improve;
+  if (f.invalid_after > b.invalid_after ||
+      (f.invalid_after == b.invalid_after && !(f.min_sj_after > b.min_sj_after)))
+    return;
+  keep_run(flat, r);
+}
+
+// Improvement, quality, checks, write and summary, once the mesh exists.
+int finish(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ, Run& r,
+           StageClock& clock, const Context& ctx, OutputRun& out, nlohmann::json& j) {
+  clock.start("smoothed");
+  if (!r.improved) improve_run_or_flat(a, cad, templ, clock, ctx, r);
   const ImproveReport& ir = r.improve;
   const Status& is = r.improve_status;
   if (a.dump_stage == "smoothed") {
@@ -286,6 +318,7 @@ int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, co
   for (const auto& v : r.assembly.volumes)
     if (v.route.scheme == VolumeScheme::kGeode) vols.push_back(volume_json(v.geode));
   j["geode"] = {{"volumes", vols}, {"plaster", 0},
+                {"necklace_map", r.best_fit_map ? "best_fit" : "flat_top"},
                 {"improve", { {"invalid_before", ir.invalid_before}, {"invalid_after", ir.invalid_after},
                              {"min_sj_before", ir.min_sj_before}, {"min_sj_after", ir.min_sj_after},
                              {"nodes_moved", ir.nodes_moved}, {"rounds", ir.rounds},
@@ -349,7 +382,7 @@ void retry_invalid(const MeshArgs& a, const CadModel& cad, const CanonicalTempla
   });
   while (geode) {
     clock.start("smoothed");
-    improve_run(a, cad, r, ctx);
+    improve_run_or_flat(a, cad, templ, clock, ctx, r);
     if (r.improve.invalid_after == 0 || retries >= kGeodeRetries) return;
     ++retries;
     failed_runs.push_back("size " + std::to_string(r.H) + ": " +
@@ -490,7 +523,7 @@ int run_mesh(const MeshArgs& a) {
     if (!search.note().empty() && !a.out.quiet)
       error_line("warning: " + a.input + ": " + search.note());
   }
-  return finish(a, cad, r, clock, ctx, out, j);
+  return finish(a, cad, templ, r, clock, ctx, out, j);
 }
 
 }  // namespace

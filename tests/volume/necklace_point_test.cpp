@@ -67,5 +67,41 @@ TEST(NecklacePoint, BestMapIsTheBetterFit) {
   }
 }
 
+// fill_necklace places each hex's template by the map best_necklace_map picks, or by the flat top
+// everywhere when best_fit_map is false (the retry of `geode mesh`); on warped hosts where the
+// trilinear map fits better the two fills differ, and only inside the hex (the sides agree).
+TEST(NecklacePoint, FillUsesTheMapAsked) {
+  const CanonicalTemplate templ = transition_template(0);
+  std::array<int, 8> frame;
+  ASSERT_TRUE(necklace_frame(5, 4, frame));
+  int trilinear_cases = 0;
+  for (double lift : {0.05, 0.3, 0.6, 0.9}) {
+    auto c = warped();
+    c[6].z() += lift;
+    Mesh host;
+    Hex h;
+    for (int k = 0; k < 8; ++k) h[k] = host.nodes.add(c[k]);
+    host.hexes.push_back(h);
+    host.hex_block.push_back(0);
+    const std::vector<NecklaceHex> nk{{0, 5, 4}};
+    const NecklaceMap m = best_necklace_map(c, frame, templ);
+    trilinear_cases += m == NecklaceMap::kTrilinear;
+    std::array<Vec3, 8> corners;
+    for (int k = 0; k < 8; ++k) corners[k] = c[frame[k]];
+    for (bool best : {true, false}) {
+      NecklaceResult r;
+      ASSERT_TRUE(fill_necklace(host, nk, templ, r, best).ok());
+      ASSERT_EQ(r.template_nodes.size(), templ.points.size());
+      EXPECT_EQ(r.trilinear_hexes, best && m == NecklaceMap::kTrilinear ? 1 : 0);
+      const NecklaceMap used = best ? m : NecklaceMap::kFlatTop;
+      for (size_t i = 0; i < templ.points.size(); ++i) {
+        const Vec3 want = necklace_map_point(used, corners, templ.points[i]);
+        EXPECT_NEAR((r.mesh.nodes.point(r.template_nodes[i]) - want).norm(), 0, 1e-14) << lift << " " << i;
+      }
+    }
+  }
+  EXPECT_GT(trilinear_cases, 0);  // the test would otherwise not tell the two fills apart
+}
+
 }  // namespace
 }  // namespace geode

@@ -51,7 +51,7 @@ Status mesh_volume_geode(const Mesh& boundary, const CanonicalTemplate& templ, c
 
   begin("diced");
   NecklaceResult filled;
-  s = fill_necklace(layer.host, necklace, templ, filled);
+  s = fill_necklace(layer.host, necklace, templ, filled, nopt.best_fit_map);
   if (!s.ok()) return s;
   std::vector<Index> host_face(boundary.quad_face.begin(), boundary.quad_face.end());
   AssembleInput in;

@@ -140,7 +140,7 @@ void choose_void_diagonals(const Mesh& host, std::vector<NecklaceHex>& necklace)
 }
 
 Status fill_necklace(const Mesh& host, const std::vector<NecklaceHex>& necklace,
-                     const CanonicalTemplate& templ, NecklaceResult& out) {
+                     const CanonicalTemplate& templ, NecklaceResult& out, bool best_fit_map) {
   out = {};
   std::map<NodeName, Index> named;
   const int np = static_cast<int>(templ.points.size());
@@ -159,7 +159,8 @@ Status fill_necklace(const Mesh& host, const std::vector<NecklaceHex>& necklace,
     std::vector<Index> local(np);
     std::array<Vec3, 8> corners;
     for (int k = 0; k < 8; ++k) corners[k] = hp[frame[k]];
-    const NecklaceMap map = best_necklace_map(hp, frame, templ);
+    const NecklaceMap map =
+        best_fit_map ? best_necklace_map(hp, frame, templ) : NecklaceMap::kFlatTop;
     out.trilinear_hexes += map == NecklaceMap::kTrilinear;
     for (int i = 0; i < np; ++i) {
       const std::array<double, 8> w = trilinear_weights(templ.points[i]);

@@ -96,9 +96,9 @@ NecklaceMap best_necklace_map(const std::array<Vec3, 8>& corners, const std::arr
                               const CanonicalTemplate& templ, TemplateFit* fit = nullptr);
 
 // Maps the template into every necklace hex by the better of the two maps for that hex
-// (best_necklace_map) and merges nodes by their weights. Fails (kBadInput) when a host hex or side
-// is out of range.
+// (best_necklace_map; with best_fit_map false by the flat top, necklace_point, everywhere) and
+// merges nodes by their weights. Fails (kBadInput) when a host hex or side is out of range.
 Status fill_necklace(const Mesh& host, const std::vector<NecklaceHex>& necklace,
-                     const CanonicalTemplate& templ, NecklaceResult& out);
+                     const CanonicalTemplate& templ, NecklaceResult& out, bool best_fit_map = true);
 
 }  // namespace geode

@@ -88,12 +88,15 @@ void place_offsets(const Mesh& b, const std::vector<Vec3>& dir, const std::vecto
 // Does the template mapped into host hex h (top split starting at `from`) have a hex that is
 // invalid or below min_sj? Sets *worst to its minimum scaled Jacobian.
 bool template_fails(const Mesh& host, Index h, int from, const CanonicalTemplate& templ,
-                    double min_sj, double* worst) {
+                    double min_sj, bool best_fit, double* worst) {
   std::array<int, 8> frame;
   *worst = -1;
   if (!necklace_frame(5, from, frame)) return true;
-  TemplateFit fit;
-  best_necklace_map(host.hex_points(h), frame, templ, &fit);  // the map fill_necklace will use
+  TemplateFit fit;  // of the map fill_necklace will use
+  if (best_fit)
+    best_necklace_map(host.hex_points(h), frame, templ, &fit);
+  else
+    fit = template_fit(map_template(host.hex_points(h), frame, templ), templ);
   *worst = fit.min_sj;
   return fit.invalid > 0 || fit.min_sj < min_sj;
 }
@@ -116,7 +119,8 @@ std::vector<Index> failing_hexes(const NecklaceLayer& nl, const NecklaceLayerOpt
     if (sj < opt.min_scaled_jacobian || !hex_valid_exact(p)) { bad.push_back(h); continue; }
     double worst = 1;
     if (opt.templ &&
-        template_fails(nl.host, h, split[h].diagonal_from, *opt.templ, opt.template_min_sj, &worst)) {
+        template_fails(nl.host, h, split[h].diagonal_from, *opt.templ, opt.template_min_sj,
+                       opt.best_fit_map, &worst)) {
       if (opt.thin_failing_templates) bad.push_back(h);
       ++rep.template_failures;
     }

@@ -45,6 +45,11 @@ struct NecklaceLayerOptions {
   // quad's departure from a parallelogram, |q0 - q1 + q2 - q3| / 4, thinning folds the template
   // more, since its bottom is bilinear and its top the two flat triangles of the void.
   bool thin_failing_templates = false;
+  // The map the template is judged (and later filled, fill_necklace) by: per hex the better of
+  // the flat-top and trilinear maps (best_necklace_map) when set, else the flat top everywhere.
+  // Neither gives the better mesh after improvement everywhere (necklace.h); `geode mesh` meshes
+  // again with the flat top when the best-fit mesh stays invalid (cli/cmd_mesh.cpp).
+  bool best_fit_map = true;
 };
 
 struct NecklaceLayer {
