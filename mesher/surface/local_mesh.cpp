@@ -1,6 +1,8 @@
 #include "mesher/surface/local_mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mesher/core/quality.h"
 #include "mesher/surface/project_near.h"
@@ -107,6 +109,24 @@ double oriented_quad_sj(const std::array<Vec3, 4>& p, const Vec3& face_normal) {
 double local_quad_sj(const LocalMesh& lm, const LocalQuad& q) {
   const Vec3 n = lm.n[q[0]] + lm.n[q[1]] + lm.n[q[2]] + lm.n[q[3]];
   return oriented_quad_sj({lm.p[q[0]], lm.p[q[1]], lm.p[q[2]], lm.p[q[3]]}, n);
+}
+
+double guarded_quad_sj(const LocalMesh& lm, const LocalQuad& q) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (int k = 0; k < 4; ++k) {
+    const double l = (lm.p[q[(k + 1) % 4]] - lm.p[q[k]]).norm();
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  const double sj = local_quad_sj(lm, q);
+  return lo < kMinEdgeRatio * hi ? std::min(sj, 0.0) : sj;
+}
+
+double guarded_min_sj(const LocalMesh& lm) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const LocalQuad& q : lm.quads)
+    if (q[0] != kNone) m = std::min(m, guarded_quad_sj(lm, q));
+  return m;
 }
 
 void commit_local_mesh(const LocalMesh& lm, Mesh& mesh) {

@@ -75,6 +75,17 @@ Index add_free_node(const CadQuery& cad, LocalMesh& lm, const Vec3& target,
 double oriented_quad_sj(const std::array<Vec3, 4>& p, const Vec3& face_normal);
 double local_quad_sj(const LocalMesh& lm, const LocalQuad& q);
 
+// The score a repair or a choice between meshes of one face is judged by: local_quad_sj(), but at
+// most 0 for a quad with an edge shorter than kMinEdgeRatio x its longest. Each corner's scaled
+// Jacobian is the sine of its angle whatever the edge lengths, so two nodes a hair apart make a
+// quad that looks good: maximising the minimum ran two free nodes together (to 1e-13:
+// pump_housing.stp face 37, SJ 0.30 reported for a triangle), and a paving variant with such a
+// quad could be preferred to one without. Used by untangle.h and mesh_face.h's variant choice.
+constexpr double kMinEdgeRatio = 1e-3;
+double guarded_quad_sj(const LocalMesh& lm, const LocalQuad& q);
+// The minimum of guarded_quad_sj() over the live quads (+infinity when there are none).
+double guarded_min_sj(const LocalMesh& lm);
+
 // Appends the free nodes (owner: this face, its (u,v)) and the live quads (quad_face = face) to
 // `mesh`. Boundary nodes are referenced, never modified.
 void commit_local_mesh(const LocalMesh& lm, Mesh& mesh);

@@ -26,12 +26,10 @@ Status check_boundary(const FaceBoundary& b, const Mesh& mesh) {
   return Status::Ok();
 }
 
-double worst_sj(const surface::LocalMesh& lm) {
-  double m = std::numeric_limits<double>::infinity();
-  for (const surface::LocalQuad& q : lm.quads)
-    if (q[0] != kNone) m = std::min(m, surface::local_quad_sj(lm, q));
-  return m;
-}
+// The worst quad of a face mesh, by the score untangle.h uses (guarded_quad_sj(), local_mesh.h):
+// the plain scaled Jacobian of a quad with a near-zero edge looks good, so a variant with two nodes
+// run together could be chosen over a sound one.
+double worst_sj(const surface::LocalMesh& lm) { return surface::guarded_min_sj(lm); }
 
 // Paving, smoothing, cleanup and smoothing again.
 Status pave_once(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, const SizeFn& size,

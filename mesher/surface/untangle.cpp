@@ -9,26 +9,10 @@
 namespace geode::surface {
 namespace {
 
-// The oriented scaled Jacobian, but at most 0 for a quad with an edge shorter than
-// kMinEdgeRatio x its longest: each corner's value is the sine of its angle whatever the edge
-// lengths, so two nodes a hair apart make a quad that looks good, and maximising the minimum over
-// the patch ran two free nodes together (to 1e-13: pump_housing.stp face 37, SJ 0.30 reported
-// for a triangle).
-constexpr double kMinEdgeRatio = 1e-3;
-double quality(const LocalMesh& lm, const LocalQuad& q) {
-  double lo = std::numeric_limits<double>::infinity(), hi = 0;
-  for (int k = 0; k < 4; ++k) {
-    const double l = (lm.p[q[(k + 1) % 4]] - lm.p[q[k]]).norm();
-    lo = std::min(lo, l);
-    hi = std::max(hi, l);
-  }
-  const double sj = local_quad_sj(lm, q);
-  return lo < kMinEdgeRatio * hi ? std::min(sj, 0.0) : sj;
-}
-
 double patch_min(const LocalMesh& lm, const NodeQuads& nq, Index i) {
   double m = std::numeric_limits<double>::infinity();
-  for (Index s = nq.off[i]; s < nq.off[i + 1]; ++s) m = std::min(m, quality(lm, lm.quads[nq.idx[s]]));
+  for (Index s = nq.off[i]; s < nq.off[i + 1]; ++s)
+    m = std::min(m, guarded_quad_sj(lm, lm.quads[nq.idx[s]]));
   return m;
 }
 
@@ -46,7 +30,7 @@ Score score(const LocalMesh& lm, double flat) {
   Score s;
   for (const LocalQuad& q : lm.quads) {
     if (q[0] == kNone) continue;
-    const double sj = quality(lm, q);
+    const double sj = guarded_quad_sj(lm, q);
     s.worst = std::min(s.worst, sj);
     if (sj <= flat) ++s.bad;
   }
@@ -108,7 +92,7 @@ int move_nodes(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt,
       for (Index k : *focus) todo[k] = !lm.fixed(k);
     } else {
       for (const LocalQuad& q : lm.quads)
-        if (q[0] != kNone && quality(lm, q) <= opt.below)
+        if (q[0] != kNone && guarded_quad_sj(lm, q) <= opt.below)
           for (Index k : q) todo[k] = !lm.fixed(k);
     }
     int moved = 0;
@@ -198,11 +182,11 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
                int& moves) {
   std::vector<Index> bad;
   for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
-    if (lm.quads[q][0] != kNone && quality(lm, lm.quads[q]) <= opt.flat) bad.push_back(q);
+    if (lm.quads[q][0] != kNone && guarded_quad_sj(lm, lm.quads[q]) <= opt.flat) bad.push_back(q);
   int swaps = 0;
   static const std::vector<Split> splits = hexagon_splits();
   for (Index q1 : bad) {
-    if (lm.quads[q1][0] == kNone || quality(lm, lm.quads[q1]) > opt.flat) continue;
+    if (lm.quads[q1][0] == kNone || guarded_quad_sj(lm, lm.quads[q1]) > opt.flat) continue;
     const HalfEdges half = half_edges(lm);
     LocalMesh best;
     Score best_score = current;

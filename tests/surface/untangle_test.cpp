@@ -63,5 +63,24 @@ TEST(Untangle, LeavesAGoodFaceAlone) {
   EXPECT_EQ(lm.p, before.p);
 }
 
+// The shared score (local_mesh.h guarded_quad_sj, used by untangling and by mesh_face's choice
+// between paving variants): a quad with an edge 1e-5 of its longest is a triangle, whose plain
+// scaled Jacobian (the sine at each corner) is 0.707; the score puts it at or below 0.
+TEST(Untangle, ScoreSeesANearZeroEdge) {
+  AnalyticCad cad;
+  cad.faces.push_back({Surf::kPlane, 1.0, 0});
+  LocalMesh lm;
+  lm.face = 0;
+  const Index a = add(cad, lm, 0, 0, true), b = add(cad, lm, 1, 0, true),
+              c = add(cad, lm, 1, 1, true), d = add(cad, lm, 1 - 1e-5, 1, true),
+              e = add(cad, lm, 0, 1, true);
+  lm.quads = {{a, b, c, d}};
+  EXPECT_GT(surface::local_quad_sj(lm, lm.quads[0]), 0.7);
+  EXPECT_LE(surface::guarded_quad_sj(lm, lm.quads[0]), 0.0);
+  EXPECT_LE(surface::guarded_min_sj(lm), 0.0);
+  lm.quads = {{a, b, c, e}};  // the unit square scores 1
+  EXPECT_NEAR(surface::guarded_min_sj(lm), 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace geode::test
