@@ -39,9 +39,22 @@ int corner(const LocalQuad& q, Index i) {
 // loop node makes one: gmsh_part.step face 24, edge 836-8268 used by it and by two quads). Deleting
 // it glues the quads across its edges to each other; it is deleted only when each of its two edges
 // then has at most two quads, or one at a boundary edge (both nodes fixed).
+//
+// Edges are counted by mesh node: the two copies of a node where a hole's loop touches the outer
+// loop (as1_assembly.stp face 107: circular holes tangent to the face's straight edge at vertex
+// 69) are one node, so a fold (x, c1, y, c2) on the copies c1, c2, which paving makes to bridge
+// the zero gap between the loops, is found and deleted like (x, m, y, m).
 int remove_folds(LocalMesh& lm) {
+  std::vector<Index> canon(lm.size());  // local id -> first local id of the same mesh node
+  std::map<Index, Index> first;
+  for (Index i = 0; i < lm.size(); ++i)
+    canon[i] = lm.fixed(i) ? first.emplace(lm.global[i], i).first->second : i;
   std::map<std::pair<Index, Index>, int> uses;  // undirected edge -> live quads using it
-  const auto key = [](Index a, Index b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  const auto key = [&canon](Index a, Index b) {
+    a = canon[a];
+    b = canon[b];
+    return std::make_pair(std::min(a, b), std::max(a, b));
+  };
   for (const LocalQuad& q : lm.quads)
     if (q[0] != kNone)
       for (int k = 0; k < 4; ++k) ++uses[key(q[k], q[(k + 1) % 4])];

@@ -4,6 +4,7 @@
 
 #include "mesher/surface/local_mesh.h"
 #include "mesher/surface/map.h"
+#include "mesher/surface/merge_touching_loops.h"
 #include "mesher/surface/split_flat_boundary.h"
 
 namespace geode {
@@ -151,7 +152,9 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
   }
   if (paved) {
     rep.scheme = "pave";
-    if (Status s = pave_with_retries(cad, b, mesh, size, opt, lm, rep.cleanup, ctx); !s.ok())
+    // Loops that touch at a node are paved as the one loop they are (merge_touching_loops.h).
+    const FaceBoundary pb = surface::merge_touching_loops(b);
+    if (Status s = pave_with_retries(cad, pb, mesh, size, opt, lm, rep.cleanup, ctx); !s.ok())
       return s;
   }
   rep.min_sj = std::numeric_limits<double>::infinity();
