@@ -156,6 +156,36 @@ Status improve_holding(Mesh& mesh, const CadQuery* cad, const std::vector<char>&
   return s;
 }
 
+// The improvement can slide a face node up to a curve chain and flatten a skin quad's corner at a
+// curve or vertex node (gmsh_part vertices 16 and 17: 1 and 2 invalid hexes); such nodes go onto
+// the other face (skin_owners.h demote_flat_corners) and the mesh is improved again, undoing rounds
+// that leave more hexes invalid. The second run is kept only when it leaves fewer hexes invalid:
+// improving an improved mesh again can tangle it (pump_housing: 54 -> 714 invalid without this).
+Status repair_flat_corners(Mesh& out, const std::vector<SkinQuad>& skin, const CadQuery& cad,
+                           const std::vector<char>& held, const ImproveOptions& opt, const Status& first,
+                           GridReport& rep, const Context& ctx) {
+  const Nodes before = out.nodes;
+  std::vector<Index> moved;
+  const Index n = demote_flat_corners(out, skin, cad, moved);
+  if (n == 0) return first;
+  ImproveOptions again = opt;
+  again.revert_worse_rounds = true;
+  again.max_rounds = std::min(opt.max_rounds, 10);
+  ImproveReport second;
+  const Status s = improve_holding(out, &cad, held, again, second, ctx);
+  if (second.invalid_after >= rep.improve.invalid_after) {
+    out.nodes = before;
+    return first;
+  }
+  rep.skin.demoted += n;
+  rep.improve.invalid_after = second.invalid_after;
+  rep.improve.min_sj_after = second.min_sj_after;
+  rep.improve.bad_after = second.bad_after;
+  rep.improve.nodes_moved += second.nodes_moved;
+  rep.improve.rounds += second.rounds;
+  return s;
+}
+
 Status dice_layers(Mesh& mesh, const std::vector<PillowRange>& ranges, int layers,
                    const CadQuery* cad, const Context& ctx) {
   const DiceTopology topo = build_dice_topology(mesh, ctx);
@@ -226,6 +256,7 @@ Status overlay_grid_mesh(const std::vector<TriangulatedPart>& parts, const std::
   for (const SkinQuad& q : skin)
     if (q.other < 0) { out.quads.push_back(q.q); out.quad_face.push_back(q.face); }
   s = improve_holding(out, cad, held, opt.improve, rep.improve, ctx);
+  if (cad && s.code == StatusCode::kFailed) s = repair_flat_corners(out, skin, *cad, held, opt.improve, s, rep, ctx);
   if (s.code == StatusCode::kBadInput || s.code == StatusCode::kInternal) return s;
   if (opt.layers > 1) {
     s = dice_layers(out, ranges, opt.layers, cad, ctx);

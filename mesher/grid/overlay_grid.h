@@ -12,6 +12,8 @@
 //     outward normal of the part's skin quads, at most `wall_fraction` of the wall there (or,
 //     with depth 0, stay on the staircase, which an inset keeps inside the surface);
 //  5. improve_hex_mesh untangles and smooths with skin nodes sliding on their entities;
+//     when hexes stay invalid, skin quads it left flat at a curve or vertex node are repaired
+//     (skin_owners.h demote_flat_corners) and it runs once more;
 //  6. with layers K > 1 each pillow sheet is diced into K (mesher/sheet/dice.h).
 // Without a CAD (a triangle-surface input) the skin nodes go to the nearest point of the part's
 // triangles and stay there through the improvement.

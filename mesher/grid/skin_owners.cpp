@@ -1,6 +1,7 @@
 #include "mesher/grid/skin_owners.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -260,6 +261,54 @@ Index demote_across_diagonal(Mesh& mesh, const SkinQuad& s, const CadQuery& cad,
   return 0;
 }
 
+// True when CAD face f bounds the entity node v is owned by (a curve's face, or a face of one of a
+// vertex's curves).
+bool face_at_node(const Mesh& m, const CadQuery& cad, Index v, Index f) {
+  std::vector<Index> curves;
+  if (m.nodes.owner_dim[v] == OwnerDim::kCurve) curves.push_back(m.nodes.owner_id[v]);
+  else if (m.nodes.owner_dim[v] == OwnerDim::kVertex) curves = cad.curves_of_vertex(m.nodes.owner_id[v]);
+  for (Index c : curves) {
+    const std::vector<Index> fs = cad.faces_of_curve(c);
+    if (std::find(fs.begin(), fs.end(), f) != fs.end()) return true;
+  }
+  return false;
+}
+
+// A skin quad (a, b, c, d) whose corner at a curve or vertex node b is flat (over
+// kFlatCornerDeg) while one neighbour x of b lies on a face G and the opposite corner d on another
+// face F of b: x sits on G just across the curve chain from F (gmsh_part vertex 17: G the 0.225-wide
+// arm of face 22, x 0.002 above the curve), and sliding on G it cannot leave the chain, so the quad
+// and its pillow hex stay flat at b (scaled Jacobian -0.0003). x goes onto F, a tenth of its quad
+// edges from where it was towards d, and slides there.
+constexpr double kFlatCornerDeg = 170.0;
+Index demote_flat_corner(Mesh& mesh, const SkinQuad& s, const CadQuery& cad, std::vector<Index>& held) {
+  const auto& od = mesh.nodes.owner_dim;
+  const auto& oi = mesh.nodes.owner_id;
+  const double cos_flat = std::cos(kFlatCornerDeg * std::acos(-1.0) / 180.0);
+  for (int k = 0; k < 4; ++k) {
+    const Index b = s.q[k], d = s.q[(k + 2) % 4];
+    if ((od[b] != OwnerDim::kCurve && od[b] != OwnerDim::kVertex) || od[d] != OwnerDim::kSurface) continue;
+    const Vec3 pb = mesh.nodes.point(b);
+    const Vec3 ea = mesh.nodes.point(s.q[(k + 3) % 4]) - pb, ec = mesh.nodes.point(s.q[(k + 1) % 4]) - pb;
+    if (!(ea.norm() > 0 && ec.norm() > 0) || ea.dot(ec) > cos_flat * ea.norm() * ec.norm()) continue;
+    const Index f = oi[d];
+    if (!face_at_node(mesh, cad, b, f)) continue;
+    for (const Index x : {s.q[(k + 3) % 4], s.q[(k + 1) % 4]}) {
+      if (od[x] != OwnerDim::kSurface || oi[x] == f) continue;
+      const Vec3 px = mesh.nodes.point(x), to_d = mesh.nodes.point(d) - px;
+      if (!(to_d.norm() > 0)) continue;
+      const double len = 0.1 * (ea.norm() + ec.norm()) / 2;
+      const Projection pr = cad.project_to_face(f, px + len * to_d.normalized());
+      if (!pr.ok) continue;
+      mesh.nodes.set_point(x, pr.p);
+      mesh.nodes.set_owner(x, {OwnerDim::kSurface, f, pr.u, pr.v});
+      held.push_back(x);
+      return 1;
+    }
+  }
+  return 0;
+}
+
 // A skin quad with two consecutive edges on one curve is flat at their common corner: (a) a curve
 // node between two nodes of its curve is moved off it; (b) at a CAD vertex whose two quad
 // neighbours lie on one curve (the chain doubles back), the farther of them is. The moved nodes
@@ -316,6 +365,13 @@ void away_from_vertex(const CadQuery& cad, Index vertex, const Vec3& x, double h
 }
 
 }  // namespace
+
+Index demote_flat_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
+                          std::vector<Index>& held) {
+  Index moved = 0;
+  for (const SkinQuad& s : skin) moved += demote_flat_corner(mesh, s, cad, held);
+  return moved;
+}
 
 void curves_and_vertices(const CadQuery& cad, const std::vector<Index>& faces,
                          std::vector<Index>& curves, std::vector<Index>& verts) {
@@ -508,6 +564,7 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
     }
   }
   rep.demoted = demote_folded_corners(mesh, skin, cad, rep.held);
+  rep.demoted += demote_flat_corners(mesh, skin, cad, rep.held);
   rep.vertices = static_cast<Index>(verts.size());
   for (Index vx : verts) rep.vertices_captured += held[vx];
   rep.curves = static_cast<Index>(curves.size());

@@ -360,5 +360,44 @@ TEST(Grid, FoldAcrossTheDiagonalDemoted) {
   EXPECT_NE(std::find(rep.held.begin(), rep.held.end(), d), rep.held.end());
 }
 
+// A skin quad a b c d labelled with face 2 (y = 0) of a box, a and b on the edge y = z = 0 (curve
+// 0, between faces 2 and 4), c on face 4 (z = 0) 0.002 across the edge and d up face 2: the
+// corner at b is 179.6 degrees and c, sliding on face 4, cannot open it. demote_flat_corners puts
+// c onto face 2, 0.03 (a tenth of its quad edges) towards d. With the corner at 141 degrees
+// nothing moves.
+TEST(Grid, FlatCornerAtACurveNodeDemoted) {
+  const test::AnalyticCad cad = test::make_box(2.0, 2.0, 2.0);
+  for (const double cy : {0.002, 0.25}) {
+    Mesh m;
+    const CadQuery& q = cad;
+    auto add = [&](const Vec3& x, OwnerDim dim, Index id) {
+      const Projection p = dim == OwnerDim::kCurve ? q.project_to_curve(id, x) : q.project_to_face(id, x);
+      EXPECT_TRUE(p.ok);
+      return m.nodes.add(p.p, {dim, id, p.u, p.v});
+    };
+    const Index a = add(Vec3(0.7, 0, 0), OwnerDim::kCurve, 0), b = add(Vec3(1.0, 0, 0), OwnerDim::kCurve, 0);
+    const Index c = add(Vec3(1.3, cy, 0), OwnerDim::kSurface, 4), d = add(Vec3(1.2, 0, 0.25), OwnerDim::kSurface, 2);
+    std::vector<SkinQuad> skin(1);
+    skin[0].q = {a, b, c, d};
+    skin[0].face = 2;
+    std::vector<Index> held;
+    const Index moved = demote_flat_corners(m, skin, cad, held);
+    if (cy > 0.1) {
+      EXPECT_EQ(moved, 0);
+      EXPECT_EQ(m.nodes.owner_id[c], 4);
+      continue;
+    }
+    EXPECT_EQ(moved, 1);
+    EXPECT_EQ(m.nodes.owner_dim[c], OwnerDim::kSurface);
+    EXPECT_EQ(m.nodes.owner_id[c], 2);
+    EXPECT_NEAR(m.nodes.point(c).y(), 0.0, 1e-12);
+    EXPECT_GT(m.nodes.point(c).z(), 0.02);
+    EXPECT_EQ(held, std::vector<Index>{c});
+    // The corner at b is no longer flat.
+    const Vec3 ea = m.nodes.point(a) - m.nodes.point(b), ec = m.nodes.point(c) - m.nodes.point(b);
+    EXPECT_LT(std::acos(ea.dot(ec) / ea.norm() / ec.norm()) * 180 / std::acos(-1.0), 176.0);
+  }
+}
+
 }  // namespace
 }  // namespace geode
