@@ -71,10 +71,7 @@ bool add_checks(const CadModel& cad, const Mesh& mesh, const HexQuality& hq, con
   j["conformity"] = conformity_json(c);
   j["boundary"] = boundary_json(w);
   j["cad_distance"] = cad_distance_json(d);
-  double cad_volume = 0.0;
-  for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
-  j["volume"] = {{"mesh", hq.volume}, {"cad", cad_volume},
-                 {"rel_error", cad_volume > 0 ? (hq.volume - cad_volume) / cad_volume : 0.0}};
+  j["volume"] = volume_json(hq.volume, cad);
   return c.ok() && w.ok() && d.ok() && d.max_distance <= 1e-6;
 }
 
@@ -111,9 +108,8 @@ bool add_checks_stl(const TriangulatedPart& part, const Mesh& mesh, const HexQua
   j["boundary"] = boundary_json(w);
   j["triangle_distance"] = {{"max_rel", max_d}, {"mean_rel", n ? sum / n : 0.0},
                             {"max_abs", max_d * diag}, {"nodes", n}};
-  const double vol = enclosed_volume(part);
-  j["volume"] = {{"mesh", hq.volume}, {"cad", vol}, {"reference", "triangles"},
-                 {"rel_error", vol > 0 ? (hq.volume - vol) / vol : 0.0}};
+  j["volume"] = volume_json(hq.volume, enclosed_volume(part));
+  j["volume"]["reference"] = "triangles";
   return c.ok() && w.ok() && max_d <= 1e-6;
 }
 

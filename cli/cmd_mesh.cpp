@@ -19,6 +19,7 @@
 #include "cli/command.h"
 #include "cli/load.h"
 #include "cli/output_options.h"
+#include "cli/retry_policy.h"
 #include "cli/summary.h"
 #include "geometry/cad_model.h"
 #include "io/mesh_io.h"
@@ -40,7 +41,6 @@ namespace geode::cli {
 namespace {
 
 constexpr long kDefaultHexes = 20000;  // when neither --size nor --hexes is given
-constexpr int kGeodeRetries = 3;       // --hexes: finer-surface retries of Geode failures, in all
 
 struct MeshArgs {
   std::string input, output, json, scheme = "auto", overlap = "error", config, dump_stage;
@@ -71,7 +71,6 @@ struct Run {
   AssemblyReport assembly;
   Index current = kNone;  // the volume being meshed (for the stage dumps)
   double H = 0.0;
-  bool improved = false;  // improve_run() ran on `mesh` (finish() then does not again)
   ImproveReport improve;
   Status improve_status;
   bool best_fit_map = true;  // Geode necklace map (necklace_layer.h NecklaceLayerOptions)
@@ -85,7 +84,6 @@ void keep_run(Run& from, Run& to) {
   to.assembly = std::move(from.assembly);
   to.routes = from.routes;
   to.H = from.H;
-  to.improved = from.improved;
   to.improve = from.improve;
   to.improve_status = from.improve_status;
   to.best_fit_map = from.best_fit_map;
@@ -98,7 +96,6 @@ void improve_run(const MeshArgs& a, const CadModel& cad, Run& r, const Context& 
   io.revert_worse_rounds = true;  // a round never leaves more invalid hexes (improve.h)
   r.improve = {};
   r.improve_status = improve_hex_mesh(r.mesh, &cad, io, r.improve, ctx);
-  r.improved = true;
 }
 
 // The --hexes search (hex_count.h): N, every run's size and count, whether the mesh kept is
@@ -120,7 +117,6 @@ Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTempla
   r.surface_report = {};
   r.assembly = {};
   r.H = H;
-  r.improved = false;
   clock.start("surface");
   SurfaceMeshOptions so;
   const double factor = surface_size_factor(r.routes);
@@ -191,7 +187,7 @@ Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTempla
   return dump_status;
 }
 
-nlohmann::json volume_json(const GeodeVolumeReport& g) {
+nlohmann::json geode_volume_json(const GeodeVolumeReport& g) {
   const auto& n = g.necklace;
   const auto& as = g.assemble;
   return {{"boundary_quads", g.boundary_quads},
@@ -263,40 +259,68 @@ double children_peak_rss_mb() {
   return static_cast<double>(ru.ru_maxrss) / 1024.0;
 }
 
-// improve_run, and when the improved mesh of a run with Geode volumes whose necklaces took the
-// best-fit map (necklace.h best_necklace_map) stays invalid, the volumes are meshed again at the
-// same size with the flat-top map everywhere and improved; the run with fewer invalid hexes (then
-// the higher minimum scaled Jacobian) is kept. Neither map is the better one after improvement
-// everywhere: best-fit measured cube_iges_faces.igs 100 k min 0.203 -> 0.300 and l_bracket.stp
-// --hexes 30000 exit 3 -> 0, but l_bracket --hexes 20000 exit 0 -> 3 (4 invalid); the retry
-// costs a second improvement only where the first stays invalid, and comes before retry_invalid's
-// finer surface (the count is kept).
-void improve_run_or_flat(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ,
-                         StageClock& clock, const Context& ctx, Run& r) {
-  improve_run(a, cad, r, ctx);
-  const bool geode = std::any_of(r.routes.begin(), r.routes.end(), [](const VolumeRoute& v) {
-    return v.scheme == VolumeScheme::kGeode;
-  });
-  if (r.improve.invalid_after == 0 || !r.best_fit_map || !geode) return;
-  Run flat;
-  flat.config = r.config;
-  flat.routes = r.routes;
-  flat.best_fit_map = false;
-  if (!run_volumes(a, cad, templ, r.H, clock, ctx, flat).ok()) return;
-  clock.start("smoothed");
-  improve_run(a, cad, flat, ctx);
-  const ImproveReport &f = flat.improve, &b = r.improve;
-  if (f.invalid_after > b.invalid_after ||
-      (f.invalid_after == b.invalid_after && !(f.min_sj_after > b.min_sj_after)))
-    return;
-  keep_run(flat, r);
+bool has_geode(const std::vector<VolumeRoute>& routes) {
+  return std::any_of(routes.begin(), routes.end(),
+                     [](const VolumeRoute& v) { return v.scheme == VolumeScheme::kGeode; });
 }
 
-// Improvement, quality, checks, write and summary, once the mesh exists.
-int finish(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ, Run& r,
-           StageClock& clock, const Context& ctx, OutputRun& out, nlohmann::json& j) {
+// Fewer invalid hexes after improvement, then a higher minimum scaled Jacobian.
+bool improved_better(const ImproveReport& x, const ImproveReport& than) {
+  return x.invalid_after < than.invalid_after ||
+         (x.invalid_after == than.invalid_after && x.min_sj_after > than.min_sj_after);
+}
+
+// improve_run, then while hexes stay invalid the retry policy's strategies (retry_policy.h), each
+// listed in `attempts`: flat_top meshes the volumes again at the same H with the flat-top necklace
+// map and keeps the better run (neither map is the better one after improvement everywhere:
+// best-fit measured cube_iges_faces.igs 100 k min 0.203 -> 0.300 and l_bracket.stp --hexes 30000
+// exit 3 -> 0, but l_bracket --hexes 20000 exit 0 -> 3); finer meshes them at H / 1.25 and keeps
+// that run (a finer run that fails ends the retries, the invalid mesh is kept: exit 3 later).
+// box_sphere_imprint --overlap subtract --hexes 8000 (main 27d4a4c): the search stops at its count
+// floor, H 17.4 (9,912 hexes), whose 2H surface has ~3 quads along a cube edge and its Geode box's
+// void a 0.25 degree triangle; 2 interior hexes of the box stay invalid after improvement (8 or 16
+// rounds the same); H 13.9 is valid.
+void improve_with_retries(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ,
+                          StageClock& clock, const Context& ctx, RetryPolicy& policy,
+                          std::vector<RetryAttempt>& attempts, Run& r) {
   clock.start("smoothed");
-  if (!r.improved) improve_run_or_flat(a, cad, templ, clock, ctx, r);
+  improve_run(a, cad, r, ctx);
+  const bool geode = has_geode(r.routes);
+  for (;;) {
+    const RunOutcome o{r.H, false, geode, r.improve.invalid_after, r.best_fit_map};
+    const RetryStrategy st = policy.next(o);
+    if (st == RetryStrategy::kNone) return;
+    RetryAttempt at;
+    at.strategy = st;
+    at.cause = std::to_string(r.improve.invalid_after) + " hexes invalid after improvement";
+    at.from_size = r.H;
+    at.size = policy.size_for(st, r.H);
+    Run next;
+    next.config = r.config;
+    next.routes = r.routes;
+    next.best_fit_map = st != RetryStrategy::kFlatTop;
+    const Status s = run_volumes(a, cad, templ, at.size, clock, ctx, next);
+    if (!s.ok()) {
+      at.outcome = "failed: " + s.message;
+      attempts.push_back(at);
+      if (st == RetryStrategy::kFiner) return;
+      continue;
+    }
+    clock.start("smoothed");
+    improve_run(a, cad, next, ctx);
+    at.hexes = next.mesh.num_hexes();
+    at.outcome = next.improve.invalid_after == 0
+                     ? std::string("valid")
+                     : std::to_string(next.improve.invalid_after) + " invalid";
+    at.kept = st == RetryStrategy::kFiner || improved_better(next.improve, r.improve);
+    if (at.kept) keep_run(next, r);
+    attempts.push_back(at);
+  }
+}
+
+// Quality, checks, write and summary, once the mesh exists and is improved.
+int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, const Context& ctx,
+           OutputRun& out, nlohmann::json& j) {
   const ImproveReport& ir = r.improve;
   const Status& is = r.improve_status;
   if (a.dump_stage == "smoothed") {
@@ -307,16 +331,16 @@ int finish(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& temp
   }
   clock.start("quality");
   const HexQuality hq = hex_quality(r.mesh, ctx);
-  const nlohmann::json before = std::move(j);  // keys the caller set (hex_count)
+  const nlohmann::json before = std::move(j);  // keys the caller set (hex_count, retries)
   j = mesh_summary(a.input, r.mesh, &hq, nullptr);
-  if (before.is_object()) j.update(before);  // null when no key was set (--size: no hex_count)
+  j.update(before);
   j["scheme"] = a.scheme;
   j["size"] = r.H;
   j["target_hexes"] = a.hexes;
   j["routes"] = routes_json(r);
   nlohmann::json vols = nlohmann::json::array();
   for (const auto& v : r.assembly.volumes)
-    if (v.route.scheme == VolumeScheme::kGeode) vols.push_back(volume_json(v.geode));
+    if (v.route.scheme == VolumeScheme::kGeode) vols.push_back(geode_volume_json(v.geode));
   j["geode"] = {{"volumes", vols}, {"plaster", 0},
                 {"necklace_map", r.best_fit_map ? "best_fit" : "flat_top"},
                 {"improve", { {"invalid_before", ir.invalid_before}, {"invalid_after", ir.invalid_after},
@@ -324,10 +348,7 @@ int finish(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& temp
                              {"nodes_moved", ir.nodes_moved}, {"rounds", ir.rounds},
                              {"bad_before", ir.bad_before}, {"bad_after", ir.bad_after},
                              {"status", is.message}}}};
-  double cad_volume = 0;
-  for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
-  j["volume"] = {{"mesh", hq.volume}, {"cad", cad_volume},
-                 {"rel_error", cad_volume > 0 ? (hq.volume - cad_volume) / cad_volume : 0.0}};
+  j["volume"] = volume_json(hq.volume, cad);
   clock.start("checks");
   bool checks_ok = true;
   const nlohmann::json checks = checks_json(cad, r.mesh, ctx, checks_ok);
@@ -363,42 +384,6 @@ int finish(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& temp
     return 3;
   }
   return 0;
-}
-
-// With --hexes: where a volume is Geode, the kept run is improved here, and a mesh the improvement
-// leaves invalid is made again on a finer surface (H / 1.25; kGeodeRetries in all with the failed
-// runs of the search). Each retry is listed in `retried` ({size, hexes}; the mesh kept is the
-// last) and in `failed_runs`. A retry whose meshing fails keeps the invalid mesh (exit 3 later).
-// box_sphere_imprint --overlap subtract --hexes 8000 (main 27d4a4c): the search stops at its count
-// floor, H 17.4 (9,912 hexes; H 13.3 gives 10,000, H 11.5 11,262). There the surface made at 2H
-// has ~3 quads along a cube edge and its Geode box's void a 0.25 degree triangle; 2 interior hexes
-// of the box (all 8 nodes volume-owned, ~7 below its top, not at an interface) stay invalid after
-// improvement (min -0.112; with 8 or 16 rounds the same). H 13.3 and 11.5 are valid.
-void retry_invalid(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ,
-                   StageClock& clock, const Context& ctx, int& retries,
-                   std::vector<std::string>& failed_runs, nlohmann::json& retried, Run& r) {
-  const bool geode = std::any_of(r.routes.begin(), r.routes.end(), [](const VolumeRoute& v) {
-    return v.scheme == VolumeScheme::kGeode;
-  });
-  while (geode) {
-    clock.start("smoothed");
-    improve_run_or_flat(a, cad, templ, clock, ctx, r);
-    if (r.improve.invalid_after == 0 || retries >= kGeodeRetries) return;
-    ++retries;
-    failed_runs.push_back("size " + std::to_string(r.H) + ": " +
-                          std::to_string(r.improve.invalid_after) +
-                          " hexes invalid after improvement");
-    Run next;
-    next.config = r.config;
-    next.routes = r.routes;
-    const Status s = run_volumes(a, cad, templ, r.H / 1.25, clock, ctx, next);
-    if (!s.ok()) {
-      failed_runs.push_back("size " + std::to_string(r.H / 1.25) + ": " + s.message);
-      return;
-    }
-    keep_run(next, r);
-    retried.push_back({{"size", r.H}, {"hexes", r.mesh.num_hexes()}});
-  }
 }
 
 int run_mesh(const MeshArgs& a) {
@@ -450,27 +435,44 @@ int run_mesh(const MeshArgs& a) {
   // The 26-hex transition template (template.h).
   const CanonicalTemplate templ = transition_template(0);
   Run best;  // with --hexes: the run closest to N so far (its surface, mesh and reports)
-  // With --hexes: a Geode volume that fails at some H is tried again on a finer surface (H /
-  // 1.25, at most kGeodeRetries times), and no later run of the search goes back above that size.
-  // box_sphere_imprint --overlap subtract at 8,000 hexes: the surface made at 2H (~287 quads) has
+  // The retry policy (retry_policy.h): in the search, a Geode volume that fails at some H is
+  // tried again finer (H / 1.25), and no later run of the search goes back above that size;
+  // after it, a mesh left invalid by the improvement is retried (improve_with_retries).
+  // box_sphere_imprint --overlap subtract at 8,000 hexes: the surface made at 2H (~287 quads) had
   // a near-flat and an inverted paved quad on face 8 (SJ 0.001, -0.002) that no necklace can
   // follow (4 necklace hexes stay invalid); a finer surface meshes. N is then missed, as said.
-  int geode_retries = 0;
+  RetryPolicyOptions rpo;
+  rpo.size_free = a.size <= 0;
+  RetryPolicy policy(rpo);
+  std::vector<RetryAttempt> attempts;
+  auto pending = [&] { return !attempts.empty() && attempts.back().outcome.empty(); };
   double h_cap = std::numeric_limits<double>::infinity();
-  std::vector<std::string> failed_runs;
   for (;;) {
     s = run_volumes(a, cad, templ, H, clock, ctx, r);
+    if (pending()) {  // the outcome of the search's last finer retry
+      attempts.back().outcome = s.ok() ? "meshed" : "failed: " + s.message;
+      attempts.back().hexes = s.ok() ? r.mesh.num_hexes() : 0;
+      attempts.back().kept = s.ok();
+    }
     const Index failed = r.assembly.failed_volume;
-    if (!s.ok() && target > 0 && a.size <= 0 && failed != kNone &&
-        r.routes[failed].scheme == VolumeScheme::kGeode && geode_retries < kGeodeRetries) {
-      ++geode_retries;
-      failed_runs.push_back("size " + std::to_string(H) + ": " + s.message);
-      h_cap = H / 1.25;
+    const bool geode_failed = failed != kNone && r.routes[failed].scheme == VolumeScheme::kGeode;
+    RunOutcome o;
+    o.size = H;
+    o.failed = true;
+    o.geode = geode_failed;
+    const RetryStrategy st = s.ok() ? RetryStrategy::kNone : policy.next(o);
+    if (st != RetryStrategy::kNone) {
+      RetryAttempt at;
+      at.strategy = st;
+      at.cause = s.message;
+      at.from_size = H;
+      at.size = h_cap = policy.size_for(st, H);
+      attempts.push_back(at);
       H = h_cap;
       continue;
     }
     if (!s.ok() && request == SchemeRequest::kAuto && failed != kNone && !forced[failed] &&
-        r.routes[failed].scheme != VolumeScheme::kGeode) {
+        !geode_failed) {
       // A map or sweep that failed on this surface mesh: Geode for that volume (a failed revolve:
       // the multisweep when it applies), and again, with the count search started over (the
       // model's terms changed).
@@ -487,7 +489,7 @@ int run_mesh(const MeshArgs& a) {
       continue;
     }
     if (!s.ok()) { error_line(a.input + ": " + s.message); return exit_code(s); }
-    if (target <= 0) break;
+    if (a.size > 0) break;
     HexCountRun run;
     run.size = H;
     run.hexes = static_cast<double>(r.mesh.num_hexes());
@@ -504,26 +506,24 @@ int run_mesh(const MeshArgs& a) {
       H = h_cap;
     }
   }
-  if (target > 0 && best.H > 0) keep_run(best, r);  // the closest run (often the last)
-  nlohmann::json retried = nlohmann::json::array();
-  if (target > 0 && a.size <= 0)
-    retry_invalid(a, cad, templ, clock, ctx, geode_retries, failed_runs, retried, r);
+  if (a.size <= 0 && best.H > 0) keep_run(best, r);  // the closest run (often the last)
+  improve_with_retries(a, cad, templ, clock, ctx, policy, attempts, r);
   nlohmann::json j;
-  if (target > 0) {
+  if (a.size <= 0) {
     j["hex_count"] = hex_count_json(search);
-    if (!retried.empty()) j["hex_count"]["retried_after_invalid"] = retried;
-    if (!failed_runs.empty()) {
-      j["hex_count"]["failed_runs"] = failed_runs;
-      if (!a.out.quiet)
-        error_line("warning: " + a.input + ": " + std::to_string(failed_runs.size()) +
-                   " run(s) of the --hexes search failed and a finer surface was used; first: " +
-                   failed_runs.front());
-    }
     // Also in the JSON; on stderr unless --quiet (a warning, not an error: the mesh is made).
     if (!search.note().empty() && !a.out.quiet)
       error_line("warning: " + a.input + ": " + search.note());
   }
-  return finish(a, cad, templ, r, clock, ctx, out, j);
+  j["retries"] = retries_json(attempts);
+  if (!attempts.empty() && !a.out.quiet) {
+    const RetryAttempt& f = attempts.front();
+    error_line("warning: " + a.input + ": " + std::to_string(attempts.size()) +
+               " retr" + (attempts.size() == 1 ? "y" : "ies") + " (JSON retries); first: " +
+               to_string(f.strategy) + " at size " + std::to_string(f.size) + " after size " +
+               std::to_string(f.from_size) + ": " + f.cause + " -> " + f.outcome);
+  }
+  return finish(a, cad, r, clock, ctx, out, j);
 }
 
 }  // namespace

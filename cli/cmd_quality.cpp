@@ -34,13 +34,7 @@ void add_cad_figures(const CadModel& cad, const Mesh& mesh, const HexQuality* hq
   co.bbox_diagonal = cad.bbox().diagonal();
   CadCheckReport d = check_cad(mesh, cad, co, ctx);
   j["cad_distance"] = cad_distance_json(d);
-  if (hq) {
-    double cad_volume = 0.0;
-    for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
-    j["volume"] = {{"mesh", hq->volume}, {"cad", cad_volume},
-                   {"rel_error", cad_volume > 0 ? std::abs(hq->volume - cad_volume) / cad_volume
-                                                : 0.0}};
-  }
+  if (hq) j["volume"] = volume_json(hq->volume, cad);
   clock.stop();
 }
 

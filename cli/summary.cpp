@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "geometry/cad_model.h"
+
 namespace geode::cli {
 
 double peak_rss_mb() {
@@ -81,6 +83,18 @@ nlohmann::json stats_json(const Stats& s) {
   return {{"count", s.count}, {"min", s.min},       {"p1", s.p1},       {"p5", s.p5},
           {"median", s.median}, {"mean", s.mean},   {"max", s.max},     {"histogram", hist},
           {"below_0", s.below_0}, {"below_0.2", s.below_02}, {"below_0.3", s.below_03}};
+}
+
+nlohmann::json volume_json(double mesh_volume, double reference_volume) {
+  return {{"mesh", mesh_volume}, {"cad", reference_volume},
+          {"rel_error",
+           reference_volume > 0 ? (mesh_volume - reference_volume) / reference_volume : 0.0}};
+}
+
+nlohmann::json volume_json(double mesh_volume, const CadModel& cad) {
+  double cad_volume = 0.0;
+  for (const CadVolume& v : cad.volumes()) cad_volume += v.volume;
+  return volume_json(mesh_volume, cad_volume);
 }
 
 nlohmann::json mesh_summary(const std::string& input, const Mesh& mesh, const HexQuality* hq,

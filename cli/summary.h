@@ -12,6 +12,10 @@
 #include "mesher/core/quality.h"
 #include "mesher/core/validate.h"
 
+namespace geode {
+class CadModel;
+}
+
 namespace geode::cli {
 
 // Wall time per named stage, in the order the stages ran, plus peak RSS when each ended.
@@ -44,6 +48,11 @@ nlohmann::json boundary_json(const WatertightReport& w);
 // `input`, `nodes`, `hexes`, `quads`, `blocks`, and `quality` (hexes) or `quad_quality` (quads).
 nlohmann::json mesh_summary(const std::string& input, const Mesh& mesh, const HexQuality* hq,
                             const QuadQuality* qq);
+// The summary's `volume` object {"mesh", "cad", "rel_error"}: the mesh's volume against a reference
+// (rel_error signed, (mesh - reference) / reference; 0 when the reference is not positive).
+nlohmann::json volume_json(double mesh_volume, double reference_volume);
+// The same against the sum of the CAD volumes' mass properties (geode mesh, grid, quality --cad).
+nlohmann::json volume_json(double mesh_volume, const CadModel& cad);
 // Adds `time_s`, `memory_mb`, `peak_rss_mb`.
 void add_resources(nlohmann::json& j, const StageClock& clock);
 

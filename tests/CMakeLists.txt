@@ -41,6 +41,8 @@ geode_test_dir(cli geode_io geode_geometry geode_mesher nlohmann_json::nlohmann_
 # The CLI tests run the executable and the sample models.
 if(TARGET geode_cli_tests)
   add_dependencies(geode_cli_tests geode sample_models)
+  # The retry policy's table is unit-tested (tests/cli/retry_policy_test.cpp).
+  target_sources(geode_cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/retry_policy.cpp)
 endif()
 # tests/volume: CAD projection on several threads and the --threads 1 / 2 byte-identity of geode mesh.
 if(TARGET geode_volume_tests)

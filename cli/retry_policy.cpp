@@ -1,0 +1,45 @@
+#include "cli/retry_policy.h"
+
+#include <algorithm>
+
+namespace geode::cli {
+
+const char* to_string(RetryStrategy s) {
+  switch (s) {
+    case RetryStrategy::kFlatTop: return "flat_top";
+    case RetryStrategy::kFiner: return "finer";
+    case RetryStrategy::kNone: break;
+  }
+  return "none";
+}
+
+RetryStrategy RetryPolicy::next(const RunOutcome& o) {
+  if (!o.geode) return RetryStrategy::kNone;
+  if (!o.failed && o.invalid == 0) return RetryStrategy::kNone;
+  const bool flat_tried =
+      std::find(flat_sizes_.begin(), flat_sizes_.end(), o.size) != flat_sizes_.end();
+  if (!o.failed && o.best_fit_map && !flat_tried) {
+    flat_sizes_.push_back(o.size);
+    return RetryStrategy::kFlatTop;
+  }
+  if (opt_.size_free && finer_ < opt_.max_finer) {
+    ++finer_;
+    return RetryStrategy::kFiner;
+  }
+  return RetryStrategy::kNone;
+}
+
+double RetryPolicy::size_for(RetryStrategy s, double size) const {
+  return s == RetryStrategy::kFiner ? size / opt_.finer_factor : size;
+}
+
+nlohmann::json retries_json(const std::vector<RetryAttempt>& attempts) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const RetryAttempt& a : attempts)
+    out.push_back({{"strategy", to_string(a.strategy)}, {"cause", a.cause},
+                   {"from_size", a.from_size}, {"size", a.size}, {"outcome", a.outcome},
+                   {"hexes", a.hexes}, {"kept", a.kept}});
+  return out;
+}
+
+}  // namespace geode::cli

@@ -1,0 +1,77 @@
+// `geode mesh`'s one retry policy (issue 6): what is changed, in which order and how often, when a
+// run of the volumes fails or leaves hexes invalid after improvement. The strategies, in the order
+// they are tried:
+//
+//   strategy  tried when                                      the next run
+//   flat_top  the mesh stays invalid after improvement, some  the same H, the flat-top necklace map
+//            volume is Geode, its necklaces took the best-fit  everywhere (necklace.h); the run with
+//            map, and flat_top was not tried at this H yet     fewer invalid hexes (then the higher
+//                                                              min SJ) is kept
+//   finer     a Geode volume failed, or the mesh stays         H / 1.25 (best-fit map); no later run
+//            invalid with a Geode volume, H is free (--hexes,  of the --hexes search goes back above
+//            not --size), and fewer than 3 finer retries were  it; the finer run is kept
+//            made (failed and invalid runs together)
+//
+// Nothing else is retried here: a map or sweep that fails is rerouted by `geode mesh` (to the
+// multisweep or Geode), and a --size run never changes its size.
+// Why these two: flat_top measured l_bracket --hexes 20000 exit 3 -> 0 (best-fit left 4 invalid,
+// 6ea8ef3); finer measured box_sphere_imprint --overlap subtract --hexes 8000 exit 3 -> 0 (a near-flat
+// 2H quad on face 8 no necklace follows, cb026c3; 2 interior hexes of the box left invalid, f143f12).
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mesher/core/mesh.h"
+
+namespace geode::cli {
+
+enum class RetryStrategy { kNone, kFlatTop, kFiner };
+const char* to_string(RetryStrategy s);  // "none", "flat_top", "finer"
+
+struct RetryPolicyOptions {
+  bool size_free = true;       // --hexes: the policy may change H (false with --size)
+  int max_finer = 3;           // finer retries in all, failed and invalid runs together
+  double finer_factor = 1.25;  // H is divided by this at each finer retry
+};
+
+// What went wrong with a run of the volumes at size H.
+struct RunOutcome {
+  double size = 0.0;          // its H
+  bool failed = false;        // a volume's meshing failed
+  bool geode = false;         // failed: the failed volume is Geode; else: some volume is Geode
+  Index invalid = 0;          // not failed: hexes invalid after improvement (0: nothing to retry)
+  bool best_fit_map = true;   // its necklaces took the best-fit map
+};
+
+// One retry, as reported in the JSON summary's `retries`.
+struct RetryAttempt {
+  RetryStrategy strategy = RetryStrategy::kNone;
+  std::string cause;          // why: the failure message, or "N hexes invalid after improvement"
+  double from_size = 0.0, size = 0.0;
+  std::string outcome;        // "failed: ...", "valid", "N invalid" (filled when it ran)
+  Index hexes = 0;            // of the retry's mesh (0 when it failed)
+  bool kept = false;          // the retry's mesh replaced the one it retried
+};
+
+class RetryPolicy {
+ public:
+  explicit RetryPolicy(const RetryPolicyOptions& opt = {}) : opt_(opt) {}
+
+  // The strategy to try for `o` (kNone when none applies or they are used up), counted as used.
+  RetryStrategy next(const RunOutcome& o);
+  // The H of the retry by `s` of a run at `size`.
+  double size_for(RetryStrategy s, double size) const;
+  int finer_used() const { return finer_; }
+
+ private:
+  RetryPolicyOptions opt_;
+  int finer_ = 0;
+  std::vector<double> flat_sizes_;  // the sizes flat_top was tried at
+};
+
+// [{strategy, cause, from_size, size, outcome, hexes, kept}, ...] in the order tried.
+nlohmann::json retries_json(const std::vector<RetryAttempt>& attempts);
+
+}  // namespace geode::cli

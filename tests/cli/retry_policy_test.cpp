@@ -1,0 +1,103 @@
+// The retry policy of `geode mesh` (cli/retry_policy.h): its table tried in order, flat_top once
+// per size before finer, finer at most max_finer times in all, nothing without a Geode volume, and
+// no size change with --size.
+#include <gtest/gtest.h>
+
+#include "cli/retry_policy.h"
+
+namespace geode::cli {
+namespace {
+
+RunOutcome invalid_at(double H, bool best_fit = true) {
+  RunOutcome o;
+  o.size = H;
+  o.geode = true;
+  o.invalid = 5;
+  o.best_fit_map = best_fit;
+  return o;
+}
+
+RunOutcome failed_at(double H, bool geode = true) {
+  RunOutcome o;
+  o.size = H;
+  o.failed = true;
+  o.geode = geode;
+  return o;
+}
+
+TEST(RetryPolicy, InvalidMeshTriesFlatTopThenFinerAtEachSize) {
+  RetryPolicy p;
+  double H = 10.0;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(p.next(invalid_at(H)), RetryStrategy::kFlatTop) << "size " << H;
+    EXPECT_DOUBLE_EQ(p.size_for(RetryStrategy::kFlatTop, H), H);
+    // The best-fit run was kept (fewer invalid): flat_top is not tried again at this size.
+    EXPECT_EQ(p.next(invalid_at(H)), RetryStrategy::kFiner) << "size " << H;
+    H = p.size_for(RetryStrategy::kFiner, H);
+  }
+  EXPECT_DOUBLE_EQ(H, 10.0 / (1.25 * 1.25 * 1.25));
+  EXPECT_EQ(p.finer_used(), 3);
+  EXPECT_EQ(p.next(invalid_at(H)), RetryStrategy::kFlatTop);  // flat_top still once at a new size
+  EXPECT_EQ(p.next(invalid_at(H)), RetryStrategy::kNone);     // finer used up
+}
+
+TEST(RetryPolicy, FlatTopRunKeptGoesFiner) {
+  RetryPolicy p;
+  EXPECT_EQ(p.next(invalid_at(8.0)), RetryStrategy::kFlatTop);
+  EXPECT_EQ(p.next(invalid_at(8.0, false)), RetryStrategy::kFiner);
+}
+
+TEST(RetryPolicy, FailuresAndInvalidMeshesShareTheFinerBudget) {
+  RetryPolicy p;
+  EXPECT_EQ(p.next(failed_at(20.0)), RetryStrategy::kFiner);  // a failed run is never flat_top
+  EXPECT_EQ(p.next(failed_at(16.0)), RetryStrategy::kFiner);
+  EXPECT_EQ(p.next(invalid_at(12.8)), RetryStrategy::kFlatTop);
+  EXPECT_EQ(p.next(invalid_at(12.8)), RetryStrategy::kFiner);
+  EXPECT_EQ(p.next(failed_at(10.24)), RetryStrategy::kNone);
+}
+
+TEST(RetryPolicy, NothingWithoutGeodeOrWithoutInvalidHexes) {
+  RetryPolicy p;
+  EXPECT_EQ(p.next(failed_at(5.0, false)), RetryStrategy::kNone);  // map/sweep: rerouted instead
+  RunOutcome ok = invalid_at(5.0);
+  ok.invalid = 0;
+  EXPECT_EQ(p.next(ok), RetryStrategy::kNone);
+  RunOutcome toolbox = invalid_at(5.0);
+  toolbox.geode = false;
+  EXPECT_EQ(p.next(toolbox), RetryStrategy::kNone);
+  EXPECT_EQ(p.finer_used(), 0);
+}
+
+TEST(RetryPolicy, SizeGivenKeepsItsSize) {
+  RetryPolicyOptions o;
+  o.size_free = false;  // --size
+  RetryPolicy p(o);
+  EXPECT_EQ(p.next(invalid_at(3.0)), RetryStrategy::kFlatTop);
+  EXPECT_EQ(p.next(invalid_at(3.0)), RetryStrategy::kNone);
+  EXPECT_EQ(p.next(failed_at(3.0)), RetryStrategy::kNone);
+}
+
+TEST(RetryPolicy, AttemptsAreReportedInOrder) {
+  std::vector<RetryAttempt> at(2);
+  at[0].strategy = RetryStrategy::kFlatTop;
+  at[0].cause = "4 hexes invalid after improvement";
+  at[0].from_size = at[0].size = 10.0;
+  at[0].outcome = "2 invalid";
+  at[0].hexes = 900;
+  at[0].kept = true;
+  at[1].strategy = RetryStrategy::kFiner;
+  at[1].from_size = 10.0;
+  at[1].size = 8.0;
+  at[1].outcome = "valid";
+  const nlohmann::json j = retries_json(at);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["strategy"], "flat_top");
+  EXPECT_EQ(j[0]["hexes"].get<long>(), 900);
+  EXPECT_TRUE(j[0]["kept"].get<bool>());
+  EXPECT_EQ(j[1]["strategy"], "finer");
+  EXPECT_DOUBLE_EQ(j[1]["size"].get<double>(), 8.0);
+  EXPECT_EQ(j[1]["outcome"], "valid");
+}
+
+}  // namespace
+}  // namespace geode::cli
