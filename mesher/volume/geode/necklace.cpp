@@ -19,7 +19,7 @@ using NodeName = std::vector<std::pair<Index, long long>>;
 // The rotation of the reference cube taking canonical corner k to host-local corner frame[k], with
 // canonical top (side 5) onto `top_side` and canonical corner 4 onto host corner `start`.
 // Found by search over the 24 rotations (the corner permutations preserving edges and handedness).
-bool frame_for(int top_side, int start, std::array<int, 8>& frame) {
+bool frame_search(int top_side, int start, std::array<int, 8>& frame) {
   std::array<int, 8> p = {0, 1, 2, 3, 4, 5, 6, 7};
   auto is_edge = [](int a, int b) {
     for (const auto& e : kHexEdges)
@@ -49,6 +49,26 @@ bool frame_for(int top_side, int start, std::array<int, 8>& frame) {
     return true;
   } while (std::next_permutation(p.begin(), p.end()));
   return false;
+}
+
+// frame_search for the 6 x 8 (top_side, start) pairs, searched once and kept: the search walks up
+// to 8! permutations, and it ran for every necklace hex in every validity round (17% of the CPU
+// samples of `geode mesh exhaust_manifold.brep`, perf).
+bool frame_for(int top_side, int start, std::array<int, 8>& frame) {
+  struct Entry {
+    bool ok = false;
+    std::array<int, 8> frame{};
+  };
+  static const std::array<Entry, 48> table = [] {
+    std::array<Entry, 48> t;
+    for (int side = 0; side < 6; ++side)
+      for (int c = 0; c < 8; ++c) t[side * 8 + c].ok = frame_search(side, c, t[side * 8 + c].frame);
+    return t;
+  }();
+  if (top_side < 0 || top_side > 5 || start < 0 || start > 7) return false;
+  const Entry& e = table[top_side * 8 + start];
+  if (e.ok) frame = e.frame;
+  return e.ok;
 }
 
 }  // namespace
