@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -270,6 +271,33 @@ bool improved_better(const ImproveReport& x, const ImproveReport& than) {
          (x.invalid_after == than.invalid_after && x.min_sj_after > than.min_sj_after);
 }
 
+// The retry policy's polish (retry_policy.h): r's mesh improved again with the policy's bound as
+// the bad-hex bound, so only the hexes below it seed the patches; kept if valid and its minimum
+// scaled Jacobian is higher (r.improve then carries the polished minimum and worst hex).
+void polish_run(const CadModel& cad, const RetryPolicyOptions& po, const Context& ctx, Run& r,
+                RetryAttempt& at) {
+  ImproveOptions io;
+  io.target_min_sj = po.polish_below;
+  io.max_rounds = po.polish_rounds;
+  io.revert_worse_rounds = true;
+  Mesh polished = r.mesh;
+  ImproveReport rep;
+  const Status s = improve_hex_mesh(polished, &cad, io, rep, ctx);
+  at.hexes = polished.num_hexes();
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "min %.4f", rep.min_sj_after);
+  at.outcome = rep.invalid_after > 0 ? std::to_string(rep.invalid_after) + " invalid" : buf;
+  at.kept = rep.invalid_after == 0 && rep.min_sj_after > r.improve.min_sj_after;
+  if (!at.kept) return;
+  r.mesh = std::move(polished);
+  r.improve.min_sj_after = rep.min_sj_after;
+  r.improve.worst_hex = rep.worst_hex;
+  r.improve.worst_point = rep.worst_point;
+  r.improve.nodes_moved += rep.nodes_moved;
+  r.improve.rounds += rep.rounds;
+  r.improve_status = s;
+}
+
 // improve_run, then while hexes stay invalid the retry policy's strategies (retry_policy.h), each
 // listed in `attempts`: flat_top meshes the volumes again at the same H with the flat-top necklace
 // map and keeps the better run (neither map is the better one after improvement everywhere:
@@ -287,7 +315,8 @@ void improve_with_retries(const MeshArgs& a, const CadModel& cad, const Canonica
   improve_run(a, cad, r, ctx);
   const bool geode = has_geode(r.routes);
   for (;;) {
-    const RunOutcome o{r.H, false, geode, r.improve.invalid_after, r.best_fit_map};
+    const RunOutcome o{r.H, false, geode, r.improve.invalid_after, r.improve.min_sj_after,
+                       r.best_fit_map};
     const RetryStrategy st = policy.next(o);
     if (st == RetryStrategy::kNone) return;
     RetryAttempt at;
@@ -295,6 +324,15 @@ void improve_with_retries(const MeshArgs& a, const CadModel& cad, const Canonica
     at.cause = std::to_string(r.improve.invalid_after) + " hexes invalid after improvement";
     at.from_size = r.H;
     at.size = policy.size_for(st, r.H);
+    if (st == RetryStrategy::kPolish) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "min scaled Jacobian %.4f after improvement",
+                    r.improve.min_sj_after);
+      at.cause = buf;
+      polish_run(cad, policy.options(), ctx, r, at);
+      attempts.push_back(at);
+      continue;
+    }
     Run next;
     next.config = r.config;
     next.routes = r.routes;

@@ -8,6 +8,7 @@ const char* to_string(RetryStrategy s) {
   switch (s) {
     case RetryStrategy::kFlatTop: return "flat_top";
     case RetryStrategy::kFiner: return "finer";
+    case RetryStrategy::kPolish: return "polish";
     case RetryStrategy::kNone: break;
   }
   return "none";
@@ -15,7 +16,11 @@ const char* to_string(RetryStrategy s) {
 
 RetryStrategy RetryPolicy::next(const RunOutcome& o) {
   if (!o.geode) return RetryStrategy::kNone;
-  if (!o.failed && o.invalid == 0) return RetryStrategy::kNone;
+  if (!o.failed && o.invalid == 0) {
+    if (polished_ || !(o.min_sj < opt_.polish_below)) return RetryStrategy::kNone;
+    polished_ = true;
+    return RetryStrategy::kPolish;
+  }
   const bool flat_tried =
       std::find(flat_sizes_.begin(), flat_sizes_.end(), o.size) != flat_sizes_.end();
   if (!o.failed && o.best_fit_map && !flat_tried) {

@@ -11,12 +11,19 @@
 //            invalid with a Geode volume, H is free (--hexes,  of the --hexes search goes back above
 //            not --size), and fewer than 3 finer retries were  it; the finer run is kept
 //            made (failed and invalid runs together)
+//   polish    the mesh is valid, some volume is Geode and its   the same mesh improved again with
+//            min SJ is below 0.2 (issue 6's bound); once        0.2 as the bad-hex bound (so only the
+//                                                              hexes below it seed the patches), up
+//                                                              to 8 rounds; kept if its min is higher
 //
 // Nothing else is retried here: a map or sweep that fails is rerouted by `geode mesh` (to the
 // multisweep or Geode), and a --size run never changes its size.
-// Why these two: flat_top measured l_bracket --hexes 20000 exit 3 -> 0 (best-fit left 4 invalid,
+// Why these: flat_top measured l_bracket --hexes 20000 exit 3 -> 0 (best-fit left 4 invalid,
 // 6ea8ef3); finer measured box_sphere_imprint --overlap subtract --hexes 8000 exit 3 -> 0 (a near-flat
-// 2H quad on face 8 no necklace follows, cb026c3; 2 interior hexes of the box left invalid, f143f12).
+// 2H quad on face 8 no necklace follows, cb026c3; 2 interior hexes of the box left invalid, f143f12);
+// polish measured box_sphere_imprint --overlap subtract --hexes 8000 min 0.1809 -> 0.2012 (hexq),
+// 3 more rounds (its 4 rounds at bound 0.3 had ~5,200 seed hexes of 9,928, so each round's patch
+// was the whole mesh; 8 such rounds gave 0.206 at 2.6x the improvement time).
 #pragma once
 #include <string>
 #include <vector>
@@ -27,13 +34,15 @@
 
 namespace geode::cli {
 
-enum class RetryStrategy { kNone, kFlatTop, kFiner };
-const char* to_string(RetryStrategy s);  // "none", "flat_top", "finer"
+enum class RetryStrategy { kNone, kFlatTop, kFiner, kPolish };
+const char* to_string(RetryStrategy s);  // "none", "flat_top", "finer", "polish"
 
 struct RetryPolicyOptions {
   bool size_free = true;       // --hexes: the policy may change H (false with --size)
   int max_finer = 3;           // finer retries in all, failed and invalid runs together
   double finer_factor = 1.25;  // H is divided by this at each finer retry
+  double polish_below = 0.2;   // polish a valid mesh whose min scaled Jacobian is below this
+  int polish_rounds = 8;       // improvement rounds of the polish
 };
 
 // What went wrong with a run of the volumes at size H.
@@ -41,7 +50,8 @@ struct RunOutcome {
   double size = 0.0;          // its H
   bool failed = false;        // a volume's meshing failed
   bool geode = false;         // failed: the failed volume is Geode; else: some volume is Geode
-  Index invalid = 0;          // not failed: hexes invalid after improvement (0: nothing to retry)
+  Index invalid = 0;          // not failed: hexes invalid after improvement
+  double min_sj = 1.0;        // not failed: the minimum scaled Jacobian after improvement
   bool best_fit_map = true;   // its necklaces took the best-fit map
 };
 
@@ -50,7 +60,7 @@ struct RetryAttempt {
   RetryStrategy strategy = RetryStrategy::kNone;
   std::string cause;          // why: the failure message, or "N hexes invalid after improvement"
   double from_size = 0.0, size = 0.0;
-  std::string outcome;        // "failed: ...", "valid", "N invalid" (filled when it ran)
+  std::string outcome;        // "failed: ...", "valid", "N invalid", "min S" (filled when it ran)
   Index hexes = 0;            // of the retry's mesh (0 when it failed)
   bool kept = false;          // the retry's mesh replaced the one it retried
 };
@@ -64,10 +74,12 @@ class RetryPolicy {
   // The H of the retry by `s` of a run at `size`.
   double size_for(RetryStrategy s, double size) const;
   int finer_used() const { return finer_; }
+  const RetryPolicyOptions& options() const { return opt_; }
 
  private:
   RetryPolicyOptions opt_;
   int finer_ = 0;
+  bool polished_ = false;
   std::vector<double> flat_sizes_;  // the sizes flat_top was tried at
 };
 

@@ -1,6 +1,6 @@
 // The retry policy of `geode mesh` (cli/retry_policy.h): its table tried in order, flat_top once
-// per size before finer, finer at most max_finer times in all, nothing without a Geode volume, and
-// no size change with --size.
+// per size before finer, finer at most max_finer times in all, polish once for a valid mesh below
+// 0.2, nothing without a Geode volume, and no size change with --size.
 #include <gtest/gtest.h>
 
 #include "cli/retry_policy.h"
@@ -66,6 +66,24 @@ TEST(RetryPolicy, NothingWithoutGeodeOrWithoutInvalidHexes) {
   toolbox.geode = false;
   EXPECT_EQ(p.next(toolbox), RetryStrategy::kNone);
   EXPECT_EQ(p.finer_used(), 0);
+}
+
+TEST(RetryPolicy, ValidMeshBelowTheBoundIsPolishedOnce) {
+  RetryPolicy p;
+  EXPECT_EQ(p.next(invalid_at(10.0)), RetryStrategy::kFlatTop);
+  EXPECT_EQ(p.next(invalid_at(10.0)), RetryStrategy::kFiner);
+  RunOutcome valid = invalid_at(8.0);
+  valid.invalid = 0;
+  valid.min_sj = 0.181;
+  EXPECT_EQ(p.next(valid), RetryStrategy::kPolish);
+  EXPECT_DOUBLE_EQ(p.size_for(RetryStrategy::kPolish, 8.0), 8.0);
+  EXPECT_EQ(p.next(valid), RetryStrategy::kNone);  // once
+  RetryPolicy q;
+  valid.min_sj = 0.2;  // at the bound: nothing to do
+  EXPECT_EQ(q.next(valid), RetryStrategy::kNone);
+  valid.min_sj = 0.1;
+  valid.geode = false;  // map and sweep meshes are not polished
+  EXPECT_EQ(q.next(valid), RetryStrategy::kNone);
 }
 
 TEST(RetryPolicy, SizeGivenKeepsItsSize) {
