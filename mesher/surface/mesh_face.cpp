@@ -85,16 +85,21 @@ Status pave_with_retries(const CadQuery& cad, const FaceBoundary& b, const Mesh&
     double worst;
   };
   std::vector<Trial> done;
-  for (const surface::PaveOptions& popt : variants) {
-    Trial t;
-    const Status s = pave_once(cad, b, mesh, size, opt, popt, t.lm, t.cleanup, ctx);
-    if (!s.ok()) {
-      if (first_error.ok()) first_error = s;
-      continue;
+  // When every variant is stuck, all again with the relaxed chord split (pave.h relaxed_split).
+  for (const bool relaxed : {false, true}) {
+    if (relaxed && (!done.empty() || ctx.stop())) break;
+    for (surface::PaveOptions popt : variants) {
+      popt.relaxed_split = relaxed;
+      Trial t;
+      const Status s = pave_once(cad, b, mesh, size, opt, popt, t.lm, t.cleanup, ctx);
+      if (!s.ok()) {
+        if (first_error.ok()) first_error = s;
+        continue;
+      }
+      t.worst = worst_sj(t.lm);
+      done.push_back(std::move(t));
+      if (done.back().worst >= opt.pave_good_sj || ctx.stop()) break;
     }
-    t.worst = worst_sj(t.lm);
-    done.push_back(std::move(t));
-    if (done.back().worst >= opt.pave_good_sj || ctx.stop()) break;
   }
   if (done.empty()) return first_error;
   if (done.back().worst < opt.pave_good_sj)

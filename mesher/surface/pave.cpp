@@ -35,8 +35,9 @@ bool Paver::try_node(Index l, Index k, double theta) {
 }
 
 // A stuck loop is cut in two by a chord (pave_split.h).
-bool Paver::split_loop(Index l) {
-  auto parts = split_loop_by_chord(cad, lm, loops, l, [this](Index i) { return target_size(i); });
+bool Paver::split_loop(Index l, double inside) {
+  auto parts =
+      split_loop_by_chord(cad, lm, loops, l, [this](Index i) { return target_size(i); }, inside);
   if (!parts) return false;
   replace_loop(l, {std::move((*parts)[0]), std::move((*parts)[1])});
   return true;
@@ -82,8 +83,12 @@ bool Paver::step() {
   min_sj = opt.min_new_sj;
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l)
     if (fan(l)) return true;
+  // A chord at the usual angles first, then, when asked, one nearer the front edges at its ends
+  // (pave_split.h, PaveOptions::relaxed_split).
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l)
-    if (split_loop(l)) return true;
+    if (split_loop(l, 0.2)) return true;
+  for (Index l = 0; l < static_cast<Index>(loops.size()) && opt.relaxed_split; ++l)
+    if (split_loop(l, kSplitInsideRelaxed)) return true;
   // Last resort: the best closure of a small loop even if a quad is inverted; the untangling in
   // smooth.h then gets its chance, and mesh_face() warns if it fails.
   for (Index l = 0; l < static_cast<Index>(loops.size()); ++l) {

@@ -197,7 +197,7 @@ struct Paver {
   bool bridge(Index l, Index k);
   bool try_node(Index l, Index k, double theta);
   bool row(Index l);
-  bool split_loop(Index l);
+  bool split_loop(Index l, double inside);
   bool step();
 };
 

@@ -7,7 +7,7 @@ namespace geode::surface {
 
 std::optional<std::array<FrontLoop, 2>> split_loop_by_chord(
     const CadQuery& cad, LocalMesh& lm, const std::vector<FrontLoop>& loops, Index l,
-    const std::function<double(Index)>& size) {
+    const std::function<double(Index)>& size, double inside_fraction) {
   const FrontLoop L = loops[l];
   const Index n = static_cast<Index>(L.size());
   if (n < 6) return std::nullopt;
@@ -17,7 +17,7 @@ std::optional<std::array<FrontLoop, 2>> split_loop_by_chord(
     const Index b = at(k);
     const double t = front_angle(lm, at(k - 1), b, at(k + 1));
     const double a = front_angle(lm, other, b, at(k + 1));  // turn from next to `other`
-    return a > 0.2 * t && a < 0.8 * t;
+    return a > inside_fraction * t && a < (1 - inside_fraction) * t;
   };
   std::vector<double> arc(n + 1, 0.0);  // front length from node 0
   for (Index i = 0; i < n; ++i) arc[i + 1] = arc[i] + (lm.p[at(i + 1)] - lm.p[L[i]]).norm();

@@ -21,9 +21,14 @@ namespace geode::surface {
 // qualifying chords the one cutting the loop most evenly for its length (chord length over the
 // shorter part's front length) is taken. The k new nodes are added to `lm` (projected onto the
 // face); part one runs [i .. j] then the chord back to i, part two [j .. i] then the chord to j.
-// `size(i)` is the target edge length at local node i.
+// `size(i)` is the target edge length at local node i. "Inside the angle" at an end of front angle
+// t means the chord leaves it between inside x t and (1 - inside) x t from the front edge after
+// it; paving asks with 0.2 first and, when no chord qualifies, with kSplitInsideRelaxed: a thin
+// sliver whose front nodes nearly touch a long front edge has no chord at 0.2 (gmsh_part.step face
+// 24: a 16-node loop along a 28.6-long boundary edge, every one of paving's variants stuck).
 std::optional<std::array<FrontLoop, 2>> split_loop_by_chord(
     const CadQuery& cad, LocalMesh& lm, const std::vector<FrontLoop>& loops, Index l,
-    const std::function<double(Index)>& size);
+    const std::function<double(Index)>& size, double inside = 0.2);
+constexpr double kSplitInsideRelaxed = 0.1;
 
 }  // namespace geode::surface

@@ -1,6 +1,8 @@
 // The chord split of a stuck paving loop (pave_split.h) on planar loops built inline: the chord's
 // ends, its new nodes at the target size, two even parts of at least 4 nodes that together use
 // every loop node and the chord, and a chord that crosses no front edge of a non-convex loop.
+// A sliver along one long edge (the stuck front of gmsh_part.step face 24) has no chord at the
+// usual angles but one nearer the front edges (kSplitInsideRelaxed).
 #include "mesher/surface/pave_split.h"
 
 #include <gtest/gtest.h>
@@ -143,6 +145,39 @@ TEST(PaveSplit, SmallLoopIsNotSplit) {
   const FrontLoop four = polygon_loop(lm, {{{5, 0}}, {{6, 0}}, {{6, 1}}, {{5, 1}}});
   EXPECT_TRUE(surface::split_loop_by_chord(cad, lm, {L, four}, 0, [](Index) { return 1.0; }));
   EXPECT_FALSE(surface::split_loop_by_chord(cad, lm, {L, four}, 1, [](Index) { return 1.0; }));
+}
+
+// The 16-node front every paving variant of gmsh_part.step face 24 was stuck on (plane z = 61.9252,
+// shifted by (-57.15, -25.4); counter-clockwise): a sliver 28.6 long and 0.17 to 1.9 wide between a
+// boundary curve of one interval (the edge from node 4 to node 5, on y = 0) and a zigzag paved front.
+const std::vector<std::array<double, 2>> kSliver = {
+    {11.6901, -1.6214}, {13.1266, -1.9167}, {17.3446, -0.6105}, {18.8548, -1.9335},
+    {28.5750, 0.0000},  {0.0000, 0.0000},   {1.1927, -0.7485},  {2.1808, -0.6527},
+    {3.1242, -0.3209},  {4.0024, -0.2449},  {4.8805, -0.1689},  {5.4803, -0.3678},
+    {5.4355, -1.4546},  {7.4488, -0.9666},  {9.4854, -0.7658},  {10.5878, -1.1936}};
+
+TEST(PaveSplit, SliverAlongALongEdgeNeedsTheRelaxedChord) {
+  AnalyticCad cad;
+  cad.faces.push_back({Surf::kPlane, 1.0, 0});
+  LocalMesh lm;
+  lm.face = 0;
+  FrontLoop L;
+  for (const auto& [x, y] : kSliver) L.push_back(lm.add({x, y, 0}, {0, 0, 1}, x, y, lm.size()));
+  const auto size = [](Index) { return 1.0; };
+  EXPECT_FALSE(surface::split_loop_by_chord(cad, lm, {L}, 0, size));  // no chord at 0.2
+  const Index before = lm.size();
+  const auto parts = surface::split_loop_by_chord(cad, lm, {L}, 0, size, surface::kSplitInsideRelaxed);
+  ASSERT_TRUE(parts.has_value());
+  for (const FrontLoop& p : *parts) {
+    EXPECT_EQ(p.size() % 2, 0u);
+    EXPECT_GE(p.size(), 4u);
+  }
+  const std::size_t k = static_cast<std::size_t>(lm.size() - before);
+  EXPECT_EQ((*parts)[0].size() + (*parts)[1].size(), L.size() + 2 + 2 * k);
+  // The chord runs inside the sliver: it crosses no edge of the loop.
+  const Index a = (*parts)[0].front(), b = (*parts)[0][(*parts)[0].size() - 1 - k];
+  for (std::size_t e = 0; e < L.size(); ++e)
+    EXPECT_FALSE(proper_cross(lm.p[a], lm.p[b], lm.p[L[e]], lm.p[L[(e + 1) % L.size()]]));
 }
 
 }  // namespace
