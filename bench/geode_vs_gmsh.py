@@ -2,8 +2,9 @@
 """geode_vs_gmsh.py -- geode's all-hex Geode scheme against Gmsh's all-hex, model by model.
 
 USAGE
-  /usr/bin/python3 bench/geode_vs_gmsh.py GEODE [--models a,b,...] [--hexes N] [--models-dir DIR]
-                                         [--out DIR] [--timeout S] [--threads N] [--cad-sample N]
+  /usr/bin/python3 bench/geode_vs_gmsh.py GEODE [--models a,b,...] [--hexes N[,N2,...]]
+                                         [--models-dir DIR] [--out DIR] [--timeout S] [--threads N]
+                                         [--cad-sample N]
 
 For each model, in one run and side by side:
   geode   `geode mesh MODEL --scheme geode --hexes N -o OUT.vtu --json ... --threads T`
@@ -18,14 +19,20 @@ Time: wall time of the whole process (geode: read, surface, volume, improvement,
 gmsh: a python3 process that imports, meshes, subdivides and writes; gmsh's own generate() time
 is printed too). Memory: peak RSS of the process and its children (os.wait4; geode's TetGen
 child included). Ratios are geode / gmsh (time, memory) and geode - gmsh (min, p1).
+Each row also gives the 1-minute load average (os.getloadavg) when its run started: the machine is
+shared, so only ratios from runs made back to back mean much.
+With several targets (--hexes 100000,1000000) every model is run at each, and a last table gives
+the growth exponent of time and memory between consecutive targets, log(t2 / t1) / log(n2 / n1)
+with n the hexes made (1 = linear).
 Nothing here is run by ctest.
 """
-import argparse, json, os, subprocess, sys, time
+import argparse, json, math, os, subprocess, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from surface_vs_gmsh import fmt, model_file  # noqa: E402  (one copy of the bench helpers)
 
 HEXQ = ["/usr/bin/python3", "/work/shared/tools/hexq.py"]
+LOADS = []  # the 1-minute load average at the start of every run_wait4
 DEFAULT_MODELS = "/work/shared/models"
 DEFAULT_LIST = ("cylinder,cone,cone_ideas,torus,screw,bent_pipe,square_duct,box_split_top,"
                 "cube_iges_faces,sg1_revolved,l_bracket,plate_holes,pocket_block,gmsh_part")
@@ -59,6 +66,7 @@ print(sum(gmsh.model.occ.getMass(3, t) for _, t in gmsh.model.getEntities(3))); 
 
 def run_wait4(cmd, timeout, stdout_path):
     """Runs cmd with stdout to a file, reaps it with os.wait4: (rc, wall s, peak RSS MB)."""
+    LOADS.append(os.getloadavg()[0])
     t0 = time.time()
     with open(stdout_path, "w") as so:
         p = subprocess.Popen(cmd, stdout=so, stderr=subprocess.DEVNULL)
@@ -103,7 +111,7 @@ def run_geode_route(a, name, f, route, args):
     cmd = [a.geode] + args + ["-o", out, "--hexes", str(a.hexes), "--threads", str(a.threads),
                               "--json", js]
     rc, wall, rss = run_wait4(cmd, a.timeout, os.path.join(a.out, f"{name}_{route}.stdout"))
-    row = {"rc": rc, "s": wall, "mb": rss}
+    row = {"rc": rc, "s": wall, "mb": rss, "load": LOADS[-1]}
     if rc == 0:
         row.update(hexq(out, f, a.cad_sample))
     return row
@@ -143,9 +151,39 @@ def run_gmsh(a, name, f):
         rc, wall, rss, gen = run_gmsh_once(f, out, h, a.timeout, log)
         if rc != 0:
             return {"rc": rc}
-    row = {"rc": 0, "s": wall, "mb": rss, "gen_s": gen}
+    row = {"rc": 0, "s": wall, "mb": rss, "gen_s": gen, "load": LOADS[-1]}
     row.update(hexq(out, f, a.cad_sample))
     return row
+
+
+def print_row(name, tool, r, cad):
+    extra = (f" {fmt(r.get('cad_max_rel'), '.1e')} | {fmt(r.get('vol_rel_err'), '.1e')} |"
+             if cad else "")
+    gen = f" (gen {r['gen_s']:.1f})" if r.get("gen_s") is not None else ""
+    print(f"| {name} | {tool} | {r.get('rc')} | {r.get('hexes', '')} | {fmt(r.get('min'))} | "
+          f"{fmt(r.get('p1'))} | {fmt(r.get('mean'))} | {r.get('inverted', '')} |{extra} "
+          f"{fmt(r.get('s'), '.1f')}{gen} | {fmt(r.get('mb'), '.0f')} | {fmt(r.get('load'), '.1f')} |")
+
+
+def growth(a, b, key):
+    """log(b[key] / a[key]) / log(b hexes / a hexes), or None."""
+    try:
+        return math.log(b[key] / a[key]) / math.log(b["hexes"] / a["hexes"])
+    except (KeyError, TypeError, ValueError, ZeroDivisionError):
+        return None
+
+
+def print_growth(ratios):
+    print("\n| model | tool | hexes | time exponent | memory exponent |")
+    print("|---|---|---|---|---|")
+    by_model = {}
+    for name, target, g, s in ratios:
+        by_model.setdefault(name, []).append((target, g, s))
+    for name, rows in by_model.items():
+        for (t1, g1, s1), (t2, g2, s2) in zip(rows, rows[1:]):
+            for tool, x, y in (("geode", g1, g2), ("gmsh", s1, s2)):
+                print(f"| {name} | {tool} | {x.get('hexes')} -> {y.get('hexes')} | "
+                      f"{fmt(growth(x, y, 's'), '.2f')} | {fmt(growth(x, y, 'mb'), '.2f')} |")
 
 
 def main():
@@ -153,19 +191,20 @@ def main():
     ap.add_argument("geode")
     ap.add_argument("--models", default=DEFAULT_LIST)
     ap.add_argument("--models-dir", default=DEFAULT_MODELS)
-    ap.add_argument("--hexes", type=int, default=100000)
+    ap.add_argument("--hexes", default="100000", help="target hexes, or a comma list of targets")
     ap.add_argument("--out", default="/tmp/geode_vs_gmsh")
     ap.add_argument("--timeout", type=int, default=1200)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--cad-sample", type=int, default=0,
                     help="hexq --cad --sample N (0: no CAD distance check)")
     a = ap.parse_args()
+    targets = [int(t) for t in a.hexes.split(",")]
     os.makedirs(a.out, exist_ok=True)
     cad = a.cad_sample > 0
-    print(f"target {a.hexes} hexes; geode --threads {a.threads}; gmsh tets + SubdivisionAlgorithm 2")
+    print(f"targets {targets} hexes; geode --threads {a.threads}; gmsh tets + SubdivisionAlgorithm 2")
     print("| model | tool | rc | hexes | min SJ | p1 SJ | mean SJ | inverted |" +
-          (" CAD max rel | vol err |" if cad else "") + " time s | peak MB |")
-    print("|---|---|---|---|---|---|---|---|" + ("---|---|" if cad else "") + "---|---|")
+          (" CAD max rel | vol err |" if cad else "") + " time s | peak MB | load |")
+    print("|---|---|---|---|---|---|---|---|" + ("---|---|" if cad else "") + "---|---|---|")
     ratios = []
     for m in a.models.split(","):
         f = model_file(a.models_dir, m) if not os.path.isfile(m) else m
@@ -173,27 +212,27 @@ def main():
         if not f:
             print(f"| {m} | missing |")
             continue
-        rows = [("geode", run_geode(a, name, f)), ("gmsh", run_gmsh(a, name, f))]
-        for tool, r in rows:
-            extra = (f" {fmt(r.get('cad_max_rel'), '.1e')} | {fmt(r.get('vol_rel_err'), '.1e')} |"
-                     if cad else "")
-            gen = f" (gen {r['gen_s']:.1f})" if r.get("gen_s") is not None else ""
-            print(f"| {name} | {tool} | {r.get('rc')} | {r.get('hexes', '')} | {fmt(r.get('min'))} | "
-                  f"{fmt(r.get('p1'))} | {fmt(r.get('mean'))} | {r.get('inverted', '')} |{extra} "
-                  f"{fmt(r.get('s'), '.1f')}{gen} | {fmt(r.get('mb'), '.0f')} |")
-        g, s = rows[0][1], rows[1][1]
-        if g.get("rc") == 0 and s.get("rc") == 0:
-            ratios.append((name, g, s))
-        sys.stdout.flush()
+        for target in targets:
+            a.hexes = target
+            tag = name if len(targets) == 1 else f"{name}_{target}"
+            rows = [("geode", run_geode(a, tag, f)), ("gmsh", run_gmsh(a, tag, f))]
+            for tool, r in rows:
+                print_row(name, tool, r, cad)
+            g, s = rows[0][1], rows[1][1]
+            if g.get("rc") == 0 and s.get("rc") == 0:
+                ratios.append((name, target, g, s))
+            sys.stdout.flush()
     print("\n| model | hexes geode/gmsh | min geode-gmsh | p1 geode-gmsh | mean geode-gmsh "
           "| time geode/gmsh | memory geode/gmsh |")
     print("|---|---|---|---|---|---|---|")
-    for name, g, s in ratios:
+    for name, target, g, s in ratios:
         def q(k, op):
             return fmt(op(g[k], s[k])) if g.get(k) is not None and s.get(k) else ""
         print(f"| {name} | {q('hexes', lambda x, y: x / y)} | {q('min', lambda x, y: x - y)} | "
               f"{q('p1', lambda x, y: x - y)} | {q('mean', lambda x, y: x - y)} | "
               f"{q('s', lambda x, y: x / y)} | {q('mb', lambda x, y: x / y)} |")
+    if len(targets) > 1:
+        print_growth(ratios)
 
 
 if __name__ == "__main__":
