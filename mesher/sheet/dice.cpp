@@ -26,6 +26,7 @@
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/owner_rule.h"
+#include "mesher/sheet/new_boundary_owner.h"
 #include "mesher/sheet/side_sets.h"
 
 namespace geode {
@@ -236,7 +237,7 @@ struct Placer {
     bool owned = true;
     for (const OwnerParent& q : parents)
       if (q.owner.dim == OwnerDim::kVolume || q.owner.dim == OwnerDim::kNone) owned = false;
-    if (owned) o = cad ? derive_owner(parents, *cad, volume) : owner_without_cad(parents, volume);
+    if (owned) o = cad ? new_boundary_owner(parents, x, *cad, volume) : owner_without_cad(parents, volume);
     if (cad && project && o.dim != OwnerDim::kVolume && o.dim != OwnerDim::kNone) {
       const ProjectedNode r = project_new_node(o, x, *cad);
       if (r.ok) { x = r.point; o = r.owner; ++projected_here; }

@@ -10,6 +10,7 @@
 #include "mesher/core/owner_rule.h"
 #include "mesher/core/quality.h"
 #include "mesher/core/topology.h"
+#include "mesher/sheet/new_boundary_owner.h"
 #include "mesher/sheet/dual.h"
 #include "mesher/sheet/improve_held.h"
 #include "mesher/sheet/pillow.h"
@@ -35,7 +36,8 @@ Index own_boundary_copies(const Mesh& before, const PillowReport& pr, double f, 
     par.assign(1, owner_parent(before.nodes, v, 1.0 - f * (e - b)));
     for (Index i = b; i < e; ++i) par.push_back(owner_parent(before.nodes, pr.parents[i], f));
     const Index vol = before.nodes.owner_dim[v] == OwnerDim::kVolume ? before.nodes.owner_id[v] : kNone;
-    const Owner o = cad ? derive_owner(par, *cad, vol) : Owner{OwnerDim::kVolume, vol, 0, 0};
+    const Owner o = cad ? new_boundary_owner(par, after.nodes.point(c), *cad, vol)
+                        : Owner{OwnerDim::kVolume, vol, 0, 0};
     if (o.dim == OwnerDim::kVolume || o.dim == OwnerDim::kNone) { ++failures; continue; }
     const ProjectedNode p = project_new_node(o, after.nodes.point(c), *cad);
     if (!p.ok) { ++failures; continue; }

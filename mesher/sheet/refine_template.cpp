@@ -11,6 +11,7 @@
 #include "mesher/core/owner_rule.h"
 #include "mesher/core/quality.h"
 #include "mesher/core/topology.h"
+#include "mesher/sheet/new_boundary_owner.h"
 #include "mesher/sheet/improve_held.h"
 #include "mesher/sheet/refine_templates.h"
 #include "mesher/sheet/side_sets.h"
@@ -109,7 +110,7 @@ class Refiner {
       volume = mesh_.blocks[mesh_.hex_block[h]].volume;
     Owner o{OwnerDim::kVolume, volume, 0.0, 0.0};
     if (on_boundary(key)) {
-      o = cad_ ? derive_owner(parents_, *cad_, volume) : common_owner(parents_, volume);
+      o = cad_ ? new_boundary_owner(parents_, x, *cad_, volume) : common_owner(parents_, volume);
       if (cad_ && o.dim != OwnerDim::kVolume && o.dim != OwnerDim::kNone) {
         const ProjectedNode p = project_new_node(o, x, *cad_);
         if (p.ok) { x = p.point; o = p.owner; ++r_.projected; }
