@@ -1,12 +1,17 @@
 // bench/dice: dicing throughput against a memcpy of the same output bytes and against Gmsh's
 // uniform refinement (`gmsh mesh.msh -refine`, which splits every hex by 2), in one run.
 // Usage: geode_bench_dice [--mesh FILE [--cad CAD [--out DICED]]] [--axis 47] [--dice 3]
-//                         [--threads 2]
+//                         [--threads 2] [--reps R] [--profile 0|1]
 // With --mesh (e.g. a Geode mesh from `geode mesh`) the input is that mesh, else a perturbed grid
 // of axis^3 hexes. With --cad the result of dicing with the CAD is checked first: exactly N^3
 // times the hexes, every hex valid by the exact test, the boundary nodes on the CAD (1e-6 of the
 // diagonal), the topology, geometry and projection times apart; --out writes that diced mesh (for
 // ../shared/tools/hexq.py). The timed runs dice without the CAD (no projection). Never run by ctest.
+// Dicing into reused arrays and the memcpy of the same bytes into a written destination are
+// timed side by side: each repetition runs one after the other, at --threads and at 1 thread,
+// and the best wall and CPU time of each is kept, so a loaded machine slows both alike (the
+// CPU times are those the machine's other processes do not inflate). --profile 1 only dices
+// (reused arrays, R times), for `perf record`.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -79,6 +84,36 @@ double process_cpu_s() {
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
+// Best wall and CPU seconds of a repeated measurement.
+struct Best {
+  double wall = 1e30, cpu = 1e30;
+  void add(double w, double c) { wall = std::min(wall, w); cpu = std::min(cpu, c); }
+};
+
+// One reused-array dicing run, timed.
+void dice_once(const geode::Mesh& m, const geode::DiceTopology& t, int n, int threads,
+               geode::Mesh& out, Best& b) {
+  geode::DiceOptions o;
+  o.copies = n;
+  geode::Context ctx;
+  ctx.threads = threads;
+  const double c0 = process_cpu_s();
+  const auto t0 = Clock::now();
+  const geode::Status s = geode::dice(m, t, o, nullptr, out, ctx);
+  b.add(seconds_since(t0), process_cpu_s() - c0);
+  if (!s.ok()) { std::fprintf(stderr, "dice failed: %s\n", s.message.c_str()); std::exit(3); }
+}
+
+// One memcpy of src into the written dst, timed.
+void memcpy_once(const std::vector<char>& src, std::vector<char>& dst, Best& b) {
+  const double c0 = process_cpu_s();
+  const auto t0 = Clock::now();
+  std::memcpy(dst.data(), src.data(), src.size());
+  b.add(seconds_since(t0), process_cpu_s() - c0);
+  volatile char sink = dst[dst.size() / 2];
+  (void)sink;
+}
+
 double time_dice(const geode::Mesh& m, const geode::DiceTopology& t, int n, int threads,
                  geode::Mesh& out, int reps, bool fresh, double& cpu) {
   geode::DiceOptions o;
@@ -133,7 +168,7 @@ double time_memcpy(std::size_t bytes, int reps, bool fresh, bool huge = false) {
 
 struct Args {
   std::string mesh, cad, out;
-  int axis = 47, n = 3, threads = 2;
+  int axis = 47, n = 3, threads = 2, reps = 0, profile = 0;
 };
 
 Args parse(int argc, char** argv) {
@@ -146,6 +181,8 @@ Args parse(int argc, char** argv) {
     else if (k == "--axis") a.axis = std::atoi(v.c_str());
     else if (k == "--dice") a.n = std::atoi(v.c_str());
     else if (k == "--threads") a.threads = std::atoi(v.c_str());
+    else if (k == "--reps") a.reps = std::atoi(v.c_str());
+    else if (k == "--profile") a.profile = std::atoi(v.c_str());
     else { std::fprintf(stderr, "unknown option %s\n", k.c_str()); std::exit(1); }
   }
   return a;
@@ -238,30 +275,48 @@ int main(int argc, char** argv) {
   const geode::DiceTopology topo = geode::build_dice_topology(m, ctx);
   const double t_topo = seconds_since(t0);
   geode::Mesh out;
-  const int reps = m.num_hexes() < 200000 ? 10 : 3;
-  double cpu_fresh = 0, cpu_warm = 0;
+  const int reps = a.reps > 0 ? a.reps : (m.num_hexes() < 200000 ? 10 : 3);
+  if (a.profile) {  // dicing alone, for perf
+    Best b;
+    for (int r = 0; r < reps; ++r) dice_once(m, topo, n, threads, out, b);
+    const double hx = static_cast<double>(out.hexes.size());
+    std::printf("profile: %d runs, best %.4f s = %.1f M output hexes/s, CPU %.4f s\n", reps, b.wall,
+                hx / b.wall / 1e6, b.cpu);
+    return 0;
+  }
+  double cpu_fresh = 0;
   const double t_dice = time_dice(m, topo, n, threads, out, reps, true, cpu_fresh);
-  const double t_dice_warm = time_dice(m, topo, n, threads, out, reps, false, cpu_warm);
   const std::size_t bytes = output_bytes(out);
   const double t_copy = time_memcpy(bytes, reps, true);
   const double t_copy_huge = time_memcpy(bytes, reps, true, true);
-  const double t_copy_warm = time_memcpy(bytes, reps, false);
+  std::vector<char> src(bytes, 1), dst(bytes, 2);
+  Best dn, d1, mc;  // side by side: dice at `threads`, memcpy, dice at 1 thread, in turn
+  for (int r = 0; r < reps; ++r) {
+    dice_once(m, topo, n, threads, out, dn);
+    memcpy_once(src, dst, mc);
+    dice_once(m, topo, n, 1, out, d1);
+  }
   const double hx = static_cast<double>(out.hexes.size());
-  std::printf("input %s: %d hexes, dice by %d -> %zu hexes, %d nodes, %.1f MB output, %d threads\n",
-              a.mesh.empty() ? "grid" : a.mesh.c_str(), m.num_hexes(), n, out.hexes.size(),
-              out.nodes.size(), bytes / 1e6, threads);
+  std::printf("input %s: %d hexes, dice by %d -> %zu hexes, %d nodes, %.1f MB output, %d threads, "
+              "best of %d\n", a.mesh.empty() ? "grid" : a.mesh.c_str(), m.num_hexes(), n,
+              out.hexes.size(), out.nodes.size(), bytes / 1e6, threads, reps);
   std::printf("topology (edges, faces, sheets): %.4f s\n", t_topo);
-  std::printf("dice, fresh output arrays: %.4f s = %.1f M output hexes/s (with topology: %.1f M/s)\n",
-              t_dice, hx / t_dice / 1e6, hx / (t_dice + t_topo) / 1e6);
-  std::printf("dice, reused output arrays: %.4f s = %.1f M output hexes/s\n", t_dice_warm,
-              hx / t_dice_warm / 1e6);
-  std::printf("dice CPU time (all threads): fresh %.4f s = %.1f M output hexes per CPU-second, "
-              "reused %.4f s = %.1f M per CPU-second\n", cpu_fresh, hx / cpu_fresh / 1e6, cpu_warm,
-              hx / cpu_warm / 1e6);
-  std::printf("memcpy of the same %.1f MB: fresh mapping %.4f s (with huge pages advised %.4f s), "
-              "written destination %.4f s\n", bytes / 1e6, t_copy, t_copy_huge, t_copy_warm);
-  std::printf("ratio dice / memcpy time: fresh %.2f (%.2f against huge pages), reused %.2f\n",
-              t_dice / t_copy, t_dice / t_copy_huge, t_dice_warm / t_copy_warm);
+  std::printf("dice, fresh output arrays: %.4f s = %.1f M output hexes/s (with topology: %.1f M/s), "
+              "CPU %.4f s\n", t_dice, hx / t_dice / 1e6, hx / (t_dice + t_topo) / 1e6, cpu_fresh);
+  std::printf("memcpy of the same %.1f MB into a fresh mapping: %.4f s (with huge pages advised "
+              "%.4f s); ratio dice fresh / memcpy fresh %.2f (%.2f against huge pages)\n",
+              bytes / 1e6, t_copy, t_copy_huge, t_dice / t_copy, t_dice / t_copy_huge);
+  std::printf("side by side, reused output arrays / written destination:\n");
+  std::printf("  dice, %d threads: %.4f s = %.1f M output hexes/s; CPU %.4f s = %.1f M per CPU-second\n",
+              threads, dn.wall, hx / dn.wall / 1e6, dn.cpu, hx / dn.cpu / 1e6);
+  std::printf("  dice, 1 thread:  %.4f s = %.1f M output hexes/s; CPU %.4f s = %.1f M per CPU-second\n",
+              d1.wall, hx / d1.wall / 1e6, d1.cpu, hx / d1.cpu / 1e6);
+  std::printf("  memcpy (1 thread): %.4f s, CPU %.4f s: the output written at memcpy speed would be "
+              "%.1f M hexes/s\n", mc.wall, mc.cpu, hx / mc.wall / 1e6);
+  std::printf("  ratio dice / memcpy: wall %.2f at %d threads, %.2f at 1 thread; CPU %.2f at %d "
+              "threads, %.2f at 1 thread\n", dn.wall / mc.wall, threads, d1.wall / mc.wall,
+              dn.cpu / mc.cpu, threads, d1.cpu / mc.cpu);
+  const double t_dice_warm = dn.wall;
   double process = 0;
   geode::Index gh = 0;
   const double g = gmsh_refine(m, threads, process, gh);
