@@ -564,7 +564,6 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
     }
   }
   rep.demoted = demote_folded_corners(mesh, skin, cad, rep.held);
-  rep.demoted += demote_flat_corners(mesh, skin, cad, rep.held);
   rep.vertices = static_cast<Index>(verts.size());
   for (Index vx : verts) rep.vertices_captured += held[vx];
   rep.curves = static_cast<Index>(curves.size());

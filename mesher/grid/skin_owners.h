@@ -50,7 +50,8 @@ void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& par
 void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,
                     SkinOwnerReport& report, double sharp_angle_deg = 30.0);
 
-// The last repair of own_skin_nodes, on nodes already owned and placed: a skin quad whose corner at
+// A repair of skin nodes already owned and placed (overlay_grid.cpp runs it after an improvement
+// that left hexes invalid, which can slide a face node up to a curve chain): a skin quad whose corner at
 // a curve or vertex node b is over 170 degrees, with a neighbour of b on a face G and the opposite
 // corner on another face F of b's entity, is flat at b whatever G's node does; that neighbour goes
 // onto F, a tenth of its quad edges towards the opposite corner, and is appended to `held`.
