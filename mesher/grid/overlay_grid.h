@@ -31,6 +31,13 @@
 
 namespace geode {
 
+// ImproveOptions{} with revert_worse_rounds on.
+inline ImproveOptions grid_improve_defaults() {
+  ImproveOptions o;
+  o.revert_worse_rounds = true;
+  return o;
+}
+
 struct GridOptions {
   double size = 0.0;          // cell size h (model units); 0: from target_hexes
   Index target_hexes = 20000; // with size 0: h = cbrt(total part volume / target_hexes)
@@ -55,7 +62,11 @@ struct GridOptions {
   bool hold_demoted = false;
   // CAD curves whose faces' normals differ by more than this (degrees) are captured (skin_owners.h).
   double sharp_angle_deg = 30.0;
-  ImproveOptions improve;
+  // improve_hex_mesh's options; rounds that leave more hexes invalid than they found are undone
+  // (revert_worse_rounds, as in `geode mesh`): without it untangling slid skin nodes up to 18 cells
+  // along pump_housing's cylinders and ended with 54 invalid hexes and +6.7% volume, with it 24
+  // and +0.16% (default size).
+  ImproveOptions improve = grid_improve_defaults();
 };
 
 struct GridReport {
