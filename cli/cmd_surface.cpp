@@ -106,8 +106,14 @@ nlohmann::json pipeline_json(const CadModel& cad, const SurfaceMeshReport& r) {
                          {"max_rel_deviation", r.intervals.max_rel_deviation},
                          {"components", r.intervals.components},
                          {"optimal", r.intervals.optimal},
+                         // false: the wall-clock safety net stopped GLPK (intervals.h), so the
+                         // counts may differ between runs
+                         {"deterministic", r.intervals.deterministic},
+                         {"node_limit_reached", r.intervals.node_limit_reached},
+                         {"nodes", r.intervals.nodes},
                          {"mapped_faces", r.mapped_constraints},
                          {"map_constraints_dropped", r.map_constraints_dropped},
+                         {"mapped_faces_dropped", r.mapped_faces_dropped},
                          {"loop_parity_dropped", r.loop_parity_dropped}}},
           {"schemes", schemes}, {"failed_faces", fails},
           // Wall seconds of mesh_surfaces' stages (size field, interval program, curve meshes,

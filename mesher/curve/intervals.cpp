@@ -54,6 +54,10 @@ struct Model {
   double lp_bound = 0.0;
   int lp_ret = 0, lp_status = 0, mip_ret = 0;  // GLPK codes of the last solve, for messages
   bool lp_solved = false;               // the relaxation has an optimum
+  int node_limit = 0;                   // stop branch and cut at this many subproblems (0: none)
+  int nodes = 0;                        // subproblems branch and cut created
+  bool node_stop = false;               // the node limit stopped it
+  bool wall_stop = false;               // the wall-clock safety net (tm_lim) stopped a solve
   ~Model() { glp_delete_prob(lp); }
   int col(int kind, int type, double lb, double ub, double cost) {
     const int j = glp_add_cols(lp, 1);
@@ -92,6 +96,7 @@ void add_merged(Model& m, int row, std::vector<std::pair<int, double>>& terms) {
 struct Named {
   std::vector<int> slacks;
   std::string name;
+  Index mapped_face = kNone;  // the face of a mapped-sides constraint
 };
 
 // Deviation cost t >= f~(n), the piecewise-linear interpolation of f(n) = w |n - g| between
@@ -190,6 +195,7 @@ void build(const IntervalProblem& pb, const Component& comp, bool elastic,
       add_merged(m, r, terms);
       constraint(r, "face " + std::to_string(f) + " mapped sides " + std::to_string(s) + "/" +
                         std::to_string(s + 2));
+      if (elastic) named.back().mapped_face = f;
     }
   }
   m.load();
@@ -199,10 +205,21 @@ void build(const IntervalProblem& pb, const Component& comp, bool elastic,
 // basis. GLPK 5.0's MIP presolver (glp_iocp::presolve) loops forever on some infeasible
 // programs (checked on the mapped-cycle test), so it stays off; an infeasible relaxation is
 // caught by the simplex.
-// GLPK callback: hands the incumbent to branch and cut once, when it first asks for heuristics.
-void give_start(glp_tree* tree, void* info) {
+// GLPK callback: hands the incumbent to branch and cut once, when it first asks for heuristics,
+// and stops the search once it has created `node_limit` subproblems. A count of subproblems is
+// the same on every run, unlike GLPK's wall-clock tm_lim.
+void on_tree(glp_tree* tree, void* info) {
   Model* m = static_cast<Model*>(info);
-  if (glp_ios_reason(tree) != GLP_IHEUR || m->start.empty() || m->start_given) return;
+  int active = 0, current = 0, total = 0;
+  glp_ios_tree_size(tree, &active, &current, &total);
+  m->nodes = std::max(m->nodes, total);
+  const int reason = glp_ios_reason(tree);
+  if (reason == GLP_ISELECT && m->node_limit > 0 && total >= m->node_limit && !m->node_stop) {
+    m->node_stop = true;
+    glp_ios_terminate(tree);
+    return;
+  }
+  if (reason != GLP_IHEUR || m->start.empty() || m->start_given) return;
   m->start_given = true;
   glp_ios_heur_sol(tree, m->start.data());
 }
@@ -242,7 +259,13 @@ void make_start(const IntervalProblem& pb, const Component& comp, const std::vec
   }
 }
 
+// GLPK's wall-clock limit in ms: the safety net of IntervalOptions::time_limit_s.
+int wall_ms(const IntervalOptions& opt) {
+  return static_cast<int>(std::clamp(opt.time_limit_s * 1000.0, 1.0, 2.0e9));
+}
+
 // With `lp_only` the relaxation's status is returned (GLP_OPT: read glp_get_col_prim).
+// `timed_out`: the relaxation stopped at a limit (iterations, or the wall-clock net).
 int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
           const std::function<void(Model&)>& start = {}, bool lp_only = false) {
   glp_smcp sm;
@@ -250,17 +273,23 @@ int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
   sm.msg_lev = GLP_MSG_OFF;
   sm.meth = GLP_DUALP;  // the dual simplex is much faster here than the primal (deviation rows)
   sm.presolve = GLP_ON;
-  sm.tm_lim = static_cast<int>(std::min(opt.time_limit_s * 1000.0, 2.0e9));
+  sm.it_lim = std::max(1, opt.iteration_limit);
+  sm.tm_lim = wall_ms(opt);
+  auto stopped = [&](int ret) {
+    if (ret == GLP_ETMLIM) m.wall_stop = true;
+    if (ret != GLP_ETMLIM && ret != GLP_EITLIM) return false;
+    if (timed_out) *timed_out = true;
+    return true;
+  };
   const int lp_ret = m.lp_ret = glp_simplex(m.lp, &sm);
   m.lp_status = glp_get_status(m.lp);
-  if (lp_ret == GLP_ETMLIM) {
-    if (timed_out) *timed_out = true;
-    return GLP_UNDEF;
-  }
+  if (stopped(lp_ret)) return GLP_UNDEF;
   if (lp_ret != 0 || glp_get_status(m.lp) != GLP_OPT) {
     // The presolver may report infeasibility without a basis: retry plainly to be sure.
     sm.presolve = GLP_OFF;
-    if (glp_simplex(m.lp, &sm) != 0 || glp_get_status(m.lp) != GLP_OPT) return GLP_NOFEAS;
+    const int ret = glp_simplex(m.lp, &sm);
+    if (stopped(ret)) return GLP_UNDEF;
+    if (ret != 0 || glp_get_status(m.lp) != GLP_OPT) return GLP_NOFEAS;
   }
   m.lp_bound = glp_get_obj_val(m.lp);
   m.lp_solved = true;
@@ -268,19 +297,21 @@ int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
   if (start) start(m);
   glp_iocp parm;
   glp_init_iocp(&parm);
-  parm.cb_func = give_start;
+  parm.cb_func = on_tree;
   parm.cb_info = &m;
+  m.node_limit = std::max(0, opt.node_limit);
   parm.presolve = GLP_OFF;
   parm.msg_lev = GLP_MSG_OFF;
   parm.mip_gap = opt.mip_gap;
-  parm.tm_lim = static_cast<int>(std::min(opt.time_limit_s * 1000.0, 2.0e9));
+  parm.tm_lim = wall_ms(opt);
   parm.fp_heur = GLP_ON;
   parm.flip = GLP_OFF;
   parm.pp_tech = GLP_PP_NONE;
   const int ret = m.mip_ret = glp_intopt(m.lp, &parm);
-  if (ret == GLP_ETMLIM && timed_out) *timed_out = true;
-  // GLP_EMIPGAP (gap tolerance reached) and GLP_ETMLIM keep the incumbent: read the status.
-  if (ret != 0 && ret != GLP_ETMLIM && ret != GLP_EMIPGAP) return GLP_NOFEAS;
+  if (ret == GLP_ETMLIM) m.wall_stop = true;
+  // GLP_EMIPGAP (gap tolerance reached), GLP_ESTOP (node limit) and GLP_ETMLIM keep the
+  // incumbent: read the status.
+  if (ret != 0 && ret != GLP_ETMLIM && ret != GLP_EMIPGAP && ret != GLP_ESTOP) return GLP_NOFEAS;
   if (ret == GLP_EMIPGAP && glp_mip_status(m.lp) == GLP_FEAS) return GLP_OPT;  // optimal within the gap
   return glp_mip_status(m.lp);
 }
@@ -290,8 +321,9 @@ int solve(Model& m, const IntervalOptions& opt, bool* timed_out = nullptr,
 // When the LP relaxation is infeasible (`lp_infeasible`) the filter runs on relaxations only, as
 // in Chinneck's original: its conflict is one of the integer program too, and no round needs
 // branch and cut.
+// `mapped_faces` gets the faces whose mapped-sides constraints are in the conflict (ascending).
 std::string diagnose(const IntervalProblem& pb, const Component& comp, const IntervalOptions& opt,
-                     bool lp_infeasible) {
+                     bool lp_infeasible, std::vector<Index>& mapped_faces) {
   std::vector<char> hard;
   for (int round = 0; round < 25; ++round) {
     Model m;
@@ -319,9 +351,12 @@ std::string diagnose(const IntervalProblem& pb, const Component& comp, const Int
   int shown = 0;
   for (std::size_t i = 0; i < named.size() && i < hard.size(); ++i) {
     if (!hard[i]) continue;
-    if (shown == 12) { names += ", ..."; break; }
+    if (named[i].mapped_face != kNone) mapped_faces.push_back(named[i].mapped_face);
+    if (shown >= 12) { if (shown++ == 12) names += ", ..."; continue; }
     names += (shown++ ? ", " : "") + named[i].name;
   }
+  std::sort(mapped_faces.begin(), mapped_faces.end());
+  mapped_faces.erase(std::unique(mapped_faces.begin(), mapped_faces.end()), mapped_faces.end());
   return names.empty() ? "(could not isolate them)" : names;
 }
 
@@ -356,7 +391,7 @@ std::vector<Component> components(const IntervalProblem& pb, bool decompose) {
   return comps;
 }
 
-// Without any LP (when GLPK's relaxation does not finish in time): each curve at its cheapest
+// Without any LP (when GLPK's relaxation stops at a limit): each curve at its cheapest
 // integer, curves tied by mapped faces with one-curve sides at the cheapest common integer,
 // then parity repair. Fails (false) on mapped sides of several curves.
 bool fallback(const IntervalProblem& pb, const Component& comp, std::vector<Index>& count) {
@@ -422,14 +457,19 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
     build(pb, comp, false, {}, m, ncol, unused);
     bool timed_out = false;
     const int st = solve(m, opt, &timed_out, [&](Model& mm) { make_start(pb, comp, ncol, mm); });
-    if (st != GLP_OPT && st != GLP_FEAS && timed_out && fallback(pb, comp, out.count)) {
+    out.nodes += m.nodes;
+    if (m.node_stop) out.node_limit_reached = true;
+    if (m.wall_stop) out.deterministic = false;
+    // Stopped at a limit without a solution (not infeasible): the LP-free counts, if any.
+    const bool limited = timed_out || m.node_stop || m.wall_stop;
+    if (st != GLP_OPT && st != GLP_FEAS && limited && fallback(pb, comp, out.count)) {
       out.optimal = false;
       out.components++;
       out.largest_component = std::max<Index>(out.largest_component, static_cast<Index>(comp.curves.size()));
       continue;
     }
-    if (st != GLP_OPT && st != GLP_FEAS && timed_out) {
-      status = Status::Failed("interval assignment: no solution within the time limit (component "
+    if (st != GLP_OPT && st != GLP_FEAS && limited) {
+      status = Status::Failed("interval assignment: no solution within the limits (component "
                               "of curve " + std::to_string(comp.curves.front()) + ", " +
                               std::to_string(comp.curves.size()) + " curves)");
       break;
@@ -441,8 +481,9 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
                               std::to_string(comp.curves.size()) + " curves; GLPK simplex " +
                               std::to_string(m.lp_ret) + "/" + std::to_string(m.lp_status) +
                               ", intopt " + std::to_string(m.mip_ret) + "); conflicting: " +
-                              (opt.diagnose ? diagnose(pb, comp, opt, lp_infeasible)
-                                            : std::string("(not diagnosed)")));
+                              (opt.diagnose || (opt.diagnose_lp && lp_infeasible)
+                                   ? diagnose(pb, comp, opt, lp_infeasible, out.conflict_mapped_faces)
+                                   : std::string("(not diagnosed)")));
       break;
     }
     if (st != GLP_OPT) out.optimal = false;
@@ -461,7 +502,10 @@ Status assign_intervals(const IntervalProblem& pb, const IntervalOptions& opt, I
     out.max_rel_deviation = std::max(out.max_rel_deviation, dev / std::max(cv.goal, 1.0));
   }
   if (status.ok() && !out.optimal)
-    return Status::Warning("interval assignment: time limit reached; best solution found kept");
+    return Status::Warning(std::string("interval assignment: ") +
+                           (out.deterministic ? "node or iteration limit"
+                                              : "wall-clock safety limit (not deterministic)") +
+                           " reached; best solution found kept");
   return status;
 }
 

@@ -41,18 +41,31 @@ struct IntervalProblem {
 };
 
 struct IntervalOptions {
-  // Per component (GLPK tm_lim); the best solution found is kept (a warning). Branch and cut
-  // starts from a rounded, parity-repaired incumbent (parity_repair.h). When even the LP
-  // relaxation does not finish in time, the component gets the LP-free rounding + repair.
-  double time_limit_s = 20.0;
+  // Deterministic limits, so that the counts (and the mesh) are the same on any machine, at any
+  // load and thread count: branch and cut stops after `node_limit` subproblems of a component
+  // (counted by glp_ios_tree_size in the glp_intopt callback, then glp_ios_terminate) and keeps
+  // the best solution found (a warning); a simplex stops after `iteration_limit` iterations
+  // (glp_smcp::it_lim). When even the LP relaxation stops there, the component gets the LP-free
+  // rounding + repair. Branch and cut starts from a rounded, parity-repaired incumbent
+  // (parity_repair.h).
+  int node_limit = 4000;
+  int iteration_limit = 200000;
+  // Wall-clock safety net per solve (GLPK tm_lim, seconds), a last resort only: when it stops a
+  // solve the counts depend on the machine's speed and load, and IntervalResult::deterministic
+  // says so. Far above what the deterministic limits take on the shared models.
+  double time_limit_s = 300.0;
   double mip_gap = 1e-6;         // relative MIP gap at which branch and cut stops
   bool decompose = true;         // one program per independent component
   // Name the constraints in conflict when a component is infeasible (Chinneck's elastic filter:
-  // up to 25 more solves; branch and cut ones, each up to time_limit_s, when the LP relaxation
+  // up to 25 more solves; branch and cut ones, each within the limits above, when the LP relaxation
   // itself is feasible). Off: the failure message says only that the program is infeasible,
   // which is what a caller that retries with fewer constraints wants (pocket_block.stp spent 80 s
   // of its 82 naming the conflict of a program it then dropped).
   bool diagnose = true;
+  // Name the conflict also with `diagnose` off when the LP relaxation is infeasible: then the
+  // filter solves relaxations only (0.03 s on pocket_block.stp), cheap enough for a caller that
+  // drops just the conflicting mapped faces (IntervalResult::conflict_mapped_faces) and retries.
+  bool diagnose_lp = false;
 };
 
 struct IntervalResult {
@@ -62,8 +75,16 @@ struct IntervalResult {
   double max_rel_deviation = 0.0;// max |n - g| / max(g, 1) over curves
   Index components = 0;          // programs solved
   Index largest_component = 0;   // curves in the largest program
-  bool optimal = true;           // false when a time limit stopped a component early
+  bool optimal = true;           // false when a limit stopped a component early
+  bool node_limit_reached = false;  // branch and cut stopped by IntervalOptions::node_limit
+  // False when the wall-clock safety net (time_limit_s) stopped a solve: then the counts may
+  // differ between runs. True whenever only the deterministic limits acted.
+  bool deterministic = true;
+  Index nodes = 0;               // branch-and-cut subproblems over all components
   double seconds = 0.0;          // wall time in GLPK
+  // Infeasible and diagnosed: the faces whose mapped-sides constraints are in the conflict found
+  // (ascending; empty when none of them is, or when not diagnosed).
+  std::vector<Index> conflict_mapped_faces;
 };
 
 // kOk with counts; kFailed naming the constraints (faces, sides, curves) in conflict when the

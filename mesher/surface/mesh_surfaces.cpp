@@ -124,6 +124,32 @@ Index add_map_sides(const CadQuery& cad, const SizeFn& size, const SurfaceMeshOp
   return added;
 }
 
+// One round of the targeted drop: the map sides of one face of `conflict` (the one whose
+// program then has the lowest objective, when dropping one alone makes it feasible; at most 6
+// are tried), else of all of them, are dropped from `pb` (back to `plain`'s) and the program solved.
+Status drop_map_sides(IntervalProblem& pb, const IntervalProblem& plain,
+                      const std::vector<Index>& conflict, const IntervalOptions& quick,
+                      SurfaceMeshReport& rep, const Context& ctx) {
+  Index best = kNone;
+  double best_objective = 0.0;
+  for (std::size_t k = 0; k < conflict.size() && k < 6; ++k) {
+    IntervalProblem trial = pb;
+    trial.faces[conflict[k]].sides = plain.faces[conflict[k]].sides;
+    IntervalResult r;
+    if (!assign_intervals(trial, quick, r, ctx).ok()) continue;
+    if (best == kNone || r.objective < best_objective) {
+      best = conflict[k];
+      best_objective = r.objective;
+    }
+  }
+  const std::vector<Index> drop = best != kNone ? std::vector<Index>{best} : conflict;
+  for (Index f : drop) pb.faces[f].sides = plain.faces[f].sides;
+  rep.mapped_faces_dropped += static_cast<Index>(drop.size());
+  ctx.info("intervals: mapping conflict of " + std::to_string(conflict.size()) +
+           " faces; retrying without the map sides of " + std::to_string(drop.size()));
+  return assign_intervals(pb, quick, rep.intervals, ctx);
+}
+
 Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMeshOptions& opt,
                        SurfaceMeshReport& rep, std::vector<Index>& count, const Context& ctx) {
   IntervalProblem pb;
@@ -138,7 +164,19 @@ Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMes
   // one is, when it fails.
   IntervalOptions quick = opt.intervals;
   quick.diagnose = false;
+  quick.diagnose_lp = true;  // LP-only conflicts are named cheaply (intervals.h)
   s = assign_intervals(pb, quick, rep.intervals, ctx);
+  // Drop the map sides of only the faces in the conflict found, and retry; a few rounds, then
+  // all of them (pocket_block.stp: 5 of its 18 mapped faces form the conflict).
+  for (int round = 0; !s.ok() && round < 8; ++round) {
+    std::vector<Index> conflict;
+    for (Index f : rep.intervals.conflict_mapped_faces)
+      if (f < static_cast<Index>(plain.faces.size()) && pb.faces[f].sides != plain.faces[f].sides)
+        conflict.push_back(f);  // not a caller's constraint (kept, as below), not dropped yet
+    if (conflict.empty()) break;
+    s = drop_map_sides(pb, plain, conflict, quick, rep, ctx);
+  }
+  quick.diagnose_lp = false;
   if (!s.ok() && rep.mapped_constraints > 0) {
     rep.map_constraints_dropped = true;
     ctx.info("intervals: infeasible with mapping constraints (" + s.message + "); retrying without");

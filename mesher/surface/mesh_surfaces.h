@@ -56,7 +56,8 @@ struct SurfaceMeshReport {
   Index size_sources = 0;
   IntervalResult intervals;
   Index mapped_constraints = 0;   // faces given equal-opposite-side constraints
-  bool map_constraints_dropped = false;
+  bool map_constraints_dropped = false;  // all of them, after the targeted drops below failed
+  Index mapped_faces_dropped = 0;  // faces whose map sides were in a conflict and were dropped
   bool loop_parity_dropped = false;  // the hole loops' parity rows made the program infeasible
   std::vector<FaceMeshReport> faces;  // per face id (scheme empty for a failed face)
   std::vector<double> face_seconds;   // per face id: wall time of its boundary and mesher

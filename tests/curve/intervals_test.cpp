@@ -7,6 +7,8 @@
 #include <iostream>
 #include <cstdlib>
 #include <random>
+#include <atomic>
+#include <thread>
 
 namespace geode {
 namespace {
@@ -232,10 +234,48 @@ TEST(Intervals, RandomGridParityAndMapping) {
   const IntervalProblem pb = grid_problem(30, 40, 0.1, 3);
   IntervalResult r;
   IntervalOptions opt;
-  opt.time_limit_s = 10.0;
+  opt.node_limit = 40;  // deterministic; ~0.1-0.2 s per node here
   ASSERT_TRUE(assign_intervals(pb, opt, r, {}).ok());
   expect_constraints(pb, r.count);
   EXPECT_LE(r.lower_bound, r.objective + 1e-9);
+}
+
+// The node limit is deterministic: a search it stops gives the same counts every time, whatever
+// the load (GLPK's tm_lim, used before, is wall-clock: piattello.stp reported "not optimal" on a
+// loaded run and "optimal" on another). A busy thread competes for the CPU during the second solve.
+TEST(Intervals, NodeLimitStopsTheSameWayTwice) {
+  const IntervalProblem pb = grid_problem(12, 16, 0.0, 7);  // parity only: a rounded start exists
+  IntervalOptions opt;
+  opt.node_limit = 3;
+  IntervalResult a, b;
+  const Status sa = assign_intervals(pb, opt, a, {});
+  ASSERT_TRUE(sa.ok()) << sa.message;
+  ASSERT_TRUE(a.node_limit_reached) << "the program is solved within " << a.nodes
+                                    << " nodes: not a test of the limit";
+  EXPECT_FALSE(a.optimal);
+  EXPECT_TRUE(a.deterministic);
+  EXPECT_EQ(sa.code, StatusCode::kWarning);
+  EXPECT_NE(sa.message.find("node"), std::string::npos) << sa.message;
+  expect_constraints(pb, a.count);
+  std::atomic<bool> done{false};
+  std::thread busy([&] { volatile double x = 0; while (!done) x = x + 1.0; });
+  const Status sb = assign_intervals(pb, opt, b, {});
+  done = true;
+  busy.join();
+  ASSERT_TRUE(sb.ok()) << sb.message;
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.objective, b.objective);
+  // A longer search ends no worse.
+  IntervalOptions more = opt;
+  more.node_limit = 60;
+  IntervalResult c;
+  ASSERT_TRUE(assign_intervals(pb, more, c, {}).ok());
+  EXPECT_TRUE(c.deterministic);
+  EXPECT_LE(c.objective, a.objective + 1e-9);
+  std::cout << "[ node limit ] " << a.nodes << " nodes: objective " << a.objective << "; "
+            << c.nodes << " nodes: objective " << c.objective << ", optimal " << c.optimal
+            << ", " << c.seconds << " s\n";
 }
 
 // pocket_block.stp's pattern: a chain of mapped faces that forces a curve to 0 against its
@@ -265,10 +305,22 @@ TEST(Intervals, LpInfeasibleConflictIsNamedWithoutBranchAndCut) {
   EXPECT_NE(st.message.find("face " + std::to_string(fa + 1) + " mapped sides 0/2"),
             std::string::npos) << st.message;
   EXPECT_LT(named_s, 3.0) << st.message;
+  EXPECT_EQ(r.conflict_mapped_faces, (std::vector<Index>{fa, fa + 1}));
   opt.diagnose = false;
   st = assign_intervals(pb, opt, r, {});
   EXPECT_EQ(st.code, StatusCode::kFailed);
   EXPECT_NE(st.message.find("(not diagnosed)"), std::string::npos) << st.message;
+  EXPECT_TRUE(r.conflict_mapped_faces.empty());
+  // LP-only naming with diagnosis off (what mesh_surfaces asks for, to drop just these faces'
+  // map sides and retry): the same two faces, and without them the program is feasible.
+  opt.diagnose_lp = true;
+  st = assign_intervals(pb, opt, r, {});
+  EXPECT_EQ(st.code, StatusCode::kFailed);
+  ASSERT_EQ(r.conflict_mapped_faces, (std::vector<Index>{fa, fa + 1})) << st.message;
+  IntervalProblem rest = pb;
+  for (Index f : r.conflict_mapped_faces) rest.faces[f].sides = {};
+  st = assign_intervals(rest, opt, r, {});
+  EXPECT_TRUE(st.ok()) << st.message;
   std::cout << "[ conflict ] named in " << named_s << " s: " << st.message << "\n";
 }
 
