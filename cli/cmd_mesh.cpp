@@ -109,15 +109,11 @@ nlohmann::json hex_count_json(const HexCountSearch& search) {
           {"note", search.note()}};
 }
 
-// One surface mesh of the model (at 2H when a volume is Geode), then every volume by its route,
-// joined (mesh_assembly.h). Stages on the clock; dumps as asked.
-Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ, double H,
-                   StageClock& clock, const Context& ctx, Run& r) {
+// One surface mesh of the model for r's routes (at 2H when a volume is Geode), stage "surface".
+Status mesh_run_surface(const MeshArgs& a, const CadModel& cad, double H, StageClock& clock,
+                        const Context& ctx, Run& r) {
   r.surface = {};
-  r.mesh = {};
   r.surface_report = {};
-  r.assembly = {};
-  r.H = H;
   clock.start("surface");
   SurfaceMeshOptions so;
   const double factor = surface_size_factor(r.routes);
@@ -140,12 +136,23 @@ Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTempla
   };
   Status s = mesh_surfaces(cad, so, r.surface, r.surface_report, ctx);
   if (!s.ok()) return Status::Failed("surface meshing: " + s.message);
-  if (a.dump_stage == "surface") {
-    WriteOptions wo;
-    wo.cell_quality = quad_quality(r.surface, ctx).scaled_jacobian;
-    s = write_mesh(dump_path(a.output, "surface"), r.surface, wo);
-    if (!s.ok()) return s;
-  }
+  if (a.dump_stage != "surface") return s;
+  WriteOptions wo;
+  wo.cell_quality = quad_quality(r.surface, ctx).scaled_jacobian;
+  return write_mesh(dump_path(a.output, "surface"), r.surface, wo);
+}
+
+// One surface mesh of the model (mesh_run_surface), then every volume by its route, joined
+// (mesh_assembly.h). Stages on the clock; dumps as asked. With `reuse_surface` r's surface (made at
+// this H for these routes: copied from the run a flat_top retry repeats) is kept, not made again
+// (surface meshing is deterministic, so the mesh is the same).
+Status run_volumes(const MeshArgs& a, const CadModel& cad, const CanonicalTemplate& templ, double H,
+                   StageClock& clock, const Context& ctx, Run& r, bool reuse_surface = false) {
+  r.mesh = {};
+  r.assembly = {};
+  r.H = H;
+  Status s = reuse_surface ? Status::Ok() : mesh_run_surface(a, cad, H, clock, ctx, r);
+  if (!s.ok()) return s;
   AssemblyInput in;
   in.surface = &r.surface;
   in.templ = &templ;
@@ -337,7 +344,12 @@ void improve_with_retries(const MeshArgs& a, const CadModel& cad, const Canonica
     next.config = r.config;
     next.routes = r.routes;
     next.best_fit_map = st != RetryStrategy::kFlatTop;
-    const Status s = run_volumes(a, cad, templ, at.size, clock, ctx, next);
+    if (st == RetryStrategy::kFlatTop) {  // the same H and routes: the same surface
+      next.surface = r.surface;
+      next.surface_report = r.surface_report;
+    }
+    const Status s =
+        run_volumes(a, cad, templ, at.size, clock, ctx, next, st == RetryStrategy::kFlatTop);
     if (!s.ok()) {
       at.outcome = "failed: " + s.message;
       attempts.push_back(at);
