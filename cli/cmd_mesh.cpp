@@ -95,6 +95,9 @@ void improve_run(const MeshArgs& a, const CadModel& cad, Run& r, const Context& 
   ImproveOptions io;
   io.max_rounds = a.improve_rounds;
   io.revert_worse_rounds = true;  // a round never leaves more invalid hexes (improve.h)
+  // An untangling move may not fold a valid hex (template_optimize.h): screw.step at H 2.06,
+  // 51 -> 3 invalid after improvement.
+  io.optimizer.untangle_keeps_valid = true;
   r.improve = {};
   r.improve_status = improve_hex_mesh(r.mesh, &cad, io, r.improve, ctx);
 }

@@ -129,6 +129,29 @@ TEST(Improve, UntanglesDisplacedInteriorNodes) {
   EXPECT_EQ(owner_gap(m, cad), 0.0);  // boundary untouched here: nothing to fix there
 }
 
+TEST(Improve, UntanglingThatKeepsValidHexesValidStillUntangles) {
+  // The fold of UntanglesDisplacedInteriorNodes, with untangling moves that may not leave more
+  // hexes of a star unproven (template_optimize.h untangle_keeps_valid, on in `geode mesh`).
+  const AnalyticCad cad = test::make_box(1, 1, 1);
+  const int n = 6;
+  Mesh m = box_mesh(n, cad);
+  const double h = 1.0 / n;
+  m.nodes.set_point(node_id(n, 2, 2, 2), m.nodes.point(node_id(n, 2, 2, 2)) + Vec3(1.3, 1.1, 0.9) * h);
+  m.nodes.set_point(node_id(n, 4, 3, 2), m.nodes.point(node_id(n, 4, 3, 2)) + Vec3(-1.2, 0.3, 0.6) * h);
+  ImproveOptions o;
+  o.optimizer.untangle_keeps_valid = true;
+  o.max_rounds = 1;
+  ImproveReport rep;
+  improve_hex_mesh(m, &cad, o, rep);
+  EXPECT_GT(rep.invalid_before, 0);
+  EXPECT_LE(rep.invalid_after, rep.invalid_before);  // one round: never more invalid
+  o.max_rounds = 30;
+  const Status s = improve_hex_mesh(m, &cad, o, rep);
+  EXPECT_EQ(s.code, StatusCode::kOk) << s.message;
+  EXPECT_EQ(rep.invalid_after, 0);
+  EXPECT_GE(rep.min_sj_after, o.target_min_sj);
+}
+
 TEST(Improve, BoxFaceAndCurveNodesStayOnTheirPlanesAndLines) {
   const AnalyticCad cad = test::make_box(1, 1, 1);
   const int n = 5;

@@ -86,6 +86,46 @@ TEST(NecklaceLayer, ThinSlabFrontsDoNotCross) {
     EXPECT_TRUE(hex_valid_exact(nl.host.hex_points(h)));
 }
 
+// The largest angle at a necklace hex's top corner between a top edge and the side edge down to
+// its bottom node (the corner the top-angle bound keeps away from 180 degrees).
+double max_top_corner_deg(const NecklaceLayer& nl, const Mesh& b) {
+  double worst = 0;
+  for (const Quad& q : b.quads)
+    for (int k = 0; k < 4; ++k)
+      for (int s : {1, 3}) {
+        const Index i = q[k], j = q[(k + s) % 4];
+        const Vec3 oi = nl.host.nodes.point(nl.offset_node[i]);
+        const Vec3 top = nl.host.nodes.point(nl.offset_node[j]) - oi, side = b.nodes.point(i) - oi;
+        worst = std::max(worst, std::acos(top.dot(side) / (top.norm() * side.norm())) * 180 / M_PI);
+      }
+  return worst;
+}
+
+TEST(NecklaceLayer, TopCornersAtSharpEdgesStayBelowTheBound) {
+  // Unit quads on a 4 x 4 x 4 box: at a 90-degree edge the edge-advance bound halves the edge
+  // node's thickness, and the gradation alone lets its face neighbour stay at 1, which puts the
+  // neighbour's offset on the line of the edge node's side edge (a 180-degree top corner).
+  const Mesh b = test::box_surface(4, 4, 4, 4, 4, 4);
+  NecklaceLayerOptions loose;
+  loose.top_angle_max_deg = 180;
+  NecklaceLayer a, c;
+  NecklaceLayerReport ra, rc;
+  ASSERT_TRUE(build_necklace_layer(b, loose, a, ra).ok());
+  ASSERT_TRUE(build_necklace_layer(b, {}, c, rc).ok());
+  EXPECT_GT(max_top_corner_deg(a, b), 170.0);
+  EXPECT_EQ(ra.angle_limited, 0);
+  EXPECT_GT(rc.angle_limited, 0);
+  EXPECT_LE(max_top_corner_deg(c, b), NecklaceLayerOptions{}.top_angle_max_deg + 1e-6);
+  EXPECT_GT(rc.min_scaled_jacobian, ra.min_scaled_jacobian + 0.1);
+  for (Index h = 0; h < c.host.num_hexes(); ++h)
+    EXPECT_TRUE(hex_valid_exact(c.host.hex_points(h))) << "hex " << h;
+  // Not thinner than a parallel offset: a face neighbour keeps at least the edge node's thickness.
+  const Index edge = find_node(b, {2, 0, 0}), face = find_node(b, {2, 1, 0});
+  ASSERT_NE(edge, kNone);
+  ASSERT_NE(face, kNone);
+  EXPECT_GE(c.thickness[face], c.thickness[edge] * (1 - 1e-9));
+}
+
 TEST(NecklaceLayer, OpenBoundaryIsBadInput) {
   Mesh b = test::box_surface(1, 1, 1, 1, 1, 1);
   b.quads.pop_back();

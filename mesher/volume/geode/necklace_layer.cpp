@@ -78,6 +78,63 @@ Index limit_edge_advance(const Mesh& m, const std::vector<Vec3>& dir, double kee
   return n;
 }
 
+// Sharp-edge handling of the thickness field: at a node whose direction leans far from its faces'
+// normals (the bisector at a sharp convex edge) and that the edge-advance bound made thin, a
+// thicker neighbour lifts the top edge between them nearly in line with the thin node's side edge,
+// and the necklace hex's top corner there flattens (cone.brep's 71.6-degree base rim: 178 degrees,
+// necklace scaled Jacobian 0.05). For every quad edge (i, j) with t_j > t_i, t_j is lowered (not
+// below t_i, a parallel offset of the face) until the angle at the offset o_i between o_j - o_i
+// and x_i - o_i is at most max_deg. Returns the number of nodes reduced; bounded passes, in quad
+// order.
+Index limit_top_angle(const Mesh& m, const std::vector<Vec3>& dir, double max_deg,
+                      std::vector<double>& t) {
+  if (!(max_deg < 180)) return 0;
+  const double cmin = std::cos(max_deg * M_PI / 180);
+  std::vector<char> reduced(t.size(), 0);
+  // Cosine of the top corner at o_i towards j when j has thickness tj (1: nothing to judge).
+  auto cos_at = [&](Index i, Index j, double tj) {
+    const Vec3 side = -t[i] * dir[i];
+    const Vec3 top = m.nodes.point(j) + tj * dir[j] - (m.nodes.point(i) - side);
+    const double ls = side.norm(), lt = top.norm();
+    return ls > 0 && lt > 0 ? top.dot(side) / (ls * lt) : 1.0;
+  };
+  for (int pass = 0; pass < 50; ++pass) {
+    bool changed = false;
+    for (const Quad& q : m.quads)
+      for (int k = 0; k < 8; ++k) {
+        const Index i = q[k % 4], j = q[(k % 4 + (k < 4 ? 1 : 3)) % 4];
+        if (!(t[j] > t[i] * (1 + 1e-9)) || cos_at(i, j, t[j]) >= cmin) continue;
+        double lo = t[i], hi = t[j];
+        if (cos_at(i, j, lo) >= cmin)
+          for (int it = 0; it < 30; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (cos_at(i, j, mid) >= cmin ? lo : hi) = mid;
+          }
+        t[j] = lo;
+        reduced[j] = 1;
+        changed = true;
+      }
+    if (!changed) break;
+  }
+  Index n = 0;
+  for (char r : reduced) n += r;
+  return n;
+}
+
+// The thickness bounds after a change of t: gradation, edge advance and top angle, again until the
+// top-angle bound reduces nothing (each bound only lowers t; at most 8 repeats).
+void bound_thickness(const Mesh& b, const std::vector<Vec3>& dir, const NecklaceLayerOptions& opt,
+                     std::vector<double>& t, Index* edge_limited, Index* angle_limited) {
+  for (int rep = 0; rep < 8; ++rep) {
+    grade(b, opt.gradation, t);
+    const Index e = limit_edge_advance(b, dir, opt.edge_keep, t);
+    const Index a = limit_top_angle(b, dir, opt.top_angle_max_deg, t);
+    if (rep == 0 && edge_limited) *edge_limited = e;
+    if (angle_limited) *angle_limited += a;
+    if (a == 0) break;
+  }
+}
+
 void place_offsets(const Mesh& b, const std::vector<Vec3>& dir, const std::vector<double>& t,
                    NecklaceLayer& out) {
   for (Index i = 0; i < b.nodes.size(); ++i)
@@ -159,9 +216,8 @@ void validity_rounds(const Mesh& b, const NecklaceLayerOptions& opt, const std::
     }
     // Keep the thickness graded (a thin node beside thick ones warps the tops, which folds the
     // template's top layer), and shrinking one side of an edge can reopen the fold the limit
-    // closed: apply both again.
-    grade(b, opt.gradation, t);
-    limit_edge_advance(b, dir, opt.edge_keep, t);
+    // closed or flatten a top corner: apply the bounds again.
+    bound_thickness(b, dir, opt, t, nullptr, nullptr);
     place_offsets(b, dir, t, out);
   }
   rep.crossing_tops = static_cast<Index>(crossing_tops(out.host).size());
@@ -196,8 +252,7 @@ Status build_necklace_layer(const Mesh& b, const NecklaceLayerOptions& opt, Neck
       ++rep.proximity_limited;
     }
   }
-  grade(b, opt.gradation, t);
-  rep.edge_limited = limit_edge_advance(b, dir, opt.edge_keep, t);
+  bound_thickness(b, dir, opt, t, &rep.edge_limited, &rep.angle_limited);
 
   out.host.nodes = b.nodes;
   out.offset_node.assign(nb, kNone);

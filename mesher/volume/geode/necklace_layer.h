@@ -7,9 +7,11 @@
 // by the same distance, so the layer keeps its thickness at sharp convex and concave edges and
 // corners), t graded to the local quad size, limited by the clearance to the opposite boundary
 // (ray_clearance: fronts take at most `proximity_fraction` of the gap each, so they do not cross)
-// by a gradation bound between neighbours, and by an edge-advance bound (along each quad edge
+// by a gradation bound between neighbours, by an edge-advance bound (along each quad edge
 // and diagonal the offset keeps a fraction of the bottom length, so a node whose direction leans
-// towards a neighbour, as at a sharp wedge or corner, cannot fold the top face). Every necklace
+// towards a neighbour, as at a sharp wedge or corner, cannot fold the top face), and by a
+// top-angle bound (a neighbour of a node thinned at a sharp edge is thinned too, so the top corner
+// at that node's offset does not flatten). Every necklace
 // hex is then checked with the exact validity test (quality.h) and, where one fails or scores
 // below min_scaled_jacobian, or where its void-facing top crosses another top (void_crossings.h), the
 // thickness at its nodes is shrunk and the direction pulled toward the most-normal one, until all
@@ -33,6 +35,11 @@ struct NecklaceLayerOptions {
   double min_scaled_jacobian = 0.05; // a necklace hex below this is shrunk as if invalid
   double edge_keep = 0.5;            // along each quad edge and diagonal the offset keeps this
                                      // fraction of the bottom length (no fold at sharp edges)
+  // At the offset of every node the top corner towards each quad neighbour, between the top edge
+  // and the node's side edge, is at most this (degrees; 180: no bound): a thicker neighbour of a
+  // node thinned at a sharp convex edge is thinned too, not below it (necklace_layer.cpp
+  // limit_top_angle).
+  double top_angle_max_deg = 150.0;
   double shrink = 0.75;              // thickness factor per round at the nodes of a failing hex
   int max_rounds = 20;
   Index volume = kNone;              // CAD volume id given to the offset nodes' owner
@@ -67,6 +74,7 @@ struct NecklaceLayerReport {
   Index shrunk_nodes = 0;           // nodes whose thickness was reduced by the validity loop
   Index proximity_limited = 0;      // nodes whose thickness the clearance bound reduced
   Index edge_limited = 0;           // nodes whose thickness the edge-advance bound reduced
+  Index angle_limited = 0;          // node reductions by the top-angle bound (summed over repeats)
   double min_thickness = 0, max_thickness = 0;  // relative to the local quad size
   double min_scaled_jacobian = 0;   // of the necklace hexes at the end
   Index invalid = 0;                // necklace hexes still failing at the end

@@ -115,11 +115,12 @@ Hex8 corners(const std::vector<Vec3>& pts, const Hex& h) {
 
 // Knupp's untangling measure of one hex on its Bernstein coefficients: sum max(0, delta - b /
 // scale3). Continuous, and 0 only when every coefficient is >= delta * scale3 > 0 (then the hex is
-// valid).
-double hex_tangle(const Hex8& p, double scale3, double delta) {
+// valid). *unproven is raised when some coefficient is <= 0 (the hex is not proven valid by them).
+double hex_tangle(const Hex8& p, double scale3, double delta, int* unproven = nullptr) {
   const std::array<double, 27> c = hex_jacobian_bernstein(p);
-  double t = 0.0;
-  for (double b : c) t += std::max(0.0, delta - b / scale3);
+  double t = 0.0, lo = c[0];
+  for (double b : c) { t += std::max(0.0, delta - b / scale3); lo = std::min(lo, b); }
+  if (unproven && !(lo > 0.0)) ++*unproven;
   return t;
 }
 
@@ -131,6 +132,7 @@ bool hex_valid_fast(const Hex8& p) {
 
 struct LocalScore {
   double tangle = 0.0;  // Knupp's measure over the star (only while some hex of it is invalid)
+  int unproven = 0;     // hexes of the star with a Bernstein coefficient <= 0 (tangled phase)
   double min = 0.0, soft = 0.0;
 };
 
@@ -206,7 +208,8 @@ class Visitor {
     if (tangled) {
       const double bound = cur_.tangle * (1.0 - 1e-9);
       for (const Index* h = begin_; h != end_; ++h) {
-        s.tangle += hex_tangle(corners(pb_.pts, pb_.hexes[*h]), st_.scale3, pb_.opt.tangle_delta);
+        s.tangle += hex_tangle(corners(pb_.pts, pb_.hexes[*h]), st_.scale3, pb_.opt.tangle_delta,
+                               &s.unproven);
         if (cutoff && !(s.tangle < bound)) return s;
       }
       return s;
@@ -316,7 +319,8 @@ class Visitor {
     x = t;
     const LocalScore s = score(tangled_, true);
     // Tangled: the measure must fall. Valid: the cheap quality check first, then the exact test.
-    const bool ok = tangled_ ? s.tangle < cur_.tangle * (1.0 - 1e-9)
+    const bool ok = tangled_ ? s.tangle < cur_.tangle * (1.0 - 1e-9) &&
+                                   (!pb_.opt.untangle_keeps_valid || s.unproven <= cur_.unproven)
                              : better_quality(s, cur_, pb_.opt.min_gain) && star_valid();
     if (!ok) { x = old; return false; }
     cur_ = s;

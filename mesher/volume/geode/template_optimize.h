@@ -81,6 +81,10 @@ struct MinSjOptions {
   double tangle_delta = 0.1;  // Knupp's offset beta: Bernstein coefficients below delta * (edge
                               // length)^3 count in the tangle measure of a hex not proven valid
                               // (a large offset keeps untangling away from collapsed hexes)
+  // Untangling keeps a move only when it also leaves no more hexes of the star with a Bernstein
+  // coefficient <= 0 than before: the measure is a sum, and a move that lowers it can still fold
+  // a valid hex (thin template hexes at cone.brep's base rim, squashed below the base plane).
+  bool untangle_keeps_valid = false;
 };
 
 struct MinSjResult {
