@@ -99,14 +99,19 @@ ImproveOptions demanding() {
   return o;
 }
 
-TEST(Improve, UntanglesDisplacedInteriorNodes) {
-  const AnalyticCad cad = test::make_box(1, 1, 1);
+// box_mesh(6) with two interior nodes pushed past their neighbours: their hexes fold.
+Mesh folded_box(const AnalyticCad& cad) {
   const int n = 6;
   Mesh m = box_mesh(n, cad);
   const double h = 1.0 / n;
-  // Two interior nodes pushed past their neighbours: their hexes fold.
   m.nodes.set_point(node_id(n, 2, 2, 2), m.nodes.point(node_id(n, 2, 2, 2)) + Vec3(1.3, 1.1, 0.9) * h);
   m.nodes.set_point(node_id(n, 4, 3, 2), m.nodes.point(node_id(n, 4, 3, 2)) + Vec3(-1.2, 0.3, 0.6) * h);
+  return m;
+}
+
+TEST(Improve, UntanglesDisplacedInteriorNodes) {
+  const AnalyticCad cad = test::make_box(1, 1, 1);
+  Mesh m = folded_box(cad);
   ASSERT_GT(hex_quality(m).invalid, 0u);
   {  // default options: valid and above the default target
     Mesh d = m;
@@ -133,11 +138,7 @@ TEST(Improve, UntanglingThatKeepsValidHexesValidStillUntangles) {
   // The fold of UntanglesDisplacedInteriorNodes, with untangling moves that may not leave more
   // hexes of a star unproven (template_optimize.h untangle_keeps_valid, on in `geode mesh`).
   const AnalyticCad cad = test::make_box(1, 1, 1);
-  const int n = 6;
-  Mesh m = box_mesh(n, cad);
-  const double h = 1.0 / n;
-  m.nodes.set_point(node_id(n, 2, 2, 2), m.nodes.point(node_id(n, 2, 2, 2)) + Vec3(1.3, 1.1, 0.9) * h);
-  m.nodes.set_point(node_id(n, 4, 3, 2), m.nodes.point(node_id(n, 4, 3, 2)) + Vec3(-1.2, 0.3, 0.6) * h);
+  Mesh m = folded_box(cad);
   ImproveOptions o;
   o.optimizer.untangle_keeps_valid = true;
   o.max_rounds = 1;
