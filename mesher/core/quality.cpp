@@ -402,8 +402,6 @@ HexQuality hex_quality(const Mesh& mesh, const Context& ctx) {
   return q;
 }
 
-namespace {
-// Area of the bilinear quad, 2x2 Gauss on |x_s x x_t|.
 double quad_area(const std::array<Vec3, 4>& p) {
   const double g = 0.5 / std::sqrt(3.0);
   const double q[2] = {0.5 - g, 0.5 + g};
@@ -416,7 +414,6 @@ double quad_area(const std::array<Vec3, 4>& p) {
     }
   return a / 4.0;
 }
-}  // namespace
 
 QuadQuality quad_quality(const Mesh& mesh, const Context& ctx) {
   QuadQuality q;

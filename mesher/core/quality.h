@@ -30,6 +30,8 @@ std::array<double, 9> hex_scaled_jacobian_terms(const std::array<Vec3, 8>& p, do
 // length <= eps scores 0; the whole quad scores 0 when |normal| <= eps^2 (hexq.py's convention).
 double quad_scaled_jacobian(const std::array<Vec3, 4>& p);
 double quad_scaled_jacobian(const std::array<Vec3, 4>& p, double eps);
+// Area of the bilinear quad: |x_s x x_t| integrated by 2x2 Gauss (exact for a planar quad).
+double quad_area(const std::array<Vec3, 4>& p);
 // Minimum of the 8 corner Jacobian determinants (not scaled).
 double hex_min_corner_jacobian(const std::array<Vec3, 8>& p);
 bool hex_inverted(const std::array<Vec3, 8>& p);

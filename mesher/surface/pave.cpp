@@ -157,12 +157,6 @@ double face_area(const CadQuery& cad, const FaceBoundary& b) {
   return std::abs(uv_area) * jac / static_cast<double>(std::max<Index>(samples, 1));
 }
 
-// Area of a quad: its two triangles on the diagonal (0, 2), unsigned.
-double quad_area(const LocalMesh& lm, const LocalQuad& q) {
-  const Vec3 d = lm.p[q[2]] - lm.p[q[0]];
-  return 0.5 * (d.cross(lm.p[q[1]] - lm.p[q[0]]).norm() + d.cross(lm.p[q[3]] - lm.p[q[0]]).norm());
-}
-
 }  // namespace pave_detail
 
 using pave_detail::Paver;

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "mesher/core/quality.h"
 #include "mesher/surface/front_index.h"
 #include "mesher/surface/pave.h"
 #include "mesher/surface/pave_front.h"
@@ -30,9 +31,6 @@ struct Closure {
   Vec3 p, n;
   std::array<double, 2> uv{};
 };
-
-// Area of a quad: its two triangles on the diagonal (0, 2), unsigned.
-double quad_area(const LocalMesh& lm, const LocalQuad& q);
 
 // A direction in the tangent plane at node i: the unit vector toward x rotated by `turn` radians
 // about the normal (counter-clockwise seen from outside).
@@ -124,7 +122,7 @@ struct Paver {
   void emit(const LocalQuad& q) {
     const Index id = static_cast<Index>(lm.quads.size());
     lm.quads.push_back(q);
-    paved_area += quad_area(lm, q);
+    paved_area += quad_area({lm.p[q[0]], lm.p[q[1]], lm.p[q[2]], lm.p[q[3]]});
     for (Index i : q) {
       if (i >= static_cast<Index>(node_quads.size())) node_quads.resize(i + 1);
       if (node_quads[i].empty() || node_quads[i].back() != id) node_quads[i].push_back(id);

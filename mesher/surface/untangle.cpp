@@ -5,6 +5,7 @@
 #include <map>
 
 #include "mesher/surface/half_edges.h"
+#include "mesher/surface/hexagon_split.h"
 
 namespace geode::surface {
 namespace {
@@ -125,31 +126,17 @@ std::vector<Split> hexagon_splits() {
     out.push_back({{{h(s), h(s + 1), h(s + 2), kNew1}, {h(s + 2), h(s + 3), h(s + 4), kNew1},
                     {h(s + 4), h(s + 5), h(s), kNew1}},
                    {{0, 1, 2, 3, 4, 5}}});
-  for (int i = 0; i < 6; ++i)
-    out.push_back({{{h(i + 2), h(i + 3), h(i + 4), kNew1}, {h(i + 1), h(i + 2), kNew1, kNew2},
-                    {h(i), h(i + 1), kNew2, h(i + 5)}, {kNew2, kNew1, h(i + 4), h(i + 5)}},
+  // four_quad_split() of the hexagon read from position i + 1, with kNew2 next to h(i + 1) and
+  // kNew1 next to h(i + 2); listed from its third quad so the quads keep the order they had before
+  // that function was shared with split_flat_boundary.h (outputs stay byte-identical).
+  for (int i = 0; i < 6; ++i) {
+    const std::array<LocalQuad, 4> f = four_quad_split(
+        {h(i + 1), h(i + 2), h(i + 3), h(i + 4), h(i + 5), h(i)}, kNew2, kNew1);
+    out.push_back({{f[2], f[1], f[0], f[3]},
                    {{int(h(i + 2)), int(h(i + 3)), int(h(i + 4)), 0, 1, 2, 3, 4, 5},
                     {int(h(i)), int(h(i + 1)), int(h(i + 5)), 0, 1, 2, 3, 4, 5}}});
+  }
   return out;
-}
-
-// The hexagon of bad quad q1 and the quad q2 across its corner ka's edge (a, f, g, b, c, d for
-// q1 = (a, b, c, d), q2 = (b, a, f, g)); false when the edge is on the boundary or the hexagon
-// repeats a node.
-bool hexagon_of(const LocalMesh& lm,
-                const HalfEdges& half, Index q1,
-                int ka, Index& q2, std::array<Index, 6>& hx) {
-  const LocalQuad& A = lm.quads[q1];
-  const auto it = half.find({A[(ka + 1) % 4], A[ka]});
-  if (it == half.end() || it->second.first == q1) return false;
-  q2 = it->second.first;
-  const LocalQuad& B = lm.quads[q2];
-  const int kb = it->second.second;
-  hx = {A[ka], B[(kb + 2) % 4], B[(kb + 3) % 4], A[(ka + 1) % 4], A[(ka + 2) % 4], A[(ka + 3) % 4]};
-  for (int i = 0; i < 6; ++i)
-    for (int j = i + 1; j < 6; ++j)
-      if (lm.same(hx[i], hx[j])) return false;
-  return true;
 }
 
 // Replaces quads q1 and q2 of `lm` by the split of hexagon hx.
@@ -194,7 +181,7 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
     for (int ka = 0; ka < 4; ++ka) {
       Index q2 = kNone;
       std::array<Index, 6> hx;
-      if (!hexagon_of(lm, half, q1, ka, q2, hx)) continue;
+      if (!hexagon_across(lm, half, q1, ka, q2, hx)) continue;
       for (const Split& sp : splits) {
         LocalMesh trial = lm;
         const std::vector<Index> focus = apply_split(cad, trial, q1, q2, hx, sp);
