@@ -12,6 +12,18 @@ namespace {
 
 using surface::LocalMesh;
 
+// The one-plane CAD (face 0) every case here is drawn on, and an empty local mesh on that face.
+AnalyticCad plane_cad() {
+  AnalyticCad cad;
+  cad.faces.push_back({Surf::kPlane, 1.0, 0});
+  return cad;
+}
+LocalMesh plane_local_mesh() {
+  LocalMesh lm;
+  lm.face = 0;
+  return lm;
+}
+
 Index add(const AnalyticCad& cad, LocalMesh& lm, double x, double y, bool fixed) {
   return lm.add(cad.eval_face(0, x, y).p, {0, 0, 1}, x, y, fixed ? lm.size() + 1000 : kNone);
 }
@@ -22,10 +34,8 @@ Index add(const AnalyticCad& cad, LocalMesh& lm, double x, double y, bool fixed)
 // 23's paving did next to an acute corner. Untangling must find the four-quad split on two new
 // nodes, where each top edge has its own quad.
 TEST(Untangle, ResplitsARunOfThreeStraightBoundaryEdges) {
-  AnalyticCad cad;
-  cad.faces.push_back({Surf::kPlane, 1.0, 0});
-  LocalMesh lm;
-  lm.face = 0;
+  const AnalyticCad cad = plane_cad();
+  LocalMesh lm = plane_local_mesh();
   const Index b0 = add(cad, lm, 0, 0, true), b1 = add(cad, lm, 3, 0, true),
               t3 = add(cad, lm, 3, 1, true), t2 = add(cad, lm, 2, 1, true),
               t1 = add(cad, lm, 1, 1, true), t0 = add(cad, lm, 0, 1, true);
@@ -49,10 +59,8 @@ TEST(Untangle, ResplitsARunOfThreeStraightBoundaryEdges) {
 
 // A face whose worst quad is above UntangleOptions::below is left exactly as it was.
 TEST(Untangle, LeavesAGoodFaceAlone) {
-  AnalyticCad cad;
-  cad.faces.push_back({Surf::kPlane, 1.0, 0});
-  LocalMesh lm;
-  lm.face = 0;
+  const AnalyticCad cad = plane_cad();
+  LocalMesh lm = plane_local_mesh();
   const Index a = add(cad, lm, 0, 0, true), b = add(cad, lm, 1, 0, true),
               c = add(cad, lm, 1.2, 1, true), d = add(cad, lm, 0, 1, true);
   lm.quads = {{a, b, c, d}};
@@ -67,10 +75,8 @@ TEST(Untangle, LeavesAGoodFaceAlone) {
 // between paving variants): a quad with an edge 1e-5 of its longest is a triangle, whose plain
 // scaled Jacobian (the sine at each corner) is 0.707; the score puts it at or below 0.
 TEST(Untangle, ScoreSeesANearZeroEdge) {
-  AnalyticCad cad;
-  cad.faces.push_back({Surf::kPlane, 1.0, 0});
-  LocalMesh lm;
-  lm.face = 0;
+  const AnalyticCad cad = plane_cad();
+  LocalMesh lm = plane_local_mesh();
   const Index a = add(cad, lm, 0, 0, true), b = add(cad, lm, 1, 0, true),
               c = add(cad, lm, 1, 1, true), d = add(cad, lm, 1 - 1e-5, 1, true),
               e = add(cad, lm, 0, 1, true);
