@@ -230,12 +230,13 @@ void align_goals(const CadQuery& cad, const std::set<Expr>& eqs, IntervalProblem
 
 }  // namespace
 
-Index add_multisweep_constraints(const CadQuery& cad, Index volume, const VolumeRoute& r,
-                                 IntervalProblem& pb, const RouteOptions& opt) {
-  if (r.caps.empty()) return 0;
+Index add_multisweep_constraints(const CadQuery& cad, Index volume, const std::vector<Index>& caps,
+                                 const std::vector<Index>& side_faces, IntervalProblem& pb,
+                                 const RouteOptions& opt) {
+  if (caps.empty()) return 0;
   Graph g;
-  for (Index c : r.caps) g.cap[c] = -1;
-  for (Index f : r.side_faces) {
+  for (Index c : caps) g.cap[c] = -1;
+  for (Index f : side_faces) {
     const route::FaceCorners fc = route::face_corners(cad, f, opt.corners);
     if (!fc.four_sided()) return 0;
     Side s;
@@ -243,7 +244,7 @@ Index add_multisweep_constraints(const CadQuery& cad, Index volume, const Volume
       for (Index u : fc.side_uses(k)) s.curves[k].push_back(fc.loops[0].uses[u].curve);
     g.side[f] = s;
   }
-  orient(cad, volume, r.caps, g);
+  orient(cad, volume, caps, g);
   const std::size_t before = pb.faces.size();
   std::set<Expr> seen;
   level_equations(cad, g, pb, seen);

@@ -12,15 +12,19 @@
 // Each equation is one extra IntervalProblem::Face past the CAD faces, with no uses and sides[0] /
 // sides[2] the two sums (a curve listed k times has coefficient k).
 #pragma once
+#include <vector>
+
 #include "mesher/core/cad_query.h"
 #include "mesher/curve/intervals.h"
 #include "mesher/volume/route/classify_volume.h"
 
 namespace geode {
 
-// Appends the equations of route `r` (r.caps non-empty) of `volume` to pb.faces. Returns how
-// many were added.
-Index add_multisweep_constraints(const CadQuery& cad, Index volume, const VolumeRoute& r,
-                                 IntervalProblem& pb, const RouteOptions& opt = {});
+// Appends the equations of a multisweep of `volume` between `caps` (non-empty; a route's caps, or
+// a one-to-one sweep's source and target) through `side_faces` (a route's) to pb.faces. Returns
+// how many were added.
+Index add_multisweep_constraints(const CadQuery& cad, Index volume, const std::vector<Index>& caps,
+                                 const std::vector<Index>& side_faces, IntervalProblem& pb,
+                                 const RouteOptions& opt = {});
 
 }  // namespace geode

@@ -22,7 +22,7 @@ Index add_sweep_constraints(const CadQuery& cad, const std::vector<VolumeRoute>&
       ++added;
     }
     // A multisweep's level and loop equations, as extra rows past the CAD faces.
-    add_multisweep_constraints(cad, static_cast<Index>(v), r, pb, opt);
+    add_multisweep_constraints(cad, static_cast<Index>(v), r.caps, r.side_faces, pb, opt);
     // A one-to-one sweep from a source with holes (a tube): each loop of the source starts its own
     // ring of side faces, and the mapped sides tie the along curves only within a ring, so the
     // rings' layer counts are free of one another unless the level equations (both faces as
@@ -30,9 +30,8 @@ Index add_sweep_constraints(const CadQuery& cad, const std::vector<VolumeRoute>&
     // columns have different numbers of layers (62 and 60)", and the volume went to Geode.
     if (r.caps.empty() && !r.revolve && r.source != kNone && r.target != kNone &&
         cad.face_loops(r.source).size() > 1) {
-      VolumeRoute two = r;
-      two.caps = {r.source, r.target};
-      add_multisweep_constraints(cad, static_cast<Index>(v), two, pb, opt);
+      add_multisweep_constraints(cad, static_cast<Index>(v), {r.source, r.target}, r.side_faces, pb,
+                                 opt);
     }
     // A rotational sweep's caps: inner and outer arcs of one sector equal.
     if (r.revolve) route::add_revolve_constraints(cad, r.revolve_spec, pb);
