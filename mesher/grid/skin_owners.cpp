@@ -52,9 +52,39 @@ struct Sharp {
   std::vector<char> curve, vertex;
 };
 
+// The unit tangents, pointing away from `vertex`, of the curves flagged in `curve` that end there.
+std::vector<Vec3> tangents_from(const CadQuery& cad, const std::vector<char>& curve, Index vertex) {
+  std::vector<Vec3> t;
+  for (Index c : cad.curves_of_vertex(vertex)) {
+    if (!curve[c]) continue;
+    const auto ends = cad.vertices_of_curve(c);
+    const ParamRange r = cad.curve_range(c);
+    for (int e = 0; e < 2; ++e) {
+      if (ends[e] != vertex) continue;
+      const Vec3 d = cad.eval_curve(c, e == 0 ? r.lo : r.hi).d1;
+      if (d.norm() > 0) t.push_back((e == 0 ? 1.0 : -1.0) * d.normalized());
+    }
+  }
+  return t;
+}
+
+// A vertex of sharp curves is a corner to capture unless exactly two sharp curves end there and
+// continue each other within the sharp angle (tangents from the vertex nearer than that to
+// opposite). Such a vertex (a line running on tangentially into an arc on a flat face's rim, the
+// faces across the smooth curve through it tangent) is a smooth point of one sharp edge: a node
+// held there had to be a corner of the staircase, and its quad on the flat face was flat at it
+// (pump_housing: 12 of the 15 clusters of invalid hexes sat at such vertices, each with a pair of
+// curves at 180 degrees and a third, smooth curve at 90).
+bool sharp_corner(const CadQuery& cad, const std::vector<char>& curve, Index vertex, double cos_max) {
+  const std::vector<Vec3> t = tangents_from(cad, curve, vertex);
+  if (t.empty()) return false;
+  return t.size() != 2 || -t[0].dot(t[1]) < cos_max;
+}
+
 // A curve is sharp when it bounds one face only or three or more, or when the outward normals of
 // its two faces differ by more than `deg` at one of 7 points along it (projected onto each face); a
-// vertex is sharp when it bounds a sharp curve. Curves of `faces` only (the others stay 0).
+// vertex is sharp when it is a corner of the sharp curves (sharp_corner). Curves of `faces` only
+// (the others stay 0).
 Sharp sharp_entities(const CadQuery& cad, const std::vector<Index>& faces, double deg) {
   Sharp sh;
   sh.curve.assign(cad.num_curves(), 0);
@@ -75,11 +105,9 @@ Sharp sharp_entities(const CadQuery& cad, const std::vector<Index>& faces, doubl
       const Vec3 na = cad.eval_face(fs[0], a.u, a.v).normal, nb = cad.eval_face(fs[1], b.u, b.v).normal;
       sharp = na.dot(nb) < cos_max;
     }
-    if (!sharp) continue;
-    sh.curve[c] = 1;
-    for (Index v : cad.vertices_of_curve(c))
-      if (v != kNone) sh.vertex[v] = 1;
+    if (sharp) sh.curve[c] = 1;
   }
+  for (Index v : verts) sh.vertex[v] = sharp_corner(cad, sh.curve, v, cos_max);
   return sh;
 }
 
@@ -191,10 +219,21 @@ void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& par
 
 namespace {
 
-// True when node v lies on curve c: owned by it, or by one of its end vertices.
-bool on_curve(const Mesh& m, const CadQuery& cad, Index v, Index c) {
+// True when sharp curves a and b meet at a vertex that is no corner (sharp_corner): one edge of
+// the solid runs on from a into b.
+bool continues(const CadQuery& cad, const Sharp& sh, Index a, Index b) {
+  if (!sh.curve[a] || !sh.curve[b]) return false;
+  const auto ea = cad.vertices_of_curve(a), eb = cad.vertices_of_curve(b);
+  for (Index v : ea)
+    if (v != kNone && !sh.vertex[v] && (v == eb[0] || v == eb[1])) return true;
+  return false;
+}
+
+// True when node v lies on curve c: owned by it, by one of its end vertices, or by a curve that
+// continues it through a smooth vertex (a chain of nodes round that vertex is one edge chain).
+bool on_curve(const Mesh& m, const CadQuery& cad, const Sharp& sh, Index v, Index c) {
   const OwnerDim d = m.nodes.owner_dim[v];
-  if (d == OwnerDim::kCurve) return m.nodes.owner_id[v] == c;
+  if (d == OwnerDim::kCurve) return m.nodes.owner_id[v] == c || continues(cad, sh, m.nodes.owner_id[v], c);
   if (d != OwnerDim::kVertex) return false;
   const auto ends = cad.vertices_of_curve(c);
   return ends[0] == m.nodes.owner_id[v] || ends[1] == m.nodes.owner_id[v];
@@ -236,14 +275,14 @@ bool demote(Mesh& mesh, const SkinQuad& s, Index b, Index prev, Index next, Inde
 // F of C is folded: F lies on one side of C, and the quad's two other corners are on the two
 // sides of its diagonal. The one of them nearer C goes onto C's other face (demote). Found on
 // gmsh_part --hexes 8000, curve 58: a face-22 node 0.116 off the curve, both hexes on it inverted.
-Index demote_across_diagonal(Mesh& mesh, const SkinQuad& s, const CadQuery& cad,
+Index demote_across_diagonal(Mesh& mesh, const SkinQuad& s, const CadQuery& cad, const Sharp& sh,
                              std::vector<Index>& held) {
   const auto& od = mesh.nodes.owner_dim;
   const auto& oi = mesh.nodes.owner_id;
   for (int k = 0; k < 2; ++k) {
     const Index a = s.q[k], b = s.q[k + 1], c = s.q[(k + 2) % 4], d = s.q[(k + 3) % 4];
     const Index curve = od[a] == OwnerDim::kCurve ? oi[a] : od[c] == OwnerDim::kCurve ? oi[c] : kNone;
-    if (curve == kNone || !on_curve(mesh, cad, a, curve) || !on_curve(mesh, cad, c, curve)) continue;
+    if (curve == kNone || !on_curve(mesh, cad, sh, a, curve) || !on_curve(mesh, cad, sh, c, curve)) continue;
     if (od[b] != OwnerDim::kSurface || od[d] != OwnerDim::kSurface || oi[b] != oi[d]) continue;
     const std::vector<Index> fs = cad.faces_of_curve(curve);
     if (std::find(fs.begin(), fs.end(), oi[b]) == fs.end()) continue;
@@ -315,7 +354,7 @@ Index demote_flat_corner(Mesh& mesh, const SkinQuad& s, const CadQuery& cad, std
 // go onto the curve's other face (the quad then bends over the edge, as the neighbouring quads on
 // that face expect) and are held there. Returns the nodes moved.
 Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
-                            std::vector<Index>& held) {
+                            const Sharp& sh, std::vector<Index>& held) {
   Index moved = 0;
   for (const SkinQuad& s : skin) {
     if (s.face == kNone) continue;
@@ -323,7 +362,7 @@ Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const
       const Index a = s.q[(k + 3) % 4], b = s.q[k], c = s.q[(k + 1) % 4];
       const auto& od = mesh.nodes.owner_dim;
       const auto& oi = mesh.nodes.owner_id;
-      if (od[b] == OwnerDim::kCurve && on_curve(mesh, cad, a, oi[b]) && on_curve(mesh, cad, c, oi[b])) {
+      if (od[b] == OwnerDim::kCurve && on_curve(mesh, cad, sh, a, oi[b]) && on_curve(mesh, cad, sh, c, oi[b])) {
         if (demote(mesh, s, b, a, c, oi[b], cad)) { held.push_back(b); ++moved; }
       } else if (od[b] == OwnerDim::kVertex && od[a] == OwnerDim::kCurve && od[c] == OwnerDim::kCurve &&
                  oi[a] == oi[c]) {
@@ -334,7 +373,7 @@ Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const
         if (demote(mesh, s, x, b, s.q[(k + 2) % 4], curve, cad)) { held.push_back(x); ++moved; }
       }
     }
-    moved += demote_across_diagonal(mesh, s, cad, held);
+    moved += demote_across_diagonal(mesh, s, cad, sh, held);
   }
   return moved;
 }
@@ -568,7 +607,7 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
       mesh.nodes.set_owner(v, c.owner);
     }
   }
-  rep.demoted = demote_folded_corners(mesh, skin, cad, rep.held);
+  rep.demoted = demote_folded_corners(mesh, skin, cad, sh, rep.held);
   rep.vertices = static_cast<Index>(verts.size());
   for (Index vx : verts) rep.vertices_captured += held[vx];
   rep.curves = static_cast<Index>(curves.size());
