@@ -381,5 +381,79 @@ TEST(Grid, FlatCornerAtACurveNodeDemoted) {
   }
 }
 
+
+// A box L x W x D whose front face y = 0 is split by the line x = s into two coplanar faces: the
+// vertices (s, 0, 0) and (s, 0, D) end two sharp rim curves that continue each other (180 degrees)
+// and the smooth split line. They are no corners (skin_owners.cpp sharp_corner): no node holds
+// them, the rim chains run on through them, every node on a rim curve owns a rim curve.
+struct SplitBox {
+  test::AnalyticCad cad;
+  TriangulatedPart part;
+};
+SplitBox split_box(double L, double W, double D, double s) {
+  SplitBox b;
+  test::AnalyticCad& c = b.cad;
+  for (int i = 0; i < 8; ++i) c.add_vertex(Vec3((i & 1) ? L : 0.0, (i & 2) ? W : 0.0, (i & 4) ? D : 0.0));
+  const Index v8 = c.add_vertex(Vec3(s, 0, 0)), v9 = c.add_vertex(Vec3(s, 0, D));
+  for (int a = 0; a < 8; ++a)
+    for (int bit = 1; bit < 8; bit <<= 1)
+      if (!(a & bit) && !(bit == 1 && (a == 0 || a == 4))) c.add_line(a, a | bit);
+  c.add_line(0, v8); c.add_line(v8, 1); c.add_line(4, v9); c.add_line(v9, 5); c.add_line(v8, v9);
+  // Corners counter-clockwise about the outward normal.
+  const std::vector<std::vector<Index>> polys = {
+      {0, 2, 3, 1, v8}, {4, v9, 5, 7, 6}, {0, v8, v9, 4}, {v8, 1, 5, v9},
+      {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  std::vector<Index> fs;
+  b.part.points = c.verts;
+  for (const auto& poly : polys) {
+    const Index f = c.add_plane_polygon(poly);
+    fs.push_back(f);
+    for (std::size_t k = 1; k + 1 < poly.size(); ++k) {
+      const Vec3 &p0 = c.verts[poly[0]], &p1 = c.verts[poly[k]], &p2 = c.verts[poly[k + 1]];
+      if ((p1 - p0).cross(p2 - p0).norm() < 1e-12) continue;
+      b.part.triangles.push_back({poly[0], poly[k], poly[k + 1]});
+      b.part.triangle_face.push_back(f);
+    }
+  }
+  c.add_volume(fs);
+  return b;
+}
+
+TEST(Grid, VertexWhereTwoSharpCurvesContinueIsNoCorner) {
+  const double L = 3.3, W = 2.7, D = 2.1;
+  const SplitBox sb = split_box(L, W, D, 1.61);
+  ASSERT_NEAR(enclosed_volume(sb.part), L * W * D, 1e-12);
+  Block b;
+  b.id = 1;
+  b.volume = 0;
+  GridOptions o;
+  o.size = 0.5;
+  Mesh m;
+  GridReport r;
+  const Status s = overlay_grid_mesh({sb.part}, {b}, &sb.cad, o, m, &r);
+  ASSERT_NE(s.code, StatusCode::kBadInput) << s.message;
+  expect_valid(m);
+  EXPECT_EQ(r.skin.vertices, 8);  // the box corners, not the split's ends 8 and 9
+  EXPECT_EQ(r.skin.vertices_captured, 8);
+  for (Index v = 0; v < m.nodes.size(); ++v)
+    if (m.nodes.owner_dim[v] == OwnerDim::kVertex) {
+      EXPECT_LT(m.nodes.owner_id[v], 8);
+    }
+  // Every skin node on the front rims (y = 0, z = 0 or D) owns one of their four curves or a box
+  // corner.
+  const Index first_rim = static_cast<Index>(sb.cad.curves.size()) - 5;
+  Index on_rims = 0;
+  for (Index v = 0; v < m.nodes.size(); ++v) {
+    const Vec3 p = m.nodes.point(v);
+    if (std::abs(p.y()) > 1e-9 || (std::abs(p.z()) > 1e-9 && std::abs(p.z() - D) > 1e-9)) continue;
+    ++on_rims;
+    if (m.nodes.owner_dim[v] == OwnerDim::kVertex) continue;
+    EXPECT_EQ(m.nodes.owner_dim[v], OwnerDim::kCurve) << p.transpose();
+    EXPECT_GE(m.nodes.owner_id[v], first_rim);
+    EXPECT_LT(m.nodes.owner_id[v], first_rim + 4);
+  }
+  EXPECT_GT(on_rims, 2 * static_cast<Index>(L / 0.5));
+  EXPECT_GE(hex_quality(m).sj.min, 0.3);
+}
 }  // namespace
 }  // namespace geode
