@@ -35,13 +35,6 @@
 
 namespace geode {
 
-// ImproveOptions{} with revert_worse_rounds on.
-inline ImproveOptions grid_improve_defaults() {
-  ImproveOptions o;
-  o.revert_worse_rounds = true;
-  return o;
-}
-
 struct GridOptions {
   double size = 0.0;          // cell size h (model units); 0: from target_hexes
   Index target_hexes = 20000; // with size 0: h = cbrt(total part volume / target_hexes)
@@ -87,11 +80,13 @@ struct GridOptions {
   // from 72 to 64 (the plates' folded quads at the pins, 34 -> 4, are gone, but new ones appear
   // where the filled pin columns end, at the heads and the free ends; min -0.778 -> -0.978).
   bool fill_junction_notches = false;
-  // improve_hex_mesh's options; rounds that leave more hexes invalid than they found are undone
-  // (revert_worse_rounds, as in `geode mesh`): without it untangling slid skin nodes up to 18 cells
-  // along pump_housing's cylinders and ended with 54 invalid hexes and +6.7% volume, with it 24
-  // and +0.16% (default size).
-  ImproveOptions improve = grid_improve_defaults();
+  // improve_hex_mesh's options, those of `geode mesh` (improve.h mesh_improve_defaults): rounds
+  // that leave more hexes invalid than they found are undone (without it untangling slid skin
+  // nodes up to 18 cells along pump_housing's cylinders and ended with 54 invalid hexes and +6.7%
+  // volume, with it 24 and +0.16%, default size), and an untangling move may not fold a valid hex
+  // (default size: pump_housing 10 -> 9 invalid, as1_assembly 49 -> 48, screw min 0.2945 ->
+  // 0.3048; torus and gmsh_part min unchanged, 0.4001 and 0.3065).
+  ImproveOptions improve = mesh_improve_defaults(ImproveOptions{}.max_rounds);
 };
 
 struct GridReport {
