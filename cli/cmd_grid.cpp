@@ -39,7 +39,7 @@ struct GridArgs {
   bool no_features = false;   // STL input: skin nodes held on the nearest triangle instead
   int improve_rounds = ImproveOptions{}.max_rounds;
   bool refine = false;        // grid refinement at features under a cell
-  bool fill_notches = false;  // fill the notches of a staircase at a junction of three parts
+  bool no_fill_notches = false;  // leave the notches of a staircase at a junction of three parts
   GridFeatureOptions features;
 };
 
@@ -188,7 +188,7 @@ int run_grid(const GridArgs& a) {
   go.sharp_angle_deg = a.sharp_angle;
   go.improve.max_rounds = a.improve_rounds;
   go.refine_features = a.refine;
-  go.fill_junction_notches = a.fill_notches;
+  go.fill_junction_notches = !a.no_fill_notches;
   go.features = a.features;
   // A triangle surface gets its sharp edges and corners as curves and vertices (triangle_cad.h),
   // so they are captured like a CAD model's; --no-features holds every skin node on the nearest
@@ -261,8 +261,9 @@ void add_grid(CLI::App& app, Runner& run) {
               "CAD vertex node where they were placed through the improvement");
   c->add_flag("--hold-demoted", a->hold_demoted, "Hold the skin nodes moved off a curve where they "
               "were put (default: they slide on their face)");
-  c->add_flag("--fill-notches", a->fill_notches, "Fill the notches of a part's staircase where two "
-              "other parts (or a part and the outside) meet beside it (junction_notches.h; off by default)");
+  c->add_flag("--no-fill-notches", a->no_fill_notches, "Leave the notches of a part's staircase where "
+              "two other parts (or a part and the outside) meet beside it (default: they are filled, "
+              "junction_notches.h)");
   c->add_flag("--refine", a->refine, "3-refine the grid where a sharp CAD feature is smaller than "
               "a cell (short curves, curves closer than a cell) before the cut");
   c->add_option("--refine-rings", a->features.rings, "Cells grown round each feature cell before "

@@ -76,10 +76,11 @@ struct GridOptions {
   GridFeatureOptions features;
   // Fill the notches of a part's staircase where two other regions meet beside it, before the
   // manifold repair (junction_notches.h); it changes nothing where fewer than three parts meet.
-  // Off by default: on as1_assembly (default size) it fills 284 cells and the invalid hexes go
-  // from 72 to 64 (the plates' folded quads at the pins, 34 -> 4, are gone, but new ones appear
-  // where the filled pin columns end, at the heads and the free ends; min -0.778 -> -0.978).
-  bool fill_junction_notches = false;
+  // On by default: on as1_assembly (default size) the invalid hexes go from 48 to 32 (min -0.976
+  // -> -0.907). Measured before the corner rule (skin_owners.cpp sharp_corner) and geode mesh's
+  // improvement options it went 72 -> 64 (the plates' folded quads at the pins, 34 -> 4, gone, new
+  // ones where the filled pin columns end; min -0.778 -> -0.978), so it was off then.
+  bool fill_junction_notches = true;
   // improve_hex_mesh's options, those of `geode mesh` (improve.h mesh_improve_defaults): rounds
   // that leave more hexes invalid than they found are undone (without it untangling slid skin
   // nodes up to 18 cells along pump_housing's cylinders and ended with 54 invalid hexes and +6.7%
