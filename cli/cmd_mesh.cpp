@@ -242,6 +242,7 @@ nlohmann::json routes_json(const Run& r) {
     if (v.route.scheme != VolumeScheme::kGeode) {
       e["min_scaled_jacobian"] = v.toolbox.min_sj;
       e["mean_scaled_jacobian"] = v.toolbox.mean_sj;
+      e["invalid_from_surface"] = v.toolbox.invalid_from_surface;
     }
     out.push_back(e);
   }

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <filesystem>
 
+#include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
 #include "mesher/core/validate.h"
+#include "mesher/volume/map/check_hexes.h"
 #include "mesher/volume/route/classify_volume.h"
 #include "tests/volume_map/toolbox_fixture.h"
 
@@ -106,6 +108,46 @@ TEST(SweepVolume, MissingTargetOrSourceFace) {
     EXPECT_NEAR(hex_quality(out).volume, 60.0, 1e-9);
     EXPECT_TRUE(check_watertight(out).ok());
   }
+}
+
+// A source quad folded by the surface (as the 2 x 2 refinement of a thin quad beside a Geode
+// volume folds one, refine_surface.h): the hexes swept from it are invalid whatever the inner
+// nodes do, since the source nodes stay fixed. The sweep is kept (Ok, the invalid hexes counted
+// as inherited) for the improvement of the whole mesh with the CAD, not failed.
+TEST(SweepVolume, FoldedSourceQuadIsLeftToTheModelsImprovement) {
+  Nodes nodes;
+  std::vector<Quad> quads;
+  Mesh surface = box_surface(3, 3, 3, 1.0, nodes, quads);
+  // The source's interior node at (1, 1, 0) pulled towards the corner (0, 0, 0): the quad
+  // (0,0)-(1,0)-(1,1)-(0,1) becomes a dart, reflex at that node.
+  Index moved = kNone;
+  for (Index n = 0; n < surface.nodes.size(); ++n)
+    if ((surface.nodes.point(n) - Vec3(1, 1, 0)).norm() < 1e-12) moved = n;
+  ASSERT_NE(moved, kNone);
+  surface.nodes.set_point(moved, Vec3(0.2, 0.2, 0));
+  test::FacesOnlyCad cad(3);
+  Mesh out;
+  SweepReport rep;
+  const Status s = mesh_volume_sweep(cad, 0, 0, 1, surface, {}, out, &rep);
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_GT(rep.invalid, 0);
+  EXPECT_EQ(rep.inherited_invalid, rep.invalid);
+  EXPECT_EQ(rep.hexes, 27);
+  EXPECT_EQ(volume::invalid_on_folded_quads(out), rep.invalid);
+}
+
+// An inverted hex with no folded boundary quad is not inherited from the surface.
+TEST(SweepVolume, InvalidHexWithoutAFoldIsNotInherited) {
+  Mesh m;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 p((c == 1 || c == 2 || c == 5 || c == 6) ? 1 : 0, (c == 2 || c == 3 || c == 6 || c == 7) ? 1 : 0,
+                 c >= 4 ? 1 : 0);
+    m.nodes.add(p, {OwnerDim::kVolume, 0, 0.0, 0.0});
+  }
+  m.hexes.push_back({4, 5, 6, 7, 0, 1, 2, 3});  // upside down: inverted, its faces all square
+  m.hex_block.push_back(0);
+  for (const auto& f : kHexFaces) m.quads.push_back({m.hexes[0][f[0]], m.hexes[0][f[1]], m.hexes[0][f[2]], m.hexes[0][f[3]]});
+  EXPECT_EQ(volume::invalid_on_folded_quads(m), 0);
 }
 
 TEST(SweepVolume, UnmappedSidesFail) {

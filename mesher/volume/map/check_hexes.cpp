@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <limits>
+#include <set>
 #include <vector>
 
+#include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
 
 namespace geode::volume {
@@ -42,6 +44,33 @@ HexCheck check_hexes(const Mesh& mesh, Index first, const Context& ctx) {
   }
   r.mean_sj = sum / n;
   return r;
+}
+
+Index invalid_on_folded_quads(const Mesh& mesh, const Context& ctx) {
+  auto key = [](std::array<Index, 4> k) {
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::set<std::array<Index, 4>> folded;
+  for (const Quad& q : mesh.quads) {
+    std::array<Vec3, 4> p;
+    for (int c = 0; c < 4; ++c) p[c] = mesh.nodes.point(q[c]);
+    if (!(quad_scaled_jacobian(p) > 0.0)) folded.insert(key(q));
+  }
+  if (folded.empty()) return 0;
+  const Index n = mesh.num_hexes();
+  std::vector<char> on(n, 0);
+  tbb::task_arena arena(std::max(1, ctx.threads));
+  arena.execute([&] {
+    tbb::parallel_for(Index(0), n, [&](Index h) {
+      const Hex& x = mesh.hexes[h];
+      bool touches = false;
+      for (const auto& f : kHexFaces)
+        touches = touches || folded.count(key({x[f[0]], x[f[1]], x[f[2]], x[f[3]]})) > 0;
+      on[h] = touches && !hex_valid_exact(mesh.hex_points(h)) ? 1 : 0;
+    });
+  });
+  return static_cast<Index>(std::count(on.begin(), on.end(), 1));
 }
 
 bool improve_if_needed(Mesh& mesh, bool enabled, double below_sj, const ImproveOptions& opt,

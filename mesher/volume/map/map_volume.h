@@ -40,6 +40,7 @@ struct MapReport {
   Index new_nodes = 0;
   Index invalid = 0;                   // hexes failing hex_valid_exact
   Index first_invalid = kNone;
+  Index inherited_invalid = 0;         // of `invalid`, those on a folded surface quad (check_hexes.h)
   double min_sj = 0.0, mean_sj = 0.0;  // Verdict scaled Jacobian over the volume's hexes
   bool improved = false;               // improve_hex_mesh ran (figures above are after it)
   Index nodes_moved = 0;

@@ -23,6 +23,7 @@ struct ToolboxReport {
   SweepReport sweep;    // when scheme is kSweep
   Index hexes = 0;
   double min_sj = 0.0, mean_sj = 0.0;
+  Index invalid_from_surface = 0;  // hexes left invalid on a folded surface quad (check_hexes.h)
 };
 
 // `out` as mesh_volume_map / mesh_volume_sweep give it (surface nodes first, same ids). A Geode

@@ -34,6 +34,7 @@ struct SweepReport {
   Index new_nodes = 0;
   Index invalid = 0;                 // hexes failing hex_valid_exact
   Index first_invalid = kNone;
+  Index inherited_invalid = 0;         // of `invalid`, those on a folded surface quad (check_hexes.h)
   double min_sj = 0.0, mean_sj = 0.0;
   double max_residual_rel = 0.0;     // largest affine-fit residual on a layer's boundary,
                                      // relative to the source section's RMS radius
