@@ -162,10 +162,15 @@ Owner derive_owner(const std::vector<OwnerParent>& parents, const CadQuery& cad,
 namespace {
 
 // The best of the warm start, the warm-started projection and (when that is worse than the warm
-// start) a global projection.
-template <class Project>
+// start) a global projection. The warm start is a candidate only when `warm_on_entity` says it
+// lies on the bounded entity: on a face, the owner's interpolated (u, v) can fall outside the trim
+// (the centre of a 2H quad that spans a cusp between two boundary curves, gmsh_part.step face 23,
+// 0.245 off the face), and there the point on the untrimmed surface is nearer than any point of
+// the face but is not on it.
+template <class Project, class OnEntity>
 Projection keep_best(const Vec3& point, const Vec3& warm_p, double warm_u, double warm_v,
-                     const Project& project_hinted, const Project& project_global) {
+                     const Project& project_hinted, const Project& project_global,
+                     const OnEntity& warm_on_entity) {
   Projection warm;
   warm.ok = true;
   warm.p = warm_p;
@@ -177,7 +182,7 @@ Projection keep_best(const Vec3& point, const Vec3& warm_p, double warm_u, doubl
     Projection global = project_global();
     if (global.ok && (!best.ok || global.distance < best.distance)) best = global;
   }
-  if (!best.ok || best.distance > warm.distance) best = warm;
+  if (!best.ok || (best.distance > warm.distance && warm_on_entity())) best = warm;
   return best;
 }
 
@@ -195,16 +200,23 @@ ProjectedNode project_new_node(const Owner& owner, const Vec3& point, const CadQ
     const Projection p = keep_best(
         point, cad.eval_curve(c, owner.u).p, owner.u, 0.0,
         std::function<Projection()>([&] { return cad.project_to_curve(c, point, owner.u); }),
-        std::function<Projection()>([&] { return cad.project_to_curve(c, point); }));
+        std::function<Projection()>([&] { return cad.project_to_curve(c, point); }),
+        [] { return true; });  // an interpolated t within the curve's range is on the curve
     r.point = p.p;
     r.owner.u = p.u;
   } else if (owner.dim == OwnerDim::kSurface) {
     const Index f = owner.id;
     const std::array<double, 2> hint{owner.u, owner.v};
+    const Vec3 warm_p = cad.eval_face(f, owner.u, owner.v).p;
     const Projection p = keep_best(
-        point, cad.eval_face(f, owner.u, owner.v).p, owner.u, owner.v,
+        point, warm_p, owner.u, owner.v,
         std::function<Projection()>([&] { return cad.project_to_face(f, point, hint); }),
-        std::function<Projection()>([&] { return cad.project_to_face(f, point); }));
+        std::function<Projection()>([&] { return cad.project_to_face(f, point); }),
+        [&] {  // the warm point is its own nearest point of the face only inside the trim (the
+               // local projection is not enough: it can refuse a point already on the surface)
+          const Projection on = cad.project_to_face(f, warm_p, hint);
+          return on.ok && on.distance <= 1e-9 * (1.0 + warm_p.norm());
+        });
     r.point = p.p;
     r.owner.u = p.u;
     r.owner.v = p.v;

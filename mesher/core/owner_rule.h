@@ -43,7 +43,8 @@ struct ProjectedNode {
 // Snaps `point` onto `owner` (vertex: its point; curve, face: projection warm-started from the
 // owner's parameters). The warm result is kept only if it is no farther from `point` than the
 // owner's parameters evaluated (the warm start) is; otherwise a global search runs and the best of
-// the three is kept (Gmsh's rule, DESIGN.md).
+// the three is kept (Gmsh's rule, DESIGN.md). On a face the warm start counts only when it lies
+// inside the trim (project_to_face maps it onto itself).
 ProjectedNode project_new_node(const Owner& owner, const Vec3& point, const CadQuery& cad);
 
 }  // namespace geode

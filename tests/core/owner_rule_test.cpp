@@ -207,3 +207,65 @@ TEST(OwnerRule, PoleTakesUFromTheOtherParents) {
 
 }  // namespace
 }  // namespace geode
+
+namespace geode {
+namespace {
+
+// The plane z = 0 as one face, (u, v) = (x, y), trimmed to x >= 0: the untrimmed surface goes on
+// past the trim, as a planar CAD face's does.
+class HalfPlane : public CadQuery {
+ public:
+  Index num_vertices() const override { return 0; }
+  Index num_curves() const override { return 0; }
+  Index num_faces() const override { return 1; }
+  Index num_volumes() const override { return 1; }
+  Vec3 vertex_point(Index) const override { return Vec3::Zero(); }
+  ParamRange curve_range(Index) const override { return {}; }
+  CurveEval eval_curve(Index, double) const override { return {}; }
+  Projection project_to_curve(Index, const Vec3&, std::optional<double>) const override { return {}; }
+  std::array<ParamRange, 2> face_range(Index) const override {
+    return {ParamRange{0.0, 10.0, false, 0.0}, ParamRange{-10.0, 10.0, false, 0.0}};
+  }
+  FaceEval eval_face(Index, double u, double v) const override {
+    FaceEval e;
+    e.p = Vec3(u, v, 0);
+    e.du = Vec3(1, 0, 0);
+    e.dv = Vec3(0, 1, 0);
+    e.normal = Vec3(0, 0, 1);
+    return e;
+  }
+  // The nearest point of the trimmed face.
+  Projection project_to_face(Index, const Vec3& p, std::optional<std::array<double, 2>>) const override {
+    Projection r;
+    r.ok = true;
+    r.u = std::max(0.0, p.x());
+    r.v = p.y();
+    r.p = Vec3(r.u, r.v, 0);
+    r.distance = (r.p - p).norm();
+    return r;
+  }
+  std::array<double, 2> face_curvatures(Index, double, double) const override { return {0, 0}; }
+  std::vector<Index> curves_of_face(Index) const override { return {}; }
+  std::vector<Index> faces_of_volume(Index) const override { return {0}; }
+  std::vector<Index> faces_of_curve(Index) const override { return {}; }
+  std::array<Index, 2> vertices_of_curve(Index) const override { return {kNone, kNone}; }
+};
+
+// A face centre whose interpolated (u, v) is outside the trim (gmsh_part.step face 23: a 2H quad
+// across a cusp between two curves) lies on the untrimmed surface at distance 0 from the query,
+// nearer than any point of the face; it is not kept, the node goes onto the face.
+TEST(OwnerRule, WarmStartOutsideTheTrimIsNotKept) {
+  const HalfPlane cad;
+  const Owner o{OwnerDim::kSurface, 0, -0.2, 0.5};
+  const ProjectedNode r = project_new_node(o, Vec3(-0.2, 0.5, 0), cad);
+  EXPECT_NEAR(r.owner.u, 0.0, 1e-12);
+  EXPECT_NEAR(r.owner.v, 0.5, 1e-12);
+  EXPECT_NEAR(r.distance, 0.2, 1e-12);
+  // inside the trim the warm start is the answer, as before
+  const ProjectedNode in = project_new_node({OwnerDim::kSurface, 0, 0.3, 0.5}, Vec3(0.3, 0.5, 0), cad);
+  EXPECT_NEAR(in.owner.u, 0.3, 1e-12);
+  EXPECT_NEAR(in.distance, 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace geode
