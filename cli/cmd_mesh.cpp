@@ -51,6 +51,7 @@ struct MeshArgs {
   int threads = 1;
   double tet_timeout = 600.0;
   double necklace_thickness = 1.0;
+  double geode_max_angle = 25.0;  // degrees per 2H element of a Geode surface (size_field.h)
   int improve_rounds = 4;
   bool allow_invalid = false;
   OutputOptions out;  // --report, --order, --quiet
@@ -124,6 +125,9 @@ Status mesh_run_surface(const MeshArgs& a, const CadModel& cad, double H, StageC
   // A cone apex gets a 4-quad fan on a surface for Geode (apex_cap.h): paving's valence-2 apex
   // left the necklace invalid there (cone.brep, cone_ideas.igs).
   so.apex_fan = factor > 1.0;
+  // Curvature on a surface for Geode: its 2H elements are diced in two, and the diced nodes are
+  // projected onto the CAD, so the final boundary facets span half of this angle.
+  if (factor > 1.0) so.size.max_angle_deg = so.interval_build.max_angle_deg = a.geode_max_angle;
   // Proximity (size_field.h: a wall gets min_across elements across) stays at its default (2) on a
   // surface made at 2H, although it is diced 2 x 2 into the final mesh (4 hexes across a wall).
   // Geode's necklace is offset about one quad inward from every boundary quad (necklace_layer.h),
@@ -655,6 +659,9 @@ void add_mesh(CLI::App& app, Runner& run) {
                 "is stopped and the run fails with exit 3 (default 600)")->check(CLI::PositiveNumber);
   c->add_option("--necklace-thickness", a->necklace_thickness, "Geode: necklace thickness as a "
                 "fraction of the local boundary quad size (default 1.0)")->check(CLI::PositiveNumber);
+  c->add_option("--geode-max-angle", a->geode_max_angle, "Geode: curvature bound of the surface "
+                "made at 2H, degrees per 2H element (the final facets span half; default 25)")
+      ->check(CLI::PositiveNumber);
   c->add_option("--improve-rounds", a->improve_rounds, "Rounds of local smoothing/untangling "
                 "(improve.h; default 4)")->check(CLI::NonNegativeNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");

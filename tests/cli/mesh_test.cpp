@@ -5,6 +5,7 @@
 // failed run's JSON summary says why and lists its retries).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -112,3 +113,28 @@ TEST(MeshCli, PlasteringIsNotImplementedAndSaysSo) {
 }
 
 }  // namespace
+
+// --geode-max-angle bounds the angle a 2H element of a Geode volume's surface spans (its final
+// facets span half): at --size 10 the sample cylinder's r = 20 circles are curvature-limited, so
+// 10 degrees gives many more boundary quads than the default 25, and a smaller faceting volume
+// error. The JSON is written whether or not this unimproved mesh is valid.
+TEST(MeshCli, GeodeMaxAngleRefinesTheCurvedSurface) {
+  const std::string model = model_path(GEODE_SAMPLE_DIR, "cylinder.step");
+  const fs::path dir = geode::test::fresh_dir("mesh_geode_max_angle");
+  auto run = [&](const char* angle) {
+    const geode::test::RunResult r = geode::test::run_geode(
+        {"mesh", model, "--scheme", "geode", "--size", "10", "--improve-rounds", "0",
+         "--geode-max-angle", angle, "-o", (dir / "out.vtu").string(), "--json", "-", "--quiet"},
+        dir);
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
+    return r.out.empty() ? nlohmann::json() : nlohmann::json::parse(r.out);
+  };
+  const nlohmann::json coarse = run("25"), fine = run("10");
+  ASSERT_FALSE(coarse.is_null());
+  ASSERT_FALSE(fine.is_null());
+  const long q25 = coarse["geode"]["volumes"][0]["boundary_quads"].get<long>();
+  const long q10 = fine["geode"]["volumes"][0]["boundary_quads"].get<long>();
+  EXPECT_GT(q10, 2 * q25) << q25 << " " << q10;
+  EXPECT_LT(std::abs(fine["volume"]["rel_error"].get<double>()),
+            std::abs(coarse["volume"]["rel_error"].get<double>()));
+}
