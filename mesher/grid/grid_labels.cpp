@@ -28,6 +28,28 @@ GridSpec grid_around(const std::vector<TriangulatedPart>& parts, double h, int p
   return g;
 }
 
+namespace {
+
+// Where the +x ray through (y, z) crosses triangle (a, b, c): its abscissa and sign (+1 entering,
+// the outward normal towards -x). False when the ray misses it or the triangle is parallel to x.
+// The rule of cells_inside and points_inside alike.
+bool ray_hit(const Vec3& a, const Vec3& b, const Vec3& c, double y, double z, std::pair<double, int>& hit) {
+  const double nx = (b - a).cross(c - a).x();
+  if (nx == 0) return false;
+  // Signed areas of the (y, z) projection: the ray passes inside when all agree.
+  auto area = [&](const Vec3& p, const Vec3& q) {
+    return (q.y() - p.y()) * (z - p.z()) - (q.z() - p.z()) * (y - p.y());
+  };
+  const double wa = area(b, c), wb = area(c, a), wc = area(a, b);
+  if (!((wa >= 0 && wb >= 0 && wc >= 0) || (wa <= 0 && wb <= 0 && wc <= 0))) return false;
+  const double s = wa + wb + wc;
+  if (s == 0) return false;
+  hit = {(wa * a.x() + wb * b.x() + wc * c.x()) / s, nx < 0 ? 1 : -1};
+  return true;
+}
+
+}  // namespace
+
 std::vector<char> cells_inside(const GridSpec& g, const TriangulatedPart& part) {
   const int ny = g.cells[1], nz = g.cells[2];
   // Hits per row (j, k): abscissa and sign (+1 entering: outward normal towards -x).
@@ -40,21 +62,12 @@ std::vector<char> cells_inside(const GridSpec& g, const TriangulatedPart& part) 
     const int j1 = std::min(ny - 1, static_cast<int>(std::floor((y1 - g.origin.y()) / g.h - 0.5)));
     const int k0 = std::max(0, static_cast<int>(std::ceil((z0 - g.origin.z()) / g.h - 0.5)));
     const int k1 = std::min(nz - 1, static_cast<int>(std::floor((z1 - g.origin.z()) / g.h - 0.5)));
-    const double nx = (b - a).cross(c - a).x();
-    if (nx == 0) continue;
+    if ((b - a).cross(c - a).x() == 0) continue;
+    std::pair<double, int> hit;
     for (int k = k0; k <= k1; ++k)
       for (int j = j0; j <= j1; ++j) {
         const double y = g.origin.y() + (j + 0.5) * g.h, z = g.origin.z() + (k + 0.5) * g.h;
-        // Signed areas of the (y, z) projection: the row passes inside when all agree.
-        auto area = [&](const Vec3& p, const Vec3& q) {
-          return (q.y() - p.y()) * (z - p.z()) - (q.z() - p.z()) * (y - p.y());
-        };
-        const double wa = area(b, c), wb = area(c, a), wc = area(a, b);
-        if (!((wa >= 0 && wb >= 0 && wc >= 0) || (wa <= 0 && wb <= 0 && wc <= 0))) continue;
-        const double s = wa + wb + wc;
-        if (s == 0) continue;
-        const double x = (wa * a.x() + wb * b.x() + wc * c.x()) / s;
-        hits[j + static_cast<std::size_t>(ny) * k].push_back({x, nx < 0 ? 1 : -1});
+        if (ray_hit(a, b, c, y, z, hit)) hits[j + static_cast<std::size_t>(ny) * k].push_back(hit);
       }
   }
   std::vector<char> in(g.num_cells(), 0);
@@ -98,18 +111,9 @@ std::vector<char> points_inside(const TriangulatedPart& part, const std::vector<
     row.clear();
     for (Index i = tb.offsets[b]; i < tb.offsets[b + 1]; ++i) {
       const auto& t = part.triangles[tb.tris[i]];
-      const Vec3 &a = part.points[t[0]], &bb = part.points[t[1]], &c = part.points[t[2]];
-      const double nx = (bb - a).cross(c - a).x();
-      if (nx == 0) continue;
-      auto area = [&](const Vec3& p, const Vec3& r) {
-        return (r.y() - p.y()) * (x.z() - p.z()) - (r.z() - p.z()) * (x.y() - p.y());
-      };
-      const double wa = area(bb, c), wb = area(c, a), wc = area(a, bb);
-      if (!((wa >= 0 && wb >= 0 && wc >= 0) || (wa <= 0 && wb <= 0 && wc <= 0))) continue;
-      const double s = wa + wb + wc;
-      if (s == 0) continue;
-      const double hx = (wa * a.x() + wb * bb.x() + wc * c.x()) / s;
-      if (hx < x.x()) row.push_back({hx, nx < 0 ? 1 : -1});
+      std::pair<double, int> hit;
+      if (ray_hit(part.points[t[0]], part.points[t[1]], part.points[t[2]], x.y(), x.z(), hit) && hit.first < x.x())
+        row.push_back(hit);
     }
     std::sort(row.begin(), row.end());
     int wind = 0;
