@@ -171,15 +171,19 @@ Setting make_setting(const Mesh& mesh, Index first_new_hex, const std::vector<In
     s.source_index[sources[i]] = static_cast<Index>(i);
     s.at[sources[i]] -= displacement[i];
   }
-  const FaceTopology ft = build_faces(old, ctx);
+  // One face topology of the whole mesh. Its faces are ordered by their sorted nodes and take the
+  // corners of their lowest incident hex, so a face of an old hex (first incidence below
+  // first_new_hex) is the quad a topology of the old hexes alone would give, in the same order.
+  const FaceTopology ft = build_faces(mesh.hexes, ctx);
   std::vector<Quad> sheet, walls;
   for (Index f = 0; f < ft.num_faces(); ++f) {
     const Quad& q = ft.quads[f];
-    if (std::all_of(q.begin(), q.end(), [&](Index v) { return s.source_index[v] != kNone; }))
+    if (ft.inc_hex[ft.offsets[f]] < first_new_hex &&
+        std::all_of(q.begin(), q.end(), [&](Index v) { return s.source_index[v] != kNone; }))
       sheet.push_back(q);
   }
   s.on_boundary.assign(nn, 0);
-  const BoundaryFaces bf = boundary_faces(build_faces(mesh.hexes, ctx));
+  const BoundaryFaces bf = boundary_faces(ft);
   for (std::size_t i = 0; i < bf.quads.size(); ++i) {
     const Quad& q = bf.quads[i];
     for (Index v : q) s.on_boundary[v] = 1;
