@@ -201,6 +201,21 @@ TEST(SweepConstraints, SourceWithAHoleTiesBothRings) {
   EXPECT_EQ(along_groups(r, pb, cad.num_curves()), 1u);
 }
 
+// box_sphere_imprint.brep under --overlap subtract: volume 2 is the sphere outside the blocks
+// (three quarter disks shared with the block and the spherical face), whose faces are all caps.
+TEST(ClassifyVolume, AVolumeWithoutSideFacesIsNotAMultisweep) {
+  CadModel cad;
+  if (!load("box_sphere_imprint.brep", cad)) GTEST_SKIP() << "box_sphere_imprint.brep absent";
+  ImprintOptions io;
+  io.overlap = OverlapPolicy::kSubtract;
+  ImprintReport rep;
+  ASSERT_TRUE(cad.imprint_merge(io, rep).ok());
+  ASSERT_EQ(cad.num_volumes(), 3);
+  const VolumeRoute r = classify_volume(cad, 2);
+  EXPECT_EQ(r.scheme, VolumeScheme::kGeode) << r.reason;
+  EXPECT_NE(r.reason.find("no side faces"), std::string::npos) << r.reason;
+}
+
 TEST(ClassifyVolume, LBracketGoesToGeode) {
   CadModel cad;
   if (!load("l_bracket.stp", cad)) GTEST_SKIP() << "l_bracket.stp absent";

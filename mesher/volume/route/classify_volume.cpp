@@ -186,6 +186,11 @@ bool multisweepable(const std::vector<Index>& caps, const std::vector<route::Fac
     const std::set<Index> c = curves_of_uses(fc);
     cross.insert(c.begin(), c.end());
   }
+  // Without a side face nothing is swept: every face is a cap (box_sphere_imprint.brep's 7/8
+  // sphere, three quarter disks and the sphere, was routed "multisweep between 4 caps through 0
+  // side faces", failed on the mesh and cost `geode mesh` a whole surface and volume run before
+  // it went to Geode).
+  if (side.empty()) { r.reason = "no side faces: every face is a cap"; return false; }
   if (!propagate(side, cross, along, r.reason)) return false;
   r.caps = caps;
   fill(side, cross, along, r);
