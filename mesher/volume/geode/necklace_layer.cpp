@@ -223,18 +223,13 @@ void validity_rounds(const Mesh& b, const NecklaceLayerOptions& opt, const std::
   rep.crossing_tops = static_cast<Index>(crossing_tops(out.host).size());
 }
 
-// Does quad q have a reflex or inverted corner: a corner normal (its two edges' cross product)
-// pointing against the quad's mean normal (the sum of the four)? A dart-shaped or bow-tie quad.
+// Does quad q have a reflex or inverted corner (a dart-shaped or bow-tie quad)? Verdict's quad
+// scaled Jacobian (quality.h) signs each corner by the quad's mean normal, so it is <= 0 exactly
+// then (and on a degenerate quad, an edge or normal below its tolerance).
 bool quad_folded(const Mesh& m, const Quad& q) {
-  Vec3 c[4], n = Vec3::Zero();
-  for (int k = 0; k < 4; ++k) {
-    const Vec3 p = m.nodes.point(q[k]);
-    c[k] = (m.nodes.point(q[(k + 1) % 4]) - p).cross(m.nodes.point(q[(k + 3) % 4]) - p);
-    n += c[k];
-  }
-  for (const Vec3& ck : c)
-    if (!(ck.dot(n) > 0)) return true;
-  return false;
+  std::array<Vec3, 4> p;
+  for (int k = 0; k < 4; ++k) p[k] = m.nodes.point(q[k]);
+  return !(quad_scaled_jacobian(p) > 0);
 }
 
 // Ok, or kFailed naming what still fails after the rounds: crossing tops, or the invalid necklace
