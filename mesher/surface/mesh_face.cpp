@@ -177,6 +177,8 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
       rep.cleanup = surface::CleanupReport{};
     } else if (!s.ok()) {
       return s;
+    } else if (opt.repair.below >= -1 && worst_sj(lm) <= opt.repair.below && !ctx.stop()) {
+      surface::untangle_local_mesh(cad, lm, opt.smooth, opt.repair);
     }
   }
   rep.min_sj = std::numeric_limits<double>::infinity();

@@ -41,6 +41,16 @@ struct FaceMeshOptions {
   // A paved face whose worst quad after cleanup and smoothing is at or below untangle.below gets
   // untangle.h's line-search moves and swaps judged after smoothing (a below under -1 turns it off).
   surface::UntangleOptions untangle;
+  // The quality repair of a paved face whose worst quad is still at or below repair.below: the
+  // same moves and re-splits with the poor quads as their targets (untangle.h poor), kept only
+  // where the face gets better. Mapped and submapped faces keep their structure (sweep and map
+  // volumes need it). (below under -1 turns it off.)
+  surface::UntangleOptions repair = [] {
+    surface::UntangleOptions o;
+    o.below = 0.3;
+    o.poor = 0.3;
+    return o;
+  }();
 };
 
 struct FaceMeshReport {

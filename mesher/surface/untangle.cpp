@@ -18,25 +18,31 @@ double patch_min(const LocalMesh& lm, const NodeQuads& nq, Index i) {
 }
 
 // What a repair is judged by: the quads at or below UntangleOptions::flat (fewer is better), then
-// the worst quad.
+// those at or below UntangleOptions::poor, then the worst quad.
 struct Score {
-  std::size_t bad = 0;
+  std::size_t bad = 0, poor = 0;
   double worst = std::numeric_limits<double>::infinity();
   bool better_than(const Score& o) const {
-    return bad < o.bad || (bad == o.bad && worst > o.worst + 1e-12);
+    if (bad != o.bad) return bad < o.bad;
+    if (poor != o.poor) return poor < o.poor;
+    return worst > o.worst + 1e-12;
   }
 };
 
-Score score(const LocalMesh& lm, double flat) {
+Score score(const LocalMesh& lm, const UntangleOptions& opt) {
   Score s;
   for (const LocalQuad& q : lm.quads) {
     if (q[0] == kNone) continue;
     const double sj = guarded_quad_sj(lm, q);
     s.worst = std::min(s.worst, sj);
-    if (sj <= flat) ++s.bad;
+    if (sj <= opt.flat) ++s.bad;
+    if (sj <= opt.poor) ++s.poor;
   }
   return s;
 }
+
+// The quads step 2 re-splits: at or below flat, or poor when the quality repair is on.
+double swap_below(const UntangleOptions& opt) { return std::max(opt.flat, opt.poor); }
 
 // Moves free node i to the best point on the segments toward its patch's nodes, or to the mean of
 // its edge neighbours (header, step 1). Returns true when it moved.
@@ -169,11 +175,12 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
                int& moves) {
   std::vector<Index> bad;
   for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
-    if (lm.quads[q][0] != kNone && guarded_quad_sj(lm, lm.quads[q]) <= opt.flat) bad.push_back(q);
+    if (lm.quads[q][0] != kNone && guarded_quad_sj(lm, lm.quads[q]) <= swap_below(opt))
+      bad.push_back(q);
   int swaps = 0;
   static const std::vector<Split> splits = hexagon_splits();
   for (Index q1 : bad) {
-    if (lm.quads[q1][0] == kNone || guarded_quad_sj(lm, lm.quads[q1]) > opt.flat) continue;
+    if (lm.quads[q1][0] == kNone || guarded_quad_sj(lm, lm.quads[q1]) > swap_below(opt)) continue;
     const HalfEdges half = half_edges(lm);
     LocalMesh best;
     Score best_score = current;
@@ -186,7 +193,7 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
         LocalMesh trial = lm;
         const std::vector<Index> focus = apply_split(cad, trial, q1, q2, hx, sp);
         const int m = move_nodes(cad, trial, opt, &focus);
-        const Score s = score(trial, opt.flat);
+        const Score s = score(trial, opt);
         if (s.better_than(best_score)) {
           best_score = s;
           best = std::move(trial);
@@ -208,7 +215,7 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
 UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const SmoothOptions& smooth,
                                    const UntangleOptions& opt) {
   UntangleReport r;
-  Score current = score(lm, opt.flat);
+  Score current = score(lm, opt);
   if (current.worst > opt.below) {
     r.min_sj = current.worst;
     return r;
@@ -217,21 +224,21 @@ UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const Smo
   {
     LocalMesh trial = lm;
     const int m = move_nodes(cad, trial, opt);
-    const Score s = score(trial, opt.flat);
+    const Score s = score(trial, opt);
     if (s.better_than(current)) {
       lm = std::move(trial);
       current = s;
       r.moves += m;
     }
   }
-  for (int round = 0; round < opt.swap_rounds && current.worst <= opt.flat; ++round) {
+  for (int round = 0; round < opt.swap_rounds && current.worst <= swap_below(opt); ++round) {
     const int s = swap_round(cad, lm, opt, current, r.moves);
     r.swaps += s;
     if (s == 0) break;
   }
   LocalMesh trial = lm;
   smooth_local_mesh(cad, trial, smooth);
-  if (const Score s = score(trial, opt.flat); !current.better_than(s)) {
+  if (const Score s = score(trial, opt); !current.better_than(s)) {
     lm = std::move(trial);
     current = s;
   }

@@ -37,6 +37,13 @@ struct UntangleOptions {
   // re-split and counted as bad. Not 0: a quad with three nodes on one straight curve has a
   // 180-degree corner and a scaled Jacobian of 1e-14 by rounding (pump_housing.stp faces 10, 37, 45).
   double flat = 1e-9;
+  // Quality repair (off below -1): quads at or below this oriented scaled Jacobian are poor. The
+  // hexagon re-splits of step 2 are then tried on poor quads too, and a repair is judged by the
+  // quads at or below flat, then the poor quads, then the worst: the valence-forced poor quads a
+  // paved face keeps after smoothing (a quad with two boundary edges at a boundary node of 150 to
+  // 170 degrees scores the sine of that angle, 0.26 on pump_housing.stp face 2 at 2H = 23.9) are
+  // re-split where that gives the node the interior edge its angle asks for (Canann et al. 1998).
+  double poor = -2.0;
 };
 
 struct UntangleReport {

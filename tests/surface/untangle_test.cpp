@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "tests/surface/analytic_faces.h"
 
@@ -86,6 +87,37 @@ TEST(Untangle, ScoreSeesANearZeroEdge) {
   EXPECT_LE(surface::guarded_min_sj(lm), 0.0);
   lm.quads = {{a, b, c, e}};  // the unit square scores 1
   EXPECT_NEAR(surface::guarded_min_sj(lm), 1.0, 1e-12);
+}
+
+// A quad with two boundary edges at a boundary node of 165 degrees scores sin(165) = 0.26 whatever
+// its free node does (pump_housing.stp face 2 at 2H = 23.9 kept two such quads after paving and
+// smoothing). The flat-quad untangling leaves it (nothing at or below flat); with the quality
+// repair on (poor = 0.3) a re-split gives the node an interior edge and every quad passes 0.3.
+TEST(Untangle, QualityRepairGivesANearFlatBoundaryNodeAnInteriorEdge) {
+  const AnalyticCad cad = plane_cad();
+  LocalMesh lm = plane_local_mesh();
+  const double dip = std::tan(7.5 * M_PI / 180.0);  // the angle at b1 is 180 - 2 x 7.5 degrees
+  const Index b0 = add(cad, lm, 0, 0, true), b1 = add(cad, lm, 1, -dip, true),
+              b2 = add(cad, lm, 2, 0, true), t2 = add(cad, lm, 2, 1, true),
+              t1 = add(cad, lm, 1, 1, true), t0 = add(cad, lm, 0, 1, true),
+              c = add(cad, lm, 1, 0.5, false);
+  lm.quads = {{b0, b1, b2, c}, {b2, t2, t1, c}, {b0, c, t1, t0}};
+  ASSERT_LT(surface::guarded_min_sj(lm), 0.27);
+  surface::UntangleOptions off;
+  off.below = 0.3;  // the moves alone cannot open the corner at b1
+  LocalMesh moved = lm;
+  surface::untangle_local_mesh(cad, moved, {}, off);
+  EXPECT_LT(surface::guarded_min_sj(moved), 0.27);
+  surface::UntangleOptions on = off;
+  on.poor = 0.3;
+  const auto r = surface::untangle_local_mesh(cad, lm, {}, on);
+  EXPECT_GE(r.swaps, 1);
+  EXPECT_GT(surface::guarded_min_sj(lm), 0.3);
+  // b1 is in two quads now (an interior edge at it).
+  int at_b1 = 0;
+  for (const auto& q : lm.quads)
+    if (q[0] != kNone && std::find(q.begin(), q.end(), b1) != q.end()) ++at_b1;
+  EXPECT_GE(at_b1, 2);
 }
 
 }  // namespace
