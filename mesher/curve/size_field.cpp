@@ -118,11 +118,11 @@ Status build_size_field(const CadQuery& cad, const SizeOptions& opt, SizeField& 
                             "CAD volume");
   if (opt.gradation < 1.0)
     return Status::BadInput("size field: gradation must be >= 1");
-  const double h_min = H * std::clamp(opt.min_size_ratio, 0.0, 1.0);
   SizeSources src;
   Status st = size_sources(cad, opt, H, src, ctx);
   if (!st.ok()) return st;
-  out.build(std::move(src.points), std::move(src.sizes), H, h_min, opt.gradation);
+  const double floor = src.floor;
+  out.build(std::move(src.points), std::move(src.sizes), H, floor, opt.gradation);
   ctx.info("size field: H " + std::to_string(H) + ", " + std::to_string(out.num_sources()) +
            " sources");
   return st;

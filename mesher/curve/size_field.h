@@ -30,6 +30,13 @@ struct SizeOptions {
   double gradation = 1.3;
   // Floor: h >= min_size_ratio * H, so slivers and tiny curves cannot blow the mesh up.
   double min_size_ratio = 0.05;
+  // Except for a curve's curvature: its interval count is at least its turning / max_angle_deg
+  // (interval_problem.cpp) at any H, so its edges are about max_angle x radius even below the
+  // floor. Its curvature sources keep that size, down to this x the model's diagonal: the faces
+  // around it are then graded to the edges they get (pump_housing.stp at 2H = 98.7, floor 4.9: a
+  // hole of radius 3.5 with 16 edges of 1.4 sat among quads of 10 to 15, min SJ 0.12; at 2H = 790
+  // quads folded). The gradation limits what this adds to ~ log(H / h) rings per feature.
+  double curve_curvature_floor = 1e-3;
   // Face samples per parameter direction (curvature and wall thickness), boundary included.
   int face_samples = 7;
   // Curve polylines: at most this many points per curve.
@@ -42,6 +49,8 @@ class SizeField {
   // Uniform size H everywhere.
   explicit SizeField(double H) { build({}, {}, H, H, 1.0); }
   // Sources (points with sizes); sizes are clamped to [h_min, H], sources with h >= H dropped.
+  // (build_size_field passes the lowest floor, SizeSources::floor; the sources above it are
+  // floored by size_sources.)
   void build(std::vector<Vec3> points, std::vector<double> sizes, double H, double h_min,
              double gradation);
 

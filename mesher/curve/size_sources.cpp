@@ -311,11 +311,24 @@ Status size_sources(const CadQuery& cad, const SizeOptions& opt, double H, SizeS
   const double diag = lo.x() <= hi.x() ? (hi - lo).norm() : 1.0;
   const double tol = 1e-7 * std::max(diag, 1e-300);
 
+  const double h_min = H * std::clamp(opt.min_size_ratio, 0.0, 1.0);
+  out.floor = std::min(h_min, opt.curve_curvature_floor * diag);
+  const double angle = opt.max_angle_deg * kPi / 180.0;
   std::vector<CurvePolyline> pls;
   curve_sources(cad, opt, H, tol, ctx, pls);
-  for (const CurvePolyline& pl : pls)
-    for (std::size_t i = 0; i < pl.p.size(); ++i)
-      if (pl.h[i] < H) { out.points.push_back(pl.p[i]); out.sizes.push_back(pl.h[i]); }
+  for (Index c = 0; c < static_cast<Index>(pls.size()); ++c) {
+    const CurvePolyline& pl = pls[c];
+    for (std::size_t i = 0; i < pl.p.size(); ++i) {
+      if (!(pl.h[i] < H)) continue;
+      double h = std::max(pl.h[i], h_min);
+      // Below the floor only the curvature (SizeOptions::curve_curvature_floor).
+      if (pl.h[i] < h_min)
+        h = std::min(h, std::max(curve_curvature_size(cad.eval_curve(c, pl.t[i]), angle, H),
+                                 out.floor));
+      out.points.push_back(pl.p[i]);
+      out.sizes.push_back(h);
+    }
+  }
   if (ctx.stop()) return Status::Failed("size field: cancelled");
 
   const Index nf = cad.num_faces();
@@ -336,7 +349,7 @@ Status size_sources(const CadQuery& cad, const SizeOptions& opt, double H, SizeS
   }
   for (const FaceSamples& f : fs)
     for (const FaceSample& s : f.s)
-      if (s.h < H) { out.points.push_back(s.p); out.sizes.push_back(s.h); }
+      if (s.h < H) { out.points.push_back(s.p); out.sizes.push_back(std::max(s.h, h_min)); }
   return Status::Ok();
 }
 

@@ -12,7 +12,10 @@ namespace geode {
 
 struct SizeSources {
   std::vector<Vec3> points;
-  std::vector<double> sizes;  // model units, one per point, < H
+  std::vector<double> sizes;  // model units, one per point, < H, >= floor
+  // The smallest size of a source: curve curvature sources go down to min(min_size_ratio x H,
+  // curve_curvature_floor x the model's diagonal), all others to min_size_ratio x H.
+  double floor = 0.0;
 };
 
 // A curve's sample polyline: parameters ascending over the curve range, points and unit tangents.

@@ -97,6 +97,29 @@ TEST(SizeField, CurvatureGivesAtLeastTwoPiOverMaxAngle) {
   EXPECT_LE(sf.at(Vec3(r, 0, 1.5)), 20.0 * M_PI / 180.0 * r + 1e-12);
 }
 
+// At an H far above the model (the sizes `geode mesh --hexes N` tries on a part whose count has a
+// floor) the floor min_size_ratio x H (here 5) is coarser than the circles' edges, which their
+// turning sets at any H (16 edges of ~0.4). The curvature sources keep their size below that
+// floor (SizeOptions::curve_curvature_floor), so the lateral face is graded from the circles'
+// edges instead of being sized at the floor.
+TEST(SizeField, CurveCurvatureIsNotHiddenByTheFloor) {
+  const double r = 1.0;
+  const auto cyl = make_cylinder(r, 3.0);
+  SizeOptions so;
+  so.size = 100.0;
+  SizeField sf;
+  const IntervalResult res = intervals_for(cyl, so, sf);
+  const double curvature = 25.0 * M_PI / 180.0 * r;
+  EXPECT_GE(res.count[0], 15);  // 360 / 25
+  EXPECT_LE(sf.at(Vec3(r, 0, 0)), curvature + 1e-9);
+  EXPECT_LE(sf.at(Vec3(r, 0, 1.5)), curvature + 0.3 * 1.5 + 1e-9);
+  // Without it, the floor.
+  so.curve_curvature_floor = 10.0;  // x the diagonal (4.1): the floor is min_size_ratio x H
+  SizeField floored;
+  ASSERT_TRUE(build_size_field(cyl, so, floored, {}).ok());
+  EXPECT_NEAR(floored.at(Vec3(r, 0, 0)), 5.0, 1e-12);
+}
+
 TEST(SizeField, ThinSlabGetsTwoIntervalsAcross) {
   const double t = 0.2;
   const auto slab = make_box(5.0, 4.0, t);
