@@ -33,16 +33,21 @@ HexEdges hex_edges(const Hex8& p) {
           {p[4] - p[0], p[5] - p[1], p[6] - p[2], p[7] - p[3]}};
 }
 
-// det J of the trilinear map at (a, b, c): x_xi interpolates the xi edges bilinearly in (eta,
-// zeta), and likewise for the others.
+// The derivatives of the trilinear map: x_xi interpolates the xi edges bilinearly in (eta, zeta),
+// x_eta the eta edges in (xi, zeta), x_zeta the zeta edges in (xi, eta).
+Vec3 x_xi(const HexEdges& e, double b, double c) {
+  return (1 - b) * (1 - c) * e.u[0] + b * (1 - c) * e.u[1] + (1 - b) * c * e.u[2] + b * c * e.u[3];
+}
+Vec3 x_eta(const HexEdges& e, double a, double c) {
+  return (1 - a) * (1 - c) * e.v[0] + a * (1 - c) * e.v[1] + (1 - a) * c * e.v[2] + a * c * e.v[3];
+}
+Vec3 x_zeta(const HexEdges& e, double a, double b) {
+  return (1 - a) * (1 - b) * e.w[0] + a * (1 - b) * e.w[1] + a * b * e.w[2] + (1 - a) * b * e.w[3];
+}
+
+// det J of the trilinear map at (a, b, c).
 double det_from_edges(const HexEdges& e, double a, double b, double c) {
-  const Vec3 xu = (1 - b) * (1 - c) * e.u[0] + b * (1 - c) * e.u[1] + (1 - b) * c * e.u[2] +
-                  b * c * e.u[3];
-  const Vec3 xv = (1 - a) * (1 - c) * e.v[0] + a * (1 - c) * e.v[1] + (1 - a) * c * e.v[2] +
-                  a * c * e.v[3];
-  const Vec3 xw = (1 - a) * (1 - b) * e.w[0] + a * (1 - b) * e.w[1] + a * b * e.w[2] +
-                  (1 - a) * b * e.w[3];
-  return det3(xu, xv, xw);
+  return det3(x_xi(e, b, c), x_eta(e, a, c), x_zeta(e, a, b));
 }
 
 double bbox_diagonal(const Vec3* p, int n) {
@@ -166,11 +171,22 @@ double hex_jacobian_det(const Hex8& p, double xi, double eta, double zeta) {
 // c1 = 2 f(1/2) - (f(0) + f(1)) / 2: the inverse of the degree-2 Bernstein collocation matrix,
 // applied along each axis in turn. The half-point weights are exact in floating point.
 Coeffs hex_jacobian_bernstein(const Hex8& p) {
+  // Each derivative depends on two of the three coordinates, so the 27 values of det J need 9 of
+  // each (det_from_edges' expressions: the same bits, a third of the arithmetic; it is the hot
+  // path of the exact test in improve_hex_mesh).
   const HexEdges e = hex_edges(p);
+  std::array<Vec3, 9> xu, xv, xw;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      xu[i + 3 * j] = x_xi(e, 0.5 * i, 0.5 * j);    // (eta, zeta)
+      xv[i + 3 * j] = x_eta(e, 0.5 * i, 0.5 * j);   // (xi, zeta)
+      xw[i + 3 * j] = x_zeta(e, 0.5 * i, 0.5 * j);  // (xi, eta)
+    }
   Coeffs c;
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i) c[i + 3 * j + 9 * k] = det_from_edges(e, 0.5 * i, 0.5 * j, 0.5 * k);
+      for (int i = 0; i < 3; ++i)
+        c[i + 3 * j + 9 * k] = det3(xu[j + 3 * k], xv[i + 3 * k], xw[i + 3 * j]);
   for (int axis = 0; axis < 3; ++axis) {
     const int stride = axis == 0 ? 1 : axis == 1 ? 3 : 9;
     for (int a = 0; a < 3; ++a)

@@ -123,24 +123,27 @@ bool on_boundary(const std::vector<Hex>& hexes, const NodeHexes& star, Index n) 
   return false;
 }
 
-// How a node may move (improve.h, step 2).
-NodeMove node_move(const Mesh& mesh, const NodeHexes& star, Index n, const CadQuery* cad) {
-  const Nodes& nodes = mesh.nodes;
-  switch (nodes.owner_dim[n]) {
-    case OwnerDim::kVertex: return NodeMove::fixed();
-    case OwnerDim::kCurve:
-    case OwnerDim::kSurface: return cad ? cad_slide(*cad, nodes.owner(n)) : NodeMove::fixed();
-    case OwnerDim::kVolume:
-    case OwnerDim::kNone: break;
-  }
-  return on_boundary(mesh.hexes, star, n) ? NodeMove::fixed() : NodeMove::free();
-}
-
 struct RoundInput {
   const Mesh& mesh;
   const CadQuery* cad;
   const NodeHexes& star;
+  std::vector<signed char>& boundary;  // per node: on_boundary, once known (-1: not yet)
 };
+
+// How a node may move (improve.h, step 2). A volume node's boundary test is remembered: round 0's
+// patch covers most of a Geode mesh, and the later rounds' patches overlap it.
+NodeMove node_move(const RoundInput& in, Index n) {
+  const Nodes& nodes = in.mesh.nodes;
+  switch (nodes.owner_dim[n]) {
+    case OwnerDim::kVertex: return NodeMove::fixed();
+    case OwnerDim::kCurve:
+    case OwnerDim::kSurface: return in.cad ? cad_slide(*in.cad, nodes.owner(n)) : NodeMove::fixed();
+    case OwnerDim::kVolume:
+    case OwnerDim::kNone: break;
+  }
+  if (in.boundary[n] < 0) in.boundary[n] = on_boundary(in.mesh.hexes, in.star, n);
+  return in.boundary[n] ? NodeMove::fixed() : NodeMove::free();
+}
 
 // The movable nodes of a patch (every hex of the node in the patch), ascending, with their moves
 // as a table (optimize_nodes' second form: moves[0] is the free move shared by the volume nodes,
@@ -162,7 +165,7 @@ void patch_nodes(const RoundInput& in, const std::vector<Index>& patch, const st
     for (Index j = in.star.offsets[n]; j < in.star.offsets[n + 1] && inside; ++j)
       inside = mark[in.star.hexes[j]] == stamp;
     if (!inside) continue;
-    NodeMove m = node_move(in.mesh, in.star, n, in.cad);
+    NodeMove m = node_move(in, n);
     if (m.kind == NodeMove::Kind::kFixed) continue;
     nodes.push_back(n);
     if (m.kind == NodeMove::Kind::kFree) {
@@ -209,6 +212,7 @@ struct Work {
   std::vector<int> mark, node_mark, stall;  // per hex, node, hex
   std::vector<double> best;                 // per hex: the best HexState::key seen
   std::vector<char> seed_node;
+  std::vector<signed char> boundary;        // per node (RoundInput::boundary)
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   std::clock_t c0 = std::clock();
 
@@ -241,6 +245,7 @@ void setup(Work& w, ImproveReport& report) {
   w.stall.assign(nh, 0);
   w.best.resize(nh);
   w.seed_node.assign(nn, 0);
+  w.boundary.assign(nn, -1);
   for (Index h = 0; h < nh; ++h) {
     w.best[h] = w.state.key(h);
     report.invalid_before += !w.state.valid[h];
@@ -265,7 +270,7 @@ bool run_round(Work& w, int round, ImproveReport& report) {
   std::vector<NodeMove> moves;
   std::vector<Index> move_of;
   std::vector<char> active;
-  const RoundInput in{w.mesh, w.cad, w.star};
+  const RoundInput in{w.mesh, w.cad, w.star, w.boundary};
   patch_nodes(in, patch, w.mark, round, round > 0, w.seed_node, nodes, moves, move_of, active);
   for (Index h : seeds)
     for (Index n : hexes[h]) w.seed_node[n] = 0;

@@ -257,7 +257,8 @@ class Visitor {
     return s;
   }
 
-  // score(false) at the current position, through the cache.
+  // score(false) at the current position, through the cache; without the soft-min when the minimum
+  // is good enough (the visit then makes no trial, and most visits are such).
   LocalScore score_cached() {
     LocalScore s;
     double mn = std::numeric_limits<double>::infinity();
@@ -269,6 +270,7 @@ class Visitor {
       sj_[h - begin_] = pb_.cache_sj[*h];
       if (sj_[h - begin_] < mn) { mn = sj_[h - begin_]; min_at_ = h - begin_; }
     }
+    if (mn >= pb_.opt.good_enough) { s.min = mn; return s; }
     return soft_min(s, mn);
   }
 
