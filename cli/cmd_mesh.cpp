@@ -254,11 +254,12 @@ nlohmann::json routes_json(const Run& r) {
 }
 
 nlohmann::json checks_json(const CadModel& cad, const Mesh& mesh, const Context& ctx, bool& ok) {
-  const ConformityReport c = check_conformity(mesh, {}, ctx);
-  const WatertightReport w = check_watertight(mesh, ctx);
   CadCheckOptions co;
   co.bbox_diagonal = cad.bbox().diagonal();
-  const CadCheckReport d = check_cad(mesh, cad, co, ctx);
+  const MeshChecks m = check_mesh(mesh, cad, co, {}, ctx);
+  const ConformityReport& c = m.conformity;
+  const WatertightReport& w = m.watertight;
+  const CadCheckReport& d = m.cad;
   ok = c.ok() && w.ok() && d.ok() && d.max_distance <= 1e-6;
   return {{"conformity", {{"ok", c.ok()}, {"nonmanifold_faces", c.nonmanifold_faces},
                           {"orientation_mismatch", c.orientation_mismatch},

@@ -1,12 +1,15 @@
 // Derived topology by sorting 64-bit keys; see topology.h.
 #include "mesher/core/topology.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <utility>
 
+#include "mesher/core/face_incidences.h"
 #include "mesher/core/hex_table.h"
 
 namespace geode {
@@ -17,19 +20,28 @@ std::uint64_t pack(Index a, Index b) {
          static_cast<std::uint32_t>(b);
 }
 
-// One hex side: the face's node set as two 64-bit keys (sorted ids), then where it came from.
+// One hex side in the bucket of its lowest node: its other three nodes ascending, then where it
+// came from (6 hex + side).
 struct SideKey {
-  std::uint64_t hi, lo;
-  Index hex;
-  std::int8_t side;
+  Index b, c, d;
+  Index hs;
   bool operator<(const SideKey& o) const {
-    if (hi != o.hi) return hi < o.hi;
-    if (lo != o.lo) return lo < o.lo;
-    if (hex != o.hex) return hex < o.hex;
-    return side < o.side;
+    if (b != o.b) return b < o.b;
+    if (c != o.c) return c < o.c;
+    if (d != o.d) return d < o.d;
+    return hs < o.hs;
   }
-  bool same_face(const SideKey& o) const { return hi == o.hi && lo == o.lo; }
+  bool same_face(const SideKey& o) const { return b == o.b && c == o.c && d == o.d; }
 };
+
+// The node ids of side s of hex h, ascending (a sorting network of 5 compare-exchanges).
+std::array<Index, 4> sorted_side(const Hex& h, int s) {
+  std::array<Index, 4> q;
+  for (int k = 0; k < 4; ++k) q[k] = h[kHexFaces[s][k]];
+  auto cx = [&q](int i, int j) { if (q[j] < q[i]) std::swap(q[i], q[j]); };
+  cx(0, 1); cx(2, 3); cx(0, 2); cx(1, 3); cx(1, 2);
+  return q;
+}
 
 template <class It>
 void sort_keys(It begin, It end, const Context& ctx) {
@@ -40,38 +52,77 @@ void sort_keys(It begin, It end, const Context& ctx) {
 
 }  // namespace
 
-FaceTopology build_faces(const std::vector<Hex>& hexes, const Context& ctx) {
+// Faces ordered by their sorted node ids are the sides bucketed by their lowest node (a counting
+// sort, in hex order) and sorted within each bucket by the other three, then by 6 hex + side: the
+// order of one global sort of (node ids, hex, side), with 16 bytes per side instead of 24, and
+// buckets of a few dozen sides sorted independently (1 M hexes: 6 M sides).
+namespace {
+
+// build_faces, with the quads and hex_face arrays only when face_arrays.
+FaceTopology faces_of(const std::vector<Hex>& hexes, const Context& ctx, bool face_arrays) {
   const std::size_t n = hexes.size();
+  Index nodes = 0;
+  for (const Hex& h : hexes)
+    for (Index v : h) nodes = std::max(nodes, v + 1);
+  std::vector<Index> start(static_cast<std::size_t>(nodes) + 1, 0);
+  for (const Hex& h : hexes)
+    for (int s = 0; s < 6; ++s) ++start[sorted_side(h, s)[0] + 1];
+  for (Index v = 0; v < nodes; ++v) start[v + 1] += start[v];
   std::vector<SideKey> keys(6 * n);
-  for (std::size_t h = 0; h < n; ++h)
-    for (int s = 0; s < 6; ++s) {
-      std::array<Index, 4> q;
-      for (int k = 0; k < 4; ++k) q[k] = hexes[h][kHexFaces[s][k]];
-      std::sort(q.begin(), q.end());
-      keys[6 * h + s] = {pack(q[0], q[1]), pack(q[2], q[3]), static_cast<Index>(h),
-                         static_cast<std::int8_t>(s)};
-    }
-  sort_keys(keys.begin(), keys.end(), ctx);
+  {
+    std::vector<Index> fill(start.begin(), start.end() - 1);
+    for (std::size_t h = 0; h < n; ++h)
+      for (int s = 0; s < 6; ++s) {
+        const std::array<Index, 4> q = sorted_side(hexes[h], s);
+        keys[fill[q[0]]++] = {q[1], q[2], q[3], static_cast<Index>(6 * h + s)};
+      }
+  }
+  tbb::task_arena arena(std::max(1, ctx.threads));
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<Index>(0, nodes, 4096), [&](const tbb::blocked_range<Index>& r) {
+      for (Index v = r.begin(); v != r.end(); ++v)
+        if (start[v + 1] - start[v] > 1) std::sort(keys.begin() + start[v], keys.begin() + start[v + 1]);
+    });
+  });
 
   FaceTopology t;
   t.inc_hex.resize(keys.size());
   t.inc_side.resize(keys.size());
-  t.hex_face.resize(6 * n);
-  t.offsets.reserve(keys.size() / 2 + 2);
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    const SideKey& k = keys[i];
-    if (i == 0 || !k.same_face(keys[i - 1])) {
-      t.offsets.push_back(static_cast<Index>(i));
-      Quad q;
-      for (int c = 0; c < 4; ++c) q[c] = hexes[k.hex][kHexFaces[k.side][c]];
-      t.quads.push_back(q);
-    }
-    t.inc_hex[i] = k.hex;
-    t.inc_side[i] = k.side;
-    t.hex_face[6 * static_cast<std::size_t>(k.hex) + k.side] = t.num_faces() - 1;
+  if (face_arrays) {
+    t.hex_face.resize(6 * n);
+    t.quads.reserve(keys.size() / 2 + 1);
   }
+  t.offsets.reserve(keys.size() / 2 + 2);
+  for (Index v = 0; v < nodes; ++v)
+    for (Index i = start[v]; i < start[v + 1]; ++i) {
+      const SideKey& k = keys[i];
+      const Index hex = k.hs / 6;
+      const std::int8_t side = static_cast<std::int8_t>(k.hs % 6);
+      if (i == start[v] || !k.same_face(keys[i - 1])) {
+        t.offsets.push_back(i);
+        if (face_arrays) {
+          Quad q;
+          for (int c = 0; c < 4; ++c) q[c] = hexes[hex][kHexFaces[side][c]];
+          t.quads.push_back(q);
+        }
+      }
+      t.inc_hex[i] = hex;
+      t.inc_side[i] = side;
+      if (face_arrays)
+        t.hex_face[static_cast<std::size_t>(k.hs)] = static_cast<Index>(t.offsets.size()) - 1;
+    }
   t.offsets.push_back(static_cast<Index>(keys.size()));
   return t;
+}
+
+}  // namespace
+
+FaceTopology build_faces(const std::vector<Hex>& hexes, const Context& ctx) {
+  return faces_of(hexes, ctx, true);
+}
+
+FaceTopology build_face_incidences(const std::vector<Hex>& hexes, const Context& ctx) {
+  return faces_of(hexes, ctx, false);
 }
 
 std::vector<Index> hex_neighbours(const FaceTopology& t) {

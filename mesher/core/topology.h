@@ -2,7 +2,8 @@
 // (DESIGN.md "Mesh data"). Everything is built by sorting 64-bit keys, O(n log n), with ties
 // broken by element index so the result does not depend on the sort algorithm or thread count.
 // Sized for tens of millions of hexes: no per-face heap allocation; the face build needs about
-// 24 bytes per hex side (6 per hex) of scratch, the edge build 16 bytes per hex edge (12 per hex).
+// 16 bytes per hex side (6 per hex) and 8 per node of scratch, the edge build 16 bytes per hex edge
+// (12 per hex).
 #pragma once
 #include <array>
 #include <cstdint>

@@ -11,6 +11,7 @@
 #include <limits>
 #include <numeric>
 
+#include "mesher/core/face_incidences.h"
 #include "mesher/core/hex_table.h"
 #include "mesher/core/topology.h"
 
@@ -72,7 +73,8 @@ void check_face_pairs(const FaceTopology& t, const Mesh& mesh, ConformityReport&
     next = q[(k + 1) % 4];
     opp = q[(k + 2) % 4];
   };
-  for (Index f = 0; f < t.num_faces(); ++f) {
+  const Index faces = static_cast<Index>(t.offsets.size()) - 1;  // also of build_face_incidences
+  for (Index f = 0; f < faces; ++f) {
     const Index n = t.num_incidences(f);
     ++r.faces;
     if (n == 1) ++r.boundary_faces;
@@ -128,19 +130,27 @@ std::size_t count_duplicate_nodes(const Nodes& nodes, const std::vector<Index>& 
   std::sort(cells.begin(), cells.end());
   std::vector<Index> parent(nodes.size());
   std::iota(parent.begin(), parent.end(), 0);
-  for (const Cell& c : cells)
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const Cell probe{c.x + dx, c.y + dy, c.z + dz, std::numeric_limits<Index>::min()};
-          for (auto it = std::lower_bound(cells.begin(), cells.end(), probe);
-               it != cells.end() && it->x == probe.x && it->y == probe.y && it->z == probe.z; ++it) {
-            if (it->node <= c.node) continue;
-            if ((nodes.point(it->node) - nodes.point(c.node)).cwiseAbs().maxCoeff() > tol) continue;
-            const Index a = find_root(parent, it->node), b = find_root(parent, c.node);
-            parent[std::max(a, b)] = std::min(a, b);  // the root is the lowest index
-          }
-        }
+  auto join = [&](const Cell& c, const Cell& o) {
+    if ((nodes.point(o.node) - nodes.point(c.node)).cwiseAbs().maxCoeff() > tol) return;
+    const Index a = find_root(parent, o.node), b = find_root(parent, c.node);
+    parent[std::max(a, b)] = std::min(a, b);  // the root is the lowest index
+  };
+  // Every pair in neighbouring cells once: the cells after c in its own (x, y) column up to z + 1
+  // (contiguous in the sorted order), and the cells z - 1 .. z + 1 of the four columns after it
+  // (one search each; a column's cells are contiguous too). The clusters depend only on the pairs.
+  constexpr int kAhead[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const Cell& c = cells[i];
+    for (std::size_t j = i + 1;
+         j < cells.size() && cells[j].x == c.x && cells[j].y == c.y && cells[j].z <= c.z + 1; ++j)
+      join(c, cells[j]);
+    for (const auto& d : kAhead) {
+      const Cell probe{c.x + d[0], c.y + d[1], c.z - 1, std::numeric_limits<Index>::min()};
+      for (auto it = std::lower_bound(cells.begin(), cells.end(), probe);
+           it != cells.end() && it->x == probe.x && it->y == probe.y && it->z <= c.z + 1; ++it)
+        join(c, *it);
+    }
+  }
   std::size_t count = 0;
   Index lowest = kNone;
   for (Index i : which)
@@ -152,12 +162,10 @@ std::size_t count_duplicate_nodes(const Nodes& nodes, const std::vector<Index>& 
   return count;
 }
 
-ConformityReport check_conformity(const Mesh& mesh, const ConformityOptions& options,
-                                  const Context& ctx) {
-  ConformityReport r;
-  if (bad_indices(mesh, r)) return r;
-  check_hex_sets(mesh, r);
-  check_face_pairs(build_faces(mesh.hexes, ctx), mesh, r);
+namespace {
+
+// Unused nodes, and duplicates among the used ones.
+void check_nodes(const Mesh& mesh, const ConformityOptions& options, ConformityReport& r) {
   std::vector<char> used(mesh.nodes.size(), 0);
   for (const Hex& h : mesh.hexes)
     for (Index v : h) used[v] = 1;
@@ -176,6 +184,17 @@ ConformityReport check_conformity(const Mesh& mesh, const ConformityOptions& opt
     r.duplicate_nodes = count_duplicate_nodes(mesh.nodes, which,
                                               options.duplicate_tol * (hi - lo).norm(),
                                               &r.first_duplicate_node);
+}
+
+}  // namespace
+
+ConformityReport check_conformity(const Mesh& mesh, const ConformityOptions& options,
+                                  const Context& ctx) {
+  ConformityReport r;
+  if (bad_indices(mesh, r)) return r;
+  check_hex_sets(mesh, r);
+  check_face_pairs(build_faces(mesh.hexes, ctx), mesh, r);
+  check_nodes(mesh, options, r);
   return r;
 }
 
@@ -238,9 +257,7 @@ double cad_distance(const Nodes& nodes, Index i, const CadQuery& cad,
   return pr.ok ? (pr.p - p).norm() : -1.0;
 }
 
-std::vector<Index> boundary_node_list(const Mesh& mesh) {
-  const std::vector<Quad> quads =
-      mesh.hexes.empty() ? mesh.quads : boundary_faces(build_faces(mesh.hexes)).quads;
+std::vector<Index> boundary_node_list(const std::vector<Quad>& quads) {
   std::vector<Index> nodes;
   nodes.reserve(4 * quads.size());
   for (const Quad& q : quads) nodes.insert(nodes.end(), q.begin(), q.end());
@@ -260,10 +277,9 @@ void for_each_index(std::size_t n, const Context& ctx, const Body& body) {
   });
 }
 
-}  // namespace
-
-CadCheckReport check_cad(const Mesh& mesh, const CadQuery& cad, const CadCheckOptions& options,
-                         const Context& ctx) {
+// check_cad with the boundary quads given (the hexes' boundary faces, or mesh.quads).
+CadCheckReport check_cad_on(const Mesh& mesh, const std::vector<Quad>& boundary, const CadQuery& cad,
+                            const CadCheckOptions& options, const Context& ctx) {
   CadCheckReport r;
   const Nodes& nodes = mesh.nodes;
   const Index n = nodes.size();
@@ -288,7 +304,7 @@ CadCheckReport check_cad(const Mesh& mesh, const CadQuery& cad, const CadCheckOp
   std::vector<Index> faces = options.faces;
   if (faces.empty())
     for (Index f = 0; f < cad.num_faces(); ++f) faces.push_back(f);
-  const std::vector<Index> bnd = boundary_node_list(mesh);
+  const std::vector<Index> bnd = boundary_node_list(boundary);
   std::vector<double> dist(bnd.size());
   for_each_index(bnd.size(), ctx, [&](std::size_t k) { dist[k] = cad_distance(nodes, bnd[k], cad, faces); });
   double sum = 0.0;
@@ -305,6 +321,38 @@ CadCheckReport check_cad(const Mesh& mesh, const CadQuery& cad, const CadCheckOp
     }
   }
   r.mean_distance = r.boundary_nodes ? sum / diag / static_cast<double>(r.boundary_nodes) : 0.0;
+  return r;
+}
+
+}  // namespace
+
+CadCheckReport check_cad(const Mesh& mesh, const CadQuery& cad, const CadCheckOptions& options,
+                         const Context& ctx) {
+  return check_cad_on(mesh, mesh.hexes.empty() ? mesh.quads : boundary_faces(build_faces(mesh.hexes, ctx)).quads,
+                      cad, options, ctx);
+}
+
+MeshChecks check_mesh(const Mesh& mesh, const CadQuery& cad, const CadCheckOptions& cad_options,
+                      const ConformityOptions& options, const Context& ctx) {
+  MeshChecks r;
+  std::vector<Quad> boundary;
+  if (!bad_indices(mesh, r.conformity)) {
+    {
+      const FaceTopology t = build_face_incidences(mesh.hexes, ctx);
+      check_face_pairs(t, mesh, r.conformity);
+      for (std::size_t f = 0; f + 1 < t.offsets.size(); ++f) {  // boundary_faces' quads
+        if (t.num_incidences(static_cast<Index>(f)) != 1) continue;
+        const Index i = t.offsets[f];
+        Quad q;
+        for (int c = 0; c < 4; ++c) q[c] = mesh.hexes[t.inc_hex[i]][kHexFaces[t.inc_side[i]][c]];
+        boundary.push_back(q);
+      }
+    }
+    check_hex_sets(mesh, r.conformity);
+    check_nodes(mesh, options, r.conformity);
+    r.watertight = check_watertight(boundary);
+  }
+  r.cad = check_cad_on(mesh, mesh.hexes.empty() ? mesh.quads : boundary, cad, cad_options, ctx);
   return r;
 }
 

@@ -97,4 +97,15 @@ struct CadCheckReport {
 CadCheckReport check_cad(const Mesh& mesh, const CadQuery& cad, const CadCheckOptions& options = {},
                          const Context& ctx = {});
 
+// check_conformity, check_watertight and check_cad of a hex mesh with one face topology, built
+// once and freed before the CAD check (each of the three built its own: at 913,752 hexes a build
+// took ~1.5 s and ~270 MB, and the third one set the peak memory of `geode mesh`).
+struct MeshChecks {
+  ConformityReport conformity;
+  WatertightReport watertight;  // of the hexes' boundary; empty when a hex has a bad node index
+  CadCheckReport cad;
+};
+MeshChecks check_mesh(const Mesh& mesh, const CadQuery& cad, const CadCheckOptions& cad_options,
+                      const ConformityOptions& options = {}, const Context& ctx = {});
+
 }  // namespace geode

@@ -10,6 +10,7 @@
 
 #include "mesher/core/hex_table.h"
 #include "mesher/core/owner_rule.h"
+#include "mesher/core/spatial_order.h"
 #include "mesher/volume/geode/trilinear.h"
 
 namespace geode {
@@ -133,15 +134,18 @@ Status dice_tets(const AssembleInput& in, Mesh& out, Maps& maps) {
   const Index np = static_cast<Index>(tm.points.size() / 3);
   const Index nsurf = static_cast<Index>(vs.host_node.size());
   const Owner vol{OwnerDim::kVolume, in.volume, 0, 0};
+  auto tet_point = [&](Index p) { return Vec3(tm.points[3 * p], tm.points[3 * p + 1], tm.points[3 * p + 2]); };
   std::vector<Index> pt(np);
-  for (Index p = 0; p < np; ++p) {
-    if (p < nsurf) {
-      pt[p] = maps.host_to_out[vs.host_node[p]];
-      if (pt[p] == kNone) return Status::BadInput("geode assembly: a void point is no necklace node");
-    } else {
-      pt[p] = out.nodes.add({tm.points[3 * p], tm.points[3 * p + 1], tm.points[3 * p + 2]}, vol);
-    }
+  for (Index p = 0; p < nsurf && p < np; ++p) {
+    pt[p] = maps.host_to_out[vs.host_node[p]];
+    if (pt[p] == kNone) return Status::BadInput("geode assembly: a void point is no necklace node");
   }
+  // TetGen's interior points and its tets in Morton order (spatial_order.h), so that the diced
+  // hexes and their new nodes are numbered near their neighbours: TetGen's own order scatters
+  // them over the whole void, and the improvement's node stars then miss the cache.
+  std::vector<Vec3> inner;
+  for (Index p = nsurf; p < np; ++p) inner.push_back(tet_point(p));
+  for (Index k : morton_order(inner)) pt[nsurf + k] = out.nodes.add(inner[k], vol);
   auto edge_node = [&](Index a, Index b) {
     auto [it, fresh] = maps.edge.try_emplace(edge_key(a, b), kNone);
     if (fresh) it->second = out.nodes.add(0.5 * (out.nodes.point(a) + out.nodes.point(b)), vol);
@@ -154,7 +158,10 @@ Status dice_tets(const AssembleInput& in, Mesh& out, Maps& maps) {
     return it->second;
   };
   const Index ntet = static_cast<Index>(tm.tets.size() / 4);
-  for (Index t = 0; t < ntet; ++t) {
+  std::vector<Vec3> centre(ntet, Vec3::Zero());
+  for (Index t = 0; t < ntet; ++t)
+    for (int k = 0; k < 4; ++k) centre[t] += 0.25 * tet_point(tm.tets[4 * t + k]);
+  for (Index t : morton_order(centre)) {
     std::array<Index, 4> v;
     for (int k = 0; k < 4; ++k) v[k] = pt[tm.tets[4 * t + k]];
     const Vec3 p0 = out.nodes.point(v[0]);

@@ -42,8 +42,9 @@ struct AssembleReport {
   double max_projection_move = 0; // largest |projected - interpolated| (model units)
 };
 
-// Builds `out`: nodes (the filled necklace's, then TetGen's interior points, then the tet
-// dicing's), hexes (the templates in necklace order, then 4 per tet in tet order), one block
+// Builds `out`: nodes (the filled necklace's, then TetGen's interior points in Morton order, then
+// the tet dicing's), hexes (the templates in necklace order, then 4 per tet, the tets in Morton
+// order of their centroids: spatial_order.h), one block
 // (id 1, the volume), and a side set per CAD face (the template bottoms). kBadInput when a void
 // edge or triangle of a tet is missing from the templates' tops (inconsistent inputs).
 Status assemble_geode_mesh(const AssembleInput& in, const CadQuery* cad, Mesh& out,
