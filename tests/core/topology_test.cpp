@@ -1,10 +1,13 @@
 #include "mesher/core/topology.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <set>
 
+#include "mesher/core/face_incidences.h"
 #include "tests/core/test_meshes.h"
 
 namespace geode {
@@ -126,6 +129,42 @@ TEST(Topology, SameResultAtAnyThreadCount) {
   const EdgeTopology c = build_edges(m.hexes, one), d = build_edges(m.hexes, two);
   EXPECT_EQ(c.edges, d.edges);
   EXPECT_EQ(c.hex_edge, d.hex_edge);
+}
+
+// The documented order, whatever the build does inside: faces ascending by their sorted node ids,
+// each face's incidences ascending by (hex, side); here with node ids shuffled so that a hex's
+// lowest node is not its corner 0.
+TEST(Topology, FacesInSortedNodeOrder) {
+  Mesh m = test::grid_mesh(6, 5, 4);
+  const Index nn = m.nodes.size();
+  std::vector<Index> perm(nn);
+  for (Index i = 0; i < nn; ++i) perm[i] = (i * 37) % nn;  // nn = 7 * 6 * 5 = 210, coprime to 37
+  for (Hex& h : m.hexes)
+    for (Index& v : h) v = perm[v];
+  const FaceTopology f = build_faces(m.hexes);
+  auto sorted = [](Quad q) { std::sort(q.begin(), q.end()); return q; };
+  for (Index k = 1; k < f.num_faces(); ++k) EXPECT_LT(sorted(f.quads[k - 1]), sorted(f.quads[k]));
+  for (Index k = 0; k < f.num_faces(); ++k)
+    for (Index i = f.offsets[k] + 1; i < f.offsets[k + 1]; ++i)
+      EXPECT_LT(std::make_pair(f.inc_hex[i - 1], f.inc_side[i - 1]),
+                std::make_pair(f.inc_hex[i], f.inc_side[i]));
+  for (Index h = 0; h < m.num_hexes(); ++h)
+    for (int s = 0; s < 6; ++s) {
+      const Index face = f.hex_face[6 * h + s];
+      Quad q;
+      for (int c = 0; c < 4; ++c) q[c] = m.hexes[h][kHexFaces[s][c]];
+      EXPECT_EQ(sorted(q), sorted(f.quads[face]));
+    }
+}
+
+TEST(Topology, FaceIncidencesAreThoseOfBuildFaces) {
+  const Mesh m = test::grid_mesh(7, 6, 5, 0.1, 3);
+  const FaceTopology a = build_faces(m.hexes), b = build_face_incidences(m.hexes);
+  EXPECT_EQ(a.offsets, b.offsets);
+  EXPECT_EQ(a.inc_hex, b.inc_hex);
+  EXPECT_EQ(a.inc_side, b.inc_side);
+  EXPECT_TRUE(b.quads.empty());
+  EXPECT_TRUE(b.hex_face.empty());
 }
 
 }  // namespace
