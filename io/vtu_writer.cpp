@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,17 +39,23 @@ bool little_endian() {
   return b == 1;
 }
 
-// One DataArray of the appended block; `bytes` is its raw little-endian payload.
+// One DataArray of the appended block; `bytes` is its raw little-endian payload, or, when `make`
+// is set, the payload of `size` bytes that make() returns when the array is written (the large
+// geometry arrays are made one at a time, after the header: made up front they were 135 MB at
+// 913,752 hexes, and they set the process's peak memory in the write).
 struct Array {
   std::string type;  // VTK type name
   std::string name;
   int components = 1;
   std::string bytes;
+  std::function<std::string()> make;
+  std::size_t size = 0;
+  std::size_t byte_count() const { return make ? size : bytes.size(); }
 };
 
 template <class T>
 Array make_array(const char* type, std::string name, const std::vector<T>& v, int comps = 1) {
-  Array a{type, std::move(name), comps, std::string(v.size() * sizeof(T), '\0')};
+  Array a{type, std::move(name), comps, std::string(v.size() * sizeof(T), '\0'), {}, 0};
   if (!v.empty()) std::memcpy(a.bytes.data(), v.data(), a.bytes.size());
   return a;
 }
@@ -94,10 +101,10 @@ void declare(std::string& xml, const std::vector<Array>& arrays, std::uint64_t& 
     if (a.components != 1) xml += " NumberOfComponents=\"" + std::to_string(a.components) + "\"";
     if (field_data) {
       std::size_t item = a.type == "UInt8" ? 1 : a.type == "Int32" ? 4 : 8;
-      xml += " NumberOfTuples=\"" + std::to_string(a.bytes.size() / item / a.components) + "\"";
+      xml += " NumberOfTuples=\"" + std::to_string(a.byte_count() / item / a.components) + "\"";
     }
     xml += " format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
-    offset += (8 + a.bytes.size() + 2) / 3 * 4;  // base64 length of header + data
+    offset += (8 + a.byte_count() + 2) / 3 * 4;  // base64 length of header + data
   }
 }
 
@@ -172,49 +179,68 @@ std::vector<Array> cell_arrays(const Mesh& mesh, const WriteOptions& opt) {
   return c;
 }
 
+// Little-endian bytes of a T, appended to s.
+template <class T>
+void append_bytes(std::string& s, T v) {
+  s.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+// The points, connectivity, offsets and types, each made when it is written (Array::make).
 std::vector<Array> geometry_arrays(const Mesh& mesh, const WriteOptions& opt, Array& points) {
   const Nodes& nd = mesh.nodes;
-  std::vector<double> xyz(3 * static_cast<std::size_t>(nd.size()));
-  for (Index i = 0; i < nd.size(); ++i) {
-    xyz[3 * i] = nd.x[i];
-    xyz[3 * i + 1] = nd.y[i];
-    xyz[3 * i + 2] = nd.z[i];
-  }
-  points = make_array("Float64", "Points", xyz, 3);
-  std::vector<std::int64_t> offsets;
-  std::vector<std::uint8_t> types;
+  points = {"Float64", "Points", 3, std::string(), [&nd] {
+              std::string b;
+              b.reserve(24 * static_cast<std::size_t>(nd.size()));
+              for (Index i = 0; i < nd.size(); ++i) {
+                append_bytes(b, nd.x[i]);
+                append_bytes(b, nd.y[i]);
+                append_bytes(b, nd.z[i]);
+              }
+              return b;
+            }, 24 * static_cast<std::size_t>(nd.size())};
   const bool o2 = opt.order2 != nullptr;
-  // The connectivity straight into its array's bytes (a vector and its copy were 2 x 58 MB at
-  // 913,752 hexes).
-  Array conn{"Int64", "connectivity", 1, std::string()};
-  conn.bytes.reserve(8 * ((o2 ? 20 : 8) * mesh.hexes.size() + (o2 ? 8 : 4) * mesh.quads.size()));
-  std::int64_t count = 0;
-  auto add = [&](const std::vector<Index>& el) {
-    for (Index v : el) {
-      const std::int64_t w = v;
-      conn.bytes.append(reinterpret_cast<const char*>(&w), 8);
-    }
-    count += static_cast<std::int64_t>(el.size());
-    offsets.push_back(count);
-  };
-  std::vector<Index> el;
-  for (Index h = 0; h < mesh.num_hexes(); ++h) {
-    hex_nodes(mesh, opt.order2, h, kVtkHex20, el);
-    add(el);
-    types.push_back(o2 ? 25 : 12);  // VTK_QUADRATIC_HEXAHEDRON, VTK_HEXAHEDRON
-  }
-  for (Index q = 0; q < mesh.num_quads(); ++q) {
-    quad_nodes(mesh, opt.order2, q, el);
-    add(el);
-    types.push_back(o2 ? 23 : 9);  // VTK_QUADRATIC_QUAD, VTK_QUAD
-  }
-  return {std::move(conn), make_array("Int64", "offsets", offsets),
-          make_array("UInt8", "types", types)};
+  const std::size_t nh = mesh.hexes.size(), nq = mesh.quads.size();
+  const std::size_t ch = o2 ? 20 : 8, cq = o2 ? 8 : 4;  // corners of a hex, of a quad
+  Array conn{"Int64", "connectivity", 1, std::string(), [&mesh, &opt] {
+               std::string b;
+               std::vector<Index> el;
+               for (Index h = 0; h < mesh.num_hexes(); ++h) {
+                 hex_nodes(mesh, opt.order2, h, kVtkHex20, el);
+                 for (Index v : el) append_bytes(b, static_cast<std::int64_t>(v));
+               }
+               for (Index q = 0; q < mesh.num_quads(); ++q) {
+                 quad_nodes(mesh, opt.order2, q, el);
+                 for (Index v : el) append_bytes(b, static_cast<std::int64_t>(v));
+               }
+               return b;
+             }, 8 * (ch * nh + cq * nq)};
+  Array offsets{"Int64", "offsets", 1, std::string(), [nh, nq, ch, cq] {
+                  std::string b;
+                  std::int64_t count = 0;
+                  for (std::size_t e = 0; e < nh + nq; ++e)
+                    append_bytes(b, count += static_cast<std::int64_t>(e < nh ? ch : cq));
+                  return b;
+                }, 8 * (nh + nq)};
+  Array types{"UInt8", "types", 1, std::string(), [nh, nq, o2] {
+                // VTK_QUADRATIC_HEXAHEDRON, VTK_HEXAHEDRON; VTK_QUADRATIC_QUAD, VTK_QUAD
+                std::string b(nh, static_cast<char>(o2 ? 25 : 12));
+                b.append(nq, static_cast<char>(o2 ? 23 : 9));
+                return b;
+              }, nh + nq};
+  std::vector<Array> cells;
+  cells.push_back(std::move(conn));
+  cells.push_back(std::move(offsets));
+  cells.push_back(std::move(types));
+  return cells;
 }
 
 // Writes base64(UInt64 byte count, then a.bytes) to f in chunks of 3 * 2^16 bytes (so only the
 // last chunk is padded), then frees a.bytes. False on a write error.
 bool append_base64(Array& a, std::FILE* f) {
+  if (a.make) {
+    a.bytes = a.make();
+    if (a.bytes.size() != a.size) return false;  // the header declared another length
+  }
   const std::uint64_t n = a.bytes.size();
   std::string chunk(reinterpret_cast<const char*>(&n), 8), text;
   constexpr std::size_t kChunk = 3 * 65536;
