@@ -40,6 +40,7 @@ struct GridArgs {
   int improve_rounds = ImproveOptions{}.max_rounds;
   bool refine = false;        // grid refinement at features under a cell
   bool no_fill_notches = false;  // leave the notches of a staircase at a junction of three parts
+  bool fill_notches = false;     // --fill-notches (hidden): the default since 65eeda3; ignored
   GridFeatureOptions features;
 };
 
@@ -264,6 +265,9 @@ void add_grid(CLI::App& app, Runner& run) {
   c->add_flag("--no-fill-notches", a->no_fill_notches, "Leave the notches of a part's staircase where "
               "two other parts (or a part and the outside) meet beside it (default: they are filled, "
               "junction_notches.h)");
+  // The opt-in before 65eeda3 made filling the default, accepted (hidden) so that old command
+  // lines still run; it changes nothing (--no-fill-notches beside it still leaves the notches).
+  c->add_flag("--fill-notches", a->fill_notches, "Fill the notches (the default)")->group("");
   c->add_flag("--refine", a->refine, "3-refine the grid where a sharp CAD feature is smaller than "
               "a cell (short curves, curves closer than a cell) before the cut");
   c->add_option("--refine-rings", a->features.rings, "Cells grown round each feature cell before "

@@ -60,4 +60,20 @@ TEST(CliGrid, StlBoxCreasesCaptured) {
   EXPECT_LT(std::abs(j["volume"]["rel_error"].get<double>()), 0.01);
 }
 
+// --fill-notches was the opt-in before filling became the default (65eeda3); old command lines
+// that pass it still run.
+TEST(CliGrid, FillNotchesIsStillAccepted) {
+  std::vector<geode::Vec3> p;
+  for (int k = 0; k < 8; ++k) p.emplace_back(3.0 * (k & 1), 2.0 * (k >> 1 & 1), 1.5 * (k >> 2 & 1));
+  const std::vector<std::array<geode::Index, 3>> t = {
+      {0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+      {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  const std::string stl = ::testing::TempDir() + "geode_grid_fill.stl";
+  ASSERT_TRUE(geode::write_stl(stl, p, t).ok());
+  const std::string out = ::testing::TempDir() + "geode_grid_fill.vtu";
+  const std::string cmd = std::string(GEODE_EXE) + " grid " + stl + " -o " + out +
+                          " --size 0.5 --fill-notches 2>/dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
 }  // namespace
