@@ -61,17 +61,20 @@ struct GridOptions {
   // held where they were placed through the improvement: untangling otherwise slides such a node
   // along its curve onto the vertex (pump_housing: 17 of 24 invalid hexes had an edge of
   // 0.01-0.07 there; the node had been placed 1.5-3 from the vertex). Off by default: measured on
-  // pump_housing at the default size, the collapsed edges are gone but 26 hexes stay invalid
-  // (24 without), stretched to 2-3.5 cells round the same vertices.
+  // pump_housing at the default size on d29bf62, before the corner rule (skin_owners.cpp
+  // sharp_corner, 77aedf0) and the notch filling by default, the collapsed edges are gone but 26
+  // hexes stay invalid (24 without), stretched to 2-3.5 cells round the same vertices.
   bool hold_vertex_neighbours = false;
   // CAD curves whose faces' normals differ by more than this (degrees) are captured (skin_owners.h).
   double sharp_angle_deg = 30.0;
   // With a CAD: 3-refine the grid near sharp CAD features smaller than a cell before the cut
   // (grid_features.h, grid_refine.h); features.sharp_angle_deg is taken from sharp_angle_deg.
-  // Off by default: on pump_housing at the default size it gives 110,849 hexes and 33 invalid
-  // (short curves only, --refine-proximity 0: 44,098 and 32) against 31,588 and 24 unrefined; the
-  // invalid hexes stay at the CAD vertices of short curves, where the improvement, not the cell
-  // size, leaves them (a slab thinner than a cell is meshed valid: GridRefine tests).
+  // Off by default: on pump_housing at the default size it gives 110,849 hexes and 11 invalid
+  // against 9 unrefined (README issue-8 row: 65eeda3, d3dfbb1; on d29bf62, before the corner
+  // rule: 33 invalid, short curves only with --refine-proximity 0 44,098 hexes and 32, against
+  // 31,588 and 24 unrefined); the invalid hexes stay at the CAD vertices of short curves, where
+  // the improvement, not the cell size, leaves them (a slab thinner than a cell is meshed valid:
+  // GridRefine tests).
   bool refine_features = false;
   GridFeatureOptions features;
   // Fill the notches of a part's staircase where two other regions meet beside it, before the

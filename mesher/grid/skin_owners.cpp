@@ -47,7 +47,8 @@ Candidate project(const CadQuery& cad, OwnerDim dim, Index id, const Vec3& x) {
   return c;
 }
 
-// The curves (and their vertices) where the faces meet at a sharp angle.
+// The curves where the faces meet at a sharp angle, and the corners of those curves (the CAD
+// vertices that are a corner by sharp_corner, not every vertex of a sharp curve).
 struct Sharp {
   std::vector<char> curve, vertex;
 };

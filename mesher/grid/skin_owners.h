@@ -29,7 +29,10 @@ struct SkinOwnerReport {
   Index projection_failures = 0;
   Index demoted = 0;  // curve nodes moved onto a face: a quad had two edges on their curve
   std::vector<Index> held;  // those nodes, to be held where they are by the improvement
-  Index vertices = 0, vertices_captured = 0;   // sharp CAD vertices of the labelled faces
+  // The corners of the sharp curves of the labelled faces (CAD vertices, but not one where just
+  // two sharp curves continue each other: own_skin_nodes), and those held by a node. The JSON
+  // summary's keys keep the older names cad_vertices and vertices_captured.
+  Index vertices = 0, vertices_captured = 0;
   Index curves = 0, curves_captured = 0;       // sharp CAD curves of the labelled faces, owned by a node
   Index smooth_curves = 0;                     // curves of the labelled faces left to the faces
 };
