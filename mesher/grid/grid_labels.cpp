@@ -33,7 +33,8 @@ namespace {
 // Where the +x ray through (y, z) crosses triangle (a, b, c): its abscissa and sign (+1 entering,
 // the outward normal towards -x). False when the ray misses it or the triangle is parallel to x.
 // The rule of cells_inside and points_inside alike.
-bool ray_hit(const Vec3& a, const Vec3& b, const Vec3& c, double y, double z, std::pair<double, int>& hit) {
+bool ray_hit(const Vec3& a, const Vec3& b, const Vec3& c, double y, double z,
+             std::pair<double, int>& hit) {
   const double nx = (b - a).cross(c - a).x();
   if (nx == 0) return false;
   // Signed areas of the (y, z) projection: the ray passes inside when all agree.
@@ -52,7 +53,7 @@ bool ray_hit(const Vec3& a, const Vec3& b, const Vec3& c, double y, double z, st
 
 std::vector<char> cells_inside(const GridSpec& g, const TriangulatedPart& part) {
   const int ny = g.cells[1], nz = g.cells[2];
-  // Hits per row (j, k): abscissa and sign (+1 entering: outward normal towards -x).
+  // Hits per row (j, k), as ray_hit gives them.
   std::vector<std::vector<std::pair<double, int>>> hits(static_cast<std::size_t>(ny) * nz);
   for (const auto& t : part.triangles) {
     const Vec3 &a = part.points[t[0]], &b = part.points[t[1]], &c = part.points[t[2]];
@@ -62,6 +63,7 @@ std::vector<char> cells_inside(const GridSpec& g, const TriangulatedPart& part) 
     const int j1 = std::min(ny - 1, static_cast<int>(std::floor((y1 - g.origin.y()) / g.h - 0.5)));
     const int k0 = std::max(0, static_cast<int>(std::ceil((z0 - g.origin.z()) / g.h - 0.5)));
     const int k1 = std::min(nz - 1, static_cast<int>(std::floor((z1 - g.origin.z()) / g.h - 0.5)));
+    // A triangle parallel to x is hit by no ray (ray_hit's own test): skip its (j, k) loop.
     if ((b - a).cross(c - a).x() == 0) continue;
     std::pair<double, int> hit;
     for (int k = k0; k <= k1; ++k)
@@ -112,7 +114,8 @@ std::vector<char> points_inside(const TriangulatedPart& part, const std::vector<
     for (Index i = tb.offsets[b]; i < tb.offsets[b + 1]; ++i) {
       const auto& t = part.triangles[tb.tris[i]];
       std::pair<double, int> hit;
-      if (ray_hit(part.points[t[0]], part.points[t[1]], part.points[t[2]], x.y(), x.z(), hit) && hit.first < x.x())
+      if (ray_hit(part.points[t[0]], part.points[t[1]], part.points[t[2]], x.y(), x.z(), hit) &&
+          hit.first < x.x())
         row.push_back(hit);
     }
     std::sort(row.begin(), row.end());
