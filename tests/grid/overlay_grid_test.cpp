@@ -435,6 +435,16 @@ TEST(Grid, VertexWhereTwoSharpCurvesContinueIsNoCorner) {
   expect_valid(m);
   EXPECT_EQ(r.skin.vertices, 8);  // the box corners, not the split's ends 8 and 9
   EXPECT_EQ(r.skin.vertices_captured, 8);
+  // The box's 12 edges with the two front ones split: 14 sharp curves (the split line is smooth),
+  // each owned by a node.
+  EXPECT_EQ(r.skin.curves, 14);
+  EXPECT_EQ(r.skin.curves_captured, 14);
+  EXPECT_EQ(r.skin.projection_failures, 0);
+  CadCheckOptions co;
+  co.bbox_diagonal = std::sqrt(L * L + W * W + D * D);
+  const CadCheckReport d = check_cad(m, sb.cad, co);
+  EXPECT_LT(d.max_distance, 1e-9);
+  EXPECT_EQ(d.off_owner, 0);
   for (Index v = 0; v < m.nodes.size(); ++v)
     if (m.nodes.owner_dim[v] == OwnerDim::kVertex) {
       EXPECT_LT(m.nodes.owner_id[v], 8);
