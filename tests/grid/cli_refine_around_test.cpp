@@ -17,7 +17,9 @@
 namespace geode {
 namespace {
 
-std::string tmp(const std::string& name) { return ::testing::TempDir() + "geode_grid_" + name; }
+std::string tmp(const std::string& name) {
+  return ::testing::TempDir() + "geode_refine_around_" + name;
+}
 
 TEST(CliRefineAround, ObliquePlaneThreeSheetsEachSide) {
   Mesh box = test::grid_mesh(5, 5, 5);
