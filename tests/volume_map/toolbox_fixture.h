@@ -43,7 +43,7 @@ void lattice_surface(int I, int J, int K, double h, Keep keep, Nodes& nodes, std
 
 // A CadQuery that knows only that volume 0 is bounded by faces 0..n-1 (for schemes that read the
 // surface mesh and need no evaluation).
-class FacesOnlyCad final : public CadQuery {
+class FacesOnlyCad : public CadQuery {
  public:
   explicit FacesOnlyCad(Index faces) : faces_(faces) {}
   Index num_vertices() const override { return 0; }

@@ -5,11 +5,10 @@
 
 #include <algorithm>
 #include <limits>
-#include <set>
 #include <vector>
 
-#include "mesher/core/hex_table.h"
 #include "mesher/core/quality.h"
+#include "mesher/core/topology.h"
 
 namespace geode::volume {
 
@@ -46,31 +45,31 @@ HexCheck check_hexes(const Mesh& mesh, Index first, const Context& ctx) {
   return r;
 }
 
-Index invalid_on_folded_quads(const Mesh& mesh, const Context& ctx) {
-  auto key = [](std::array<Index, 4> k) {
-    std::sort(k.begin(), k.end());
-    return k;
-  };
-  std::set<std::array<Index, 4>> folded;
-  for (const Quad& q : mesh.quads) {
-    std::array<Vec3, 4> p;
-    for (int c = 0; c < 4; ++c) p[c] = mesh.nodes.point(q[c]);
-    if (!(quad_scaled_jacobian(p) > 0.0)) folded.insert(key(q));
-  }
+Index invalid_on_folded_quads(const Mesh& mesh, Index surface_quads, const Context& ctx) {
+  std::vector<Index> folded;  // of mesh.quads[0, surface_quads)
+  for (Index q = 0; q < std::min(surface_quads, mesh.num_quads()); ++q)
+    if (!(quad_scaled_jacobian(mesh.quad_points(q)) > 0.0)) folded.push_back(q);
   if (folded.empty()) return 0;
-  const Index n = mesh.num_hexes();
-  std::vector<char> on(n, 0);
-  tbb::task_arena arena(std::max(1, ctx.threads));
-  arena.execute([&] {
-    tbb::parallel_for(Index(0), n, [&](Index h) {
-      const Hex& x = mesh.hexes[h];
-      bool touches = false;
-      for (const auto& f : kHexFaces)
-        touches = touches || folded.count(key({x[f[0]], x[f[1]], x[f[2]], x[f[3]]})) > 0;
-      on[h] = touches && !hex_valid_exact(mesh.hex_points(h)) ? 1 : 0;
-    });
-  });
-  return static_cast<Index>(std::count(on.begin(), on.end(), 1));
+  // The hex faces, ascending by their sorted node ids (topology.h): a folded quad's face is found
+  // by binary search, and its incidences are the hexes standing on it.
+  const FaceTopology faces = build_faces(mesh.hexes, ctx);
+  auto sorted = [](Quad q) {
+    std::sort(q.begin(), q.end());
+    return q;
+  };
+  std::vector<char> on(mesh.num_hexes(), 0);
+  for (Index q : folded) {
+    const Quad key = sorted(mesh.quads[q]);
+    const auto it = std::lower_bound(faces.quads.begin(), faces.quads.end(), key,
+                                     [&](const Quad& f, const Quad& k) { return sorted(f) < k; });
+    if (it == faces.quads.end() || sorted(*it) != key) continue;  // not a hex face
+    const Index f = static_cast<Index>(it - faces.quads.begin());
+    for (Index i = faces.offsets[f]; i < faces.offsets[f + 1]; ++i) on[faces.inc_hex[i]] = 1;
+  }
+  Index n = 0;
+  for (Index h = 0; h < mesh.num_hexes(); ++h)
+    if (on[h] && !hex_valid_exact(mesh.hex_points(h))) ++n;
+  return n;
 }
 
 bool improve_if_needed(Mesh& mesh, bool enabled, double below_sj, const ImproveOptions& opt,

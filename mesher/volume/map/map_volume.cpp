@@ -181,9 +181,9 @@ Status mesh_volume_map(const CadQuery& cad, Index volume, const Mesh& surface,
   add_hexes(L, g, 0, out);
   out.quads = vb.quads;
   out.quad_face = vb.face;
-  const Status checked = volume::check_volume_hexes(out, opt.improve, opt.improve_below_sj,
-                                               opt.improve_options,
-                                               "volume " + std::to_string(volume) + ": map: ", rep, ctx);
+  const Status checked = volume::check_volume_hexes(
+      out, out.num_quads(), opt.improve, opt.improve_below_sj, opt.improve_options,
+      "volume " + std::to_string(volume) + ": map: ", rep, ctx);
   if (report) *report = rep;
   return checked;
 }

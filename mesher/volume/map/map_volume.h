@@ -40,7 +40,8 @@ struct MapReport {
   Index new_nodes = 0;
   Index invalid = 0;                   // hexes failing hex_valid_exact
   Index first_invalid = kNone;
-  Index inherited_invalid = 0;         // of `invalid`, those on a folded surface quad (check_hexes.h)
+  Index invalid_from_surface = 0;      // of `invalid`, those on a folded quad of the input surface
+                                       // (check_hexes.h invalid_on_folded_quads)
   double min_sj = 0.0, mean_sj = 0.0;  // Verdict scaled Jacobian over the volume's hexes
   bool improved = false;               // improve_hex_mesh ran (figures above are after it)
   Index nodes_moved = 0;

@@ -18,7 +18,7 @@ Status mesh_volume_routed(const CadQuery& cad, Index volume, const VolumeRoute& 
     rep.hexes = rep.map.hexes;
     rep.min_sj = rep.map.min_sj;
     rep.mean_sj = rep.map.mean_sj;
-    rep.invalid_from_surface = rep.map.inherited_invalid;
+    rep.invalid_from_surface = rep.map.invalid_from_surface;
   } else if (route.scheme == VolumeScheme::kSweep) {
     s = route.revolve ? mesh_volume_revolve(cad, volume, route.revolve_spec, surface, opt.sweep,
                                             out, &rep.sweep, ctx)
@@ -29,7 +29,7 @@ Status mesh_volume_routed(const CadQuery& cad, Index volume, const VolumeRoute& 
     rep.hexes = rep.sweep.hexes;
     rep.min_sj = rep.sweep.min_sj;
     rep.mean_sj = rep.sweep.mean_sj;
-    rep.invalid_from_surface = rep.sweep.inherited_invalid;
+    rep.invalid_from_surface = rep.sweep.invalid_from_surface;
   } else {
     s = Status::BadInput("volume " + std::to_string(volume) +
                          " is routed to geode: mesh it with mesh_volume_geode");

@@ -379,6 +379,7 @@ Status mesh_volume_multisweep(const CadQuery& cad, Index volume, const std::vect
     out.quads.push_back(vb.quads[q]);
     out.quad_face.push_back(vb.face[q]);
   }
+  const Index surface_quads = out.num_quads();  // the targets, after them, are the sweep's own
   const Index first_new = out.nodes.size();
   Section sec;
   for (std::size_t i = 0; i + 1 < levels.size(); ++i) {
@@ -399,8 +400,8 @@ Status mesh_volume_multisweep(const CadQuery& cad, Index volume, const std::vect
                           " section quads reach no target at the top layer");
   rep.new_nodes = out.nodes.size() - first_new;
   out.blocks.push_back({1, "volume" + std::to_string(volume), volume, "sweep"});
-  s = volume::check_volume_hexes(out, opt.improve, opt.improve_below_sj, opt.improve_options,
-                                 where, rep, ctx);
+  s = volume::check_volume_hexes(out, surface_quads, opt.improve, opt.improve_below_sj,
+                                 opt.improve_options, where, rep, ctx);
   if (report) *report = rep;
   return s;
 }

@@ -324,6 +324,7 @@ Status mesh_volume_revolve(const CadQuery& cad, Index volume, const RevolveSpec&
     quads.push_back(vb.quads[q]);
     qface.push_back(vb.face[q]);
   }
+  const Index surface_quads = static_cast<Index>(quads.size());  // cap_grid appends the caps'
   // Rings per cap: width / the cap's mean quad edge, rounded, and one cap moved towards its
   // unrounded count when the section's boundary (cut edges of the sides plus the rings) is odd.
   Index cut_edges = 0;
@@ -408,8 +409,9 @@ Status mesh_volume_revolve(const CadQuery& cad, Index volume, const RevolveSpec&
   out.blocks.push_back({1, "volume" + std::to_string(volume), volume, "sweep"});
   out.quads = quads;
   out.quad_face = qface;
-  const Status checked = volume::check_volume_hexes(out, opt.improve, opt.improve_below_sj,
-                                                    opt.improve_options, where, rep, ctx);
+  const Status checked = volume::check_volume_hexes(out, surface_quads, opt.improve,
+                                                    opt.improve_below_sj, opt.improve_options,
+                                                    where, rep, ctx);
   if (report) *report = rep;
   return checked;
 }

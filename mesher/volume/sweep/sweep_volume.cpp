@@ -171,12 +171,14 @@ Status mesh_volume_sweep(const CadQuery& cad, Index volume, Index source_face, I
     out.quads.push_back(vb.quads[q]);
     out.quad_face.push_back(vb.face[q]);
   }
+  const Index surface_quads = out.num_quads();  // the target's, after them, are the sweep's own
   for (const Quad& q : sc.source) {
     out.quads.push_back({node(q[0], L), node(q[3], L), node(q[2], L), node(q[1], L)});
     out.quad_face.push_back(target_face);
   }
-  const Status checked = volume::check_volume_hexes(out, opt.improve, opt.improve_below_sj,
-                                                opt.improve_options, where, rep, ctx);
+  const Status checked = volume::check_volume_hexes(out, surface_quads, opt.improve,
+                                                    opt.improve_below_sj, opt.improve_options,
+                                                    where, rep, ctx);
   if (report) *report = rep;
   return checked;
 }

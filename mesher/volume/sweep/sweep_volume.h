@@ -34,7 +34,8 @@ struct SweepReport {
   Index new_nodes = 0;
   Index invalid = 0;                 // hexes failing hex_valid_exact
   Index first_invalid = kNone;
-  Index inherited_invalid = 0;         // of `invalid`, those on a folded surface quad (check_hexes.h)
+  Index invalid_from_surface = 0;    // of `invalid`, those on a folded quad of the input surface
+                                     // (check_hexes.h invalid_on_folded_quads)
   double min_sj = 0.0, mean_sj = 0.0;
   double max_residual_rel = 0.0;     // largest affine-fit residual on a layer's boundary,
                                      // relative to the source section's RMS radius
