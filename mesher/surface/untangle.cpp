@@ -18,14 +18,16 @@ double patch_min(const LocalMesh& lm, const NodeQuads& nq, Index i) {
 }
 
 // What a repair is judged by: the quads at or below UntangleOptions::flat (fewer is better), then
-// those at or below UntangleOptions::poor, then the worst quad.
+// the worst quad, then (the worst not lower) the quads at or below UntangleOptions::poor. (Poor
+// quads before the worst let the repair lower as1_assembly.stp faces 107 and 190 from 0.088 to
+// 0.079 and 0.052 while it removed other poor quads.)
 struct Score {
   std::size_t bad = 0, poor = 0;
   double worst = std::numeric_limits<double>::infinity();
   bool better_than(const Score& o) const {
     if (bad != o.bad) return bad < o.bad;
-    if (poor != o.poor) return poor < o.poor;
-    return worst > o.worst + 1e-12;
+    if (worst > o.worst + 1e-12) return true;
+    return worst >= o.worst - 1e-12 && poor < o.poor;
   }
 };
 
