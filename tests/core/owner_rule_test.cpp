@@ -148,9 +148,9 @@ TEST(OwnerRule, WorseWarmProjectionFallsBackToGlobalSearch) {
 namespace geode {
 namespace {
 
-// The unit sphere as one face: (cos v cos u, cos v sin u, sin v), u periodic in [0, 2 pi),
-// v in [-pi/2, pi/2]; at the poles v = +-pi/2 the u derivative vanishes. No curves.
-class UnitSphere : public CadQuery {
+// A CAD of one face bounding one volume, with no vertices and no curves: the faces below supply
+// the surface (range, evaluation, projection, curvatures).
+class OneFaceCad : public CadQuery {
  public:
   Index num_vertices() const override { return 0; }
   Index num_curves() const override { return 0; }
@@ -160,6 +160,16 @@ class UnitSphere : public CadQuery {
   ParamRange curve_range(Index) const override { return {}; }
   CurveEval eval_curve(Index, double) const override { return {}; }
   Projection project_to_curve(Index, const Vec3&, std::optional<double>) const override { return {}; }
+  std::vector<Index> curves_of_face(Index) const override { return {}; }
+  std::vector<Index> faces_of_volume(Index) const override { return {0}; }
+  std::vector<Index> faces_of_curve(Index) const override { return {}; }
+  std::array<Index, 2> vertices_of_curve(Index) const override { return {kNone, kNone}; }
+};
+
+// The unit sphere as one face: (cos v cos u, cos v sin u, sin v), u periodic in [0, 2 pi),
+// v in [-pi/2, pi/2]; at the poles v = +-pi/2 the u derivative vanishes. No curves.
+class UnitSphere : public OneFaceCad {
+ public:
   std::array<ParamRange, 2> face_range(Index) const override {
     return {ParamRange{0.0, kTwoPi, true, kTwoPi}, ParamRange{-M_PI / 2, M_PI / 2, false, 0.0}};
   }
@@ -181,10 +191,6 @@ class UnitSphere : public CadQuery {
     return r;
   }
   std::array<double, 2> face_curvatures(Index, double, double) const override { return {1, 1}; }
-  std::vector<Index> curves_of_face(Index) const override { return {}; }
-  std::vector<Index> faces_of_volume(Index) const override { return {0}; }
-  std::vector<Index> faces_of_curve(Index) const override { return {}; }
-  std::array<Index, 2> vertices_of_curve(Index) const override { return {kNone, kNone}; }
 };
 
 TEST(OwnerRule, PoleTakesUFromTheOtherParents) {
@@ -213,16 +219,8 @@ namespace {
 
 // The plane z = 0 as one face, (u, v) = (x, y), trimmed to x >= 0: the untrimmed surface goes on
 // past the trim, as a planar CAD face's does.
-class HalfPlane : public CadQuery {
+class HalfPlane : public OneFaceCad {
  public:
-  Index num_vertices() const override { return 0; }
-  Index num_curves() const override { return 0; }
-  Index num_faces() const override { return 1; }
-  Index num_volumes() const override { return 1; }
-  Vec3 vertex_point(Index) const override { return Vec3::Zero(); }
-  ParamRange curve_range(Index) const override { return {}; }
-  CurveEval eval_curve(Index, double) const override { return {}; }
-  Projection project_to_curve(Index, const Vec3&, std::optional<double>) const override { return {}; }
   std::array<ParamRange, 2> face_range(Index) const override {
     return {ParamRange{0.0, 10.0, false, 0.0}, ParamRange{-10.0, 10.0, false, 0.0}};
   }
@@ -245,10 +243,6 @@ class HalfPlane : public CadQuery {
     return r;
   }
   std::array<double, 2> face_curvatures(Index, double, double) const override { return {0, 0}; }
-  std::vector<Index> curves_of_face(Index) const override { return {}; }
-  std::vector<Index> faces_of_volume(Index) const override { return {0}; }
-  std::vector<Index> faces_of_curve(Index) const override { return {}; }
-  std::array<Index, 2> vertices_of_curve(Index) const override { return {kNone, kNone}; }
 };
 
 // A face centre whose interpolated (u, v) is outside the trim (gmsh_part.step face 23: a 2H quad
