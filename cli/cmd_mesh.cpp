@@ -661,8 +661,9 @@ void add_mesh(CLI::App& app, Runner& run) {
   c->add_option("--necklace-thickness", a->necklace_thickness, "Geode: necklace thickness as a "
                 "fraction of the local boundary quad size (default 1.0)")->check(CLI::PositiveNumber);
   c->add_option("--geode-max-angle", a->geode_max_angle, "Geode: curvature bound of the surface "
-                "made at 2H, degrees per 2H element (the final facets span half; default 25)")
-      ->check(CLI::PositiveNumber);
+                "made at 2H, degrees per 2H element (the final facets span half; default 25); it "
+                "applies to every face of a model with a Geode volume and to none otherwise")
+      ->check(CLI::Range(1e-3, 180.0));
   c->add_option("--improve-rounds", a->improve_rounds, "Rounds of local smoothing/untangling "
                 "(improve.h; default 4)")->check(CLI::NonNegativeNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");

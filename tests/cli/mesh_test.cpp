@@ -130,8 +130,9 @@ TEST(MeshCli, GeodeMaxAngleRefinesTheCurvedSurface) {
     return r.out.empty() ? nlohmann::json() : nlohmann::json::parse(r.out);
   };
   const nlohmann::json coarse = run("25"), fine = run("10");
-  ASSERT_FALSE(coarse.is_null());
-  ASSERT_FALSE(fine.is_null());
+  // a run that fails before a mesh exists writes no "geode" volumes and no "volume"
+  for (const nlohmann::json* j : {&coarse, &fine})
+    ASSERT_TRUE(!j->is_null() && j->contains("geode") && j->contains("volume")) << j->dump();
   const long q25 = coarse["geode"]["volumes"][0]["boundary_quads"].get<long>();
   const long q10 = fine["geode"]["volumes"][0]["boundary_quads"].get<long>();
   EXPECT_GT(q10, 2 * q25) << q25 << " " << q10;
