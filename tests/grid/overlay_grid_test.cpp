@@ -41,6 +41,15 @@ TriangulatedPart cylinder_triangles(double r, double h, int n) {
   return p;
 }
 
+// One part as block 1 of volume 0, meshed by the overlay grid.
+Status mesh_one_part(const TriangulatedPart& part, const CadQuery* cad, const GridOptions& o,
+                     Mesh& m, GridReport& r) {
+  Block b;
+  b.id = 1;
+  b.volume = 0;
+  return overlay_grid_mesh({part}, {b}, cad, o, m, &r);
+}
+
 void expect_valid(const Mesh& m) {
   const HexQuality q = hex_quality(m);
   EXPECT_EQ(q.invalid, 0u);
@@ -55,14 +64,11 @@ TEST(Grid, EnclosedVolumeOfABox) {
 
 TEST(Grid, BoxCornersAndEdgesCaptured) {
   const test::AnalyticCad cad = test::make_box(3.3, 2.7, 2.1);
-  Block b;
-  b.id = 1;
-  b.volume = 0;
   GridOptions o;
   o.size = 0.5;
   Mesh m;
   GridReport r;
-  const Status s = overlay_grid_mesh({box_triangles(cad)}, {b}, &cad, o, m, &r);
+  const Status s = mesh_one_part(box_triangles(cad), &cad, o, m, r);
   ASSERT_TRUE(s.ok()) << s.message;
   expect_valid(m);
   EXPECT_EQ(r.skin.vertices_captured, 8);
@@ -156,14 +162,11 @@ TEST(Grid, TriangleSurfaceWithFeatures) {
   TriangulatedPart part = cylinder_triangles(1.2, 2.0, 48);
   const TriangleCad tc(part.points, part.triangles);
   part.triangle_face = tc.triangle_face();
-  Block b;
-  b.id = 1;
-  b.volume = 0;
   GridOptions o;
   o.size = 0.3;
   Mesh m;
   GridReport r;
-  const Status s = overlay_grid_mesh({part}, {b}, &tc, o, m, &r);
+  const Status s = mesh_one_part(part, &tc, o, m, r);
   ASSERT_TRUE(s.code != StatusCode::kFailed && s.code != StatusCode::kBadInput) << s.message;
   expect_valid(m);
   EXPECT_EQ(r.skin.curves, 2);
@@ -184,16 +187,13 @@ TEST(Grid, TriangleSurfaceWithFeatures) {
 // the skin as placed has inverted hexes, which is what the cap is for.
 TEST(Grid, ThinSlabKeepsACoreBetweenItsSheets) {
   const test::AnalyticCad cad = test::make_box(4.0, 3.0, 0.4);
-  Block b;
-  b.id = 1;
-  b.volume = 0;
   GridOptions o;
   o.size = 0.5;
   o.wall_fraction = 0.35;
   o.refine_features = false;  // the uniform grid's one layer is what is tested
   Mesh m;
   GridReport r;
-  Status s = overlay_grid_mesh({box_triangles(cad)}, {b}, &cad, o, m, &r);
+  Status s = mesh_one_part(box_triangles(cad), &cad, o, m, r);
   ASSERT_NE(s.code, StatusCode::kBadInput) << s.message;
   EXPECT_EQ(r.part_cells, 8 * 6);  // one layer of cells
   EXPECT_EQ(r.improve.invalid_before, 0);
@@ -201,7 +201,7 @@ TEST(Grid, ThinSlabKeepsACoreBetweenItsSheets) {
   EXPECT_NEAR(hex_quality(m).volume, 4.0 * 3.0 * 0.4, 2e-3 * 4.0 * 3.0 * 0.4);
   o.wall_fraction = 0.0;
   o.improve.max_rounds = 0;
-  s = overlay_grid_mesh({box_triangles(cad)}, {b}, &cad, o, m, &r);
+  s = mesh_one_part(box_triangles(cad), &cad, o, m, r);
   EXPECT_GT(r.improve.invalid_before, 0);
 }
 
@@ -423,14 +423,11 @@ TEST(Grid, VertexWhereTwoSharpCurvesContinueIsNoCorner) {
   const double L = 3.3, W = 2.7, D = 2.1;
   const SplitBox sb = split_box(L, W, D, 1.61);
   ASSERT_NEAR(enclosed_volume(sb.part), L * W * D, 1e-12);
-  Block b;
-  b.id = 1;
-  b.volume = 0;
   GridOptions o;
   o.size = 0.5;
   Mesh m;
   GridReport r;
-  const Status s = overlay_grid_mesh({sb.part}, {b}, &sb.cad, o, m, &r);
+  const Status s = mesh_one_part(sb.part, &sb.cad, o, m, r);
   ASSERT_NE(s.code, StatusCode::kBadInput) << s.message;
   expect_valid(m);
   EXPECT_EQ(r.skin.vertices, 8);  // the box corners, not the split's ends 8 and 9
