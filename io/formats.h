@@ -3,6 +3,8 @@
 // file; read_mesh() then runs check_read_mesh(). Writers write `mesh` to `tmp_path` (the temporary
 // file of write_atomically) and name `path`, the final output path, in their messages.
 #pragma once
+#include <cstdio>
+#include <functional>
 #include <string>
 
 #include "io/mesh_io.h"
@@ -25,7 +27,13 @@ Status read_inp(const std::string& path, Mesh& out);
 Status write_inp(const std::string& tmp_path, const std::string& path, const Mesh& mesh,
                  const WriteOptions& opt);
 
-// Writes `text` to `tmp_path` and checks that every byte reached the disk.
+// Creates `tmp_path`, lets `body` write it (false: a write failed), and checks that every byte
+// reached the disk: the one place the writers' create, flush and close errors are turned into
+// messages naming `path`.
+Status write_file(const std::string& tmp_path, const std::string& path,
+                  const std::function<bool(std::FILE*)>& body);
+
+// Writes `text` to `tmp_path` (write_file).
 Status write_text_file(const std::string& tmp_path, const std::string& path,
                        const std::string& text);
 

@@ -172,15 +172,22 @@ Status write_mesh(const std::string& path, const Mesh& mesh, const WriteOptions&
 
 namespace io {
 
-Status write_text_file(const std::string& tmp_path, const std::string& path,
-                       const std::string& text) {
+Status write_file(const std::string& tmp_path, const std::string& path,
+                  const std::function<bool(std::FILE*)>& body) {
   std::FILE* f = std::fopen(tmp_path.c_str(), "wb");
   if (!f) return Status::Failed(path + ": cannot create the output file");
-  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  bool ok = body(f);
   ok = (std::fflush(f) == 0) && ok;
   ok = (std::fclose(f) == 0) && ok;
   if (!ok) return Status::Failed(path + ": write error (disk full?)");
   return Status::Ok();
+}
+
+Status write_text_file(const std::string& tmp_path, const std::string& path,
+                       const std::string& text) {
+  return write_file(tmp_path, path, [&](std::FILE* f) {
+    return std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  });
 }
 
 }  // namespace io

@@ -291,19 +291,15 @@ Status write_vtu(const std::string& tmp_path, const std::string& path, const Mes
   // The appended block goes to the file array by array, each array freed once written: holding
   // the whole base64 text and a copy of each array doubled the writer's memory (cylinder.brep at
   // 913,752 hexes: the process peak rose from 428 to 581 MB in the write).
-  std::FILE* f = std::fopen(tmp_path.c_str(), "wb");
-  if (!f) return Status::Failed(path + ": cannot create the output file");
-  bool ok = std::fwrite(x.data(), 1, x.size(), f) == x.size();
-  for (std::vector<Array>* group : {&field, &pdata, &cdata})
-    for (Array& a : *group) ok = append_base64(a, f) && ok;
-  ok = append_base64(points, f) && ok;
-  for (Array& a : cells) ok = append_base64(a, f) && ok;
-  const char* tail = "\n  </AppendedData>\n</VTKFile>\n";
-  ok = std::fputs(tail, f) >= 0 && ok;
-  ok = (std::fflush(f) == 0) && ok;
-  ok = (std::fclose(f) == 0) && ok;
-  if (!ok) return Status::Failed(path + ": write error (disk full?)");
-  return Status::Ok();
+  return write_file(tmp_path, path, [&](std::FILE* f) {
+    bool ok = std::fwrite(x.data(), 1, x.size(), f) == x.size();
+    for (std::vector<Array>* group : {&field, &pdata, &cdata})
+      for (Array& a : *group) ok = append_base64(a, f) && ok;
+    ok = append_base64(points, f) && ok;
+    for (Array& a : cells) ok = append_base64(a, f) && ok;
+    const char* tail = "\n  </AppendedData>\n</VTKFile>\n";
+    return std::fputs(tail, f) >= 0 && ok;
+  });
 }
 
 }  // namespace geode::io
