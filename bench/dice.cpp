@@ -90,13 +90,16 @@ struct Best {
   void add(double w, double c) { wall = std::min(wall, w); cpu = std::min(cpu, c); }
 };
 
-// One reused-array dicing run, timed.
+// One dicing run into `out` (its arrays reused unless the caller cleared it), timed.
+// GEODE_BENCH_PHASES set: the dicer's phase log goes to stderr.
 void dice_once(const geode::Mesh& m, const geode::DiceTopology& t, int n, int threads,
                geode::Mesh& out, Best& b) {
   geode::DiceOptions o;
   o.copies = n;
   geode::Context ctx;
   ctx.threads = threads;
+  if (std::getenv("GEODE_BENCH_PHASES"))
+    ctx.log = [](std::string_view l) { std::fprintf(stderr, "%.*s\n", int(l.size()), l.data()); };
   const double c0 = process_cpu_s();
   const auto t0 = Clock::now();
   const geode::Status s = geode::dice(m, t, o, nullptr, out, ctx);
@@ -114,55 +117,25 @@ void memcpy_once(const std::vector<char>& src, std::vector<char>& dst, Best& b) 
   (void)sink;
 }
 
-double time_dice(const geode::Mesh& m, const geode::DiceTopology& t, int n, int threads,
-                 geode::Mesh& out, int reps, bool fresh, double& cpu) {
-  geode::DiceOptions o;
-  o.copies = n;
-  geode::Context ctx;
-  ctx.threads = threads;
-  if (std::getenv("GEODE_BENCH_PHASES"))
-    ctx.log = [](std::string_view l) { std::fprintf(stderr, "%.*s\n", int(l.size()), l.data()); };
-  double best = 1e30;
-  cpu = 1e30;
-  for (int r = 0; r < reps; ++r) {
-    if (fresh) out = geode::Mesh();
-    const double c0 = process_cpu_s();
-    const auto t0 = Clock::now();
-    geode::Status s = geode::dice(m, t, o, nullptr, out, ctx);
-    const double dt = seconds_since(t0);
-    cpu = std::min(cpu, process_cpu_s() - c0);
-    if (!s.ok()) { std::fprintf(stderr, "dice failed: %s\n", s.message.c_str()); std::exit(3); }
-    best = std::min(best, dt);
-  }
-  return best;
-}
-
-// Best of `reps` memcpy of `bytes`: into a destination already written (warm) or, fresh, into a
-// new anonymous mapping each time (page faults included, as for the dicer's fresh output arrays,
+// Best of `reps` memcpy of `bytes` into a new anonymous mapping each time (page faults included, as for the dicer's fresh output arrays,
 // which glibc gives back to the kernel and maps again; `huge`: with transparent huge pages
 // advised over the whole mapping, which the dicer gets only on the 2 MiB-aligned middle of its
 // larger arrays).
-double time_memcpy(std::size_t bytes, int reps, bool fresh, bool huge = false) {
+double time_memcpy(std::size_t bytes, int reps, bool huge = false) {
   std::vector<char> src(bytes, 1);
   double best = 1e30;
-  char* warm = fresh ? nullptr : static_cast<char*>(std::malloc(bytes));
-  if (warm) std::memcpy(warm, src.data(), bytes);
   for (int r = 0; r < reps; ++r) {
-    char* dst = warm;
-    if (fresh) {
-      void* m = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-      if (m == MAP_FAILED) return -1;
-      if (huge) madvise(m, bytes, MADV_HUGEPAGE);
-      dst = static_cast<char*>(m);
-    }
+    void* m = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (m == MAP_FAILED) return -1;
+    if (huge) madvise(m, bytes, MADV_HUGEPAGE);
+    char* dst = static_cast<char*>(m);
     const auto t0 = Clock::now();
     std::memcpy(dst, src.data(), bytes);
     best = std::min(best, seconds_since(t0));
     volatile char sink = dst[bytes / 2];
     (void)sink;
-    if (fresh) munmap(dst, bytes);
+    munmap(dst, bytes);
   }
-  std::free(warm);
   return best;
 }
 
@@ -284,11 +257,15 @@ int main(int argc, char** argv) {
                 hx / b.wall / 1e6, b.cpu);
     return 0;
   }
-  double cpu_fresh = 0;
-  const double t_dice = time_dice(m, topo, n, threads, out, reps, true, cpu_fresh);
+  Best fresh;  // into fresh output arrays each time
+  for (int r = 0; r < reps; ++r) {
+    out = geode::Mesh();
+    dice_once(m, topo, n, threads, out, fresh);
+  }
+  const double t_dice = fresh.wall, cpu_fresh = fresh.cpu;
   const std::size_t bytes = output_bytes(out);
-  const double t_copy = time_memcpy(bytes, reps, true);
-  const double t_copy_huge = time_memcpy(bytes, reps, true, true);
+  const double t_copy = time_memcpy(bytes, reps);
+  const double t_copy_huge = time_memcpy(bytes, reps, true);
   std::vector<char> src(bytes, 1), dst(bytes, 2);
   Best dn, d1, mc;  // side by side: dice at `threads`, memcpy, dice at 1 thread, in turn
   for (int r = 0; r < reps; ++r) {
