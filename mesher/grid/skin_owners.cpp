@@ -240,20 +240,51 @@ bool on_curve(const Mesh& m, const CadQuery& cad, const Sharp& sh, Index v, Inde
   return ends[0] == m.nodes.owner_id[v] || ends[1] == m.nodes.owner_id[v];
 }
 
-// A skin quad with two consecutive edges on one curve (corners a, b, c on it) is flat at b: b is
-// moved off the curve onto the curve's other face (the quad then bends over the edge, as the
-// neighbouring quads on that face expect), pushed 0.1 of its quad edges into that face, and
-// held there. Returns the nodes moved.
+// The (part, CAD face) labels of the skin quads at each skin node, sorted: the faces a node may go
+// onto from a quad of that part (an interface quad is on the skin of both its parts).
+using NodeLabels = std::map<Index, std::vector<std::pair<int, Index>>>;
+NodeLabels node_labels(const std::vector<SkinQuad>& skin) {
+  NodeLabels nl;
+  for (const SkinQuad& s : skin)
+    if (s.face != kNone)
+      for (Index v : s.q) {
+        nl[v].push_back({s.part, s.face});
+        if (s.other >= 0) nl[v].push_back({s.other, s.face});
+      }
+  for (auto& [v, l] : nl) {
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+  }
+  return nl;
+}
+
 // Moves node b (on curve c, a corner of skin quad s whose neighbours in s are prev and next) onto
-// the face of c other than s's, 0.1 of its quad edges in (the quad then bends over the curve
-// along its diagonal; the nearer the curve, the flatter it stays: screw --hexes 8000 min scaled
-// Jacobian 0.062 at 0.3, 0.110 at 0.2, 0.193 at 0.15, 0.230 at 0.1 and 0.05). False when there is
-// no such face.
+// the other face of c on s's side: a face of c, not s's, that a skin quad of s's part carries at b
+// or at its neighbours in s
+// (the quad then bends over the curve along its diagonal; the nearer the curve, the flatter it
+// stays: screw --hexes 8000 min scaled Jacobian 0.062 at 0.3, 0.110 at 0.2, 0.193 at 0.15, 0.230
+// at 0.1 and 0.05), pushed 0.1 of its quad edges into it. Where three or more faces meet at c (a
+// part junction) any other face of c could be another part's: as1_assembly, a nut's bottom rim
+// round a bolt, a node of the nut's bottom quad went onto the bolt's shaft below the nut, outside
+// the nut, and the nut's hex there stayed inverted; the contact face, under the nut's own
+// interface quads, is the one. False when s's face is not one of c's (a quad across a vertex
+// where c continues another curve) or there is no such face.
 bool demote(Mesh& mesh, const SkinQuad& s, Index b, Index prev, Index next, Index c,
-            const CadQuery& cad) {
+            const CadQuery& cad, const NodeLabels& labels) {
+  const std::vector<Index> fs = cad.faces_of_curve(c);
+  if (std::find(fs.begin(), fs.end(), s.face) == fs.end()) return false;
+  // The lowest such face at b or at its neighbours prev and next in s (curve nodes, next to both
+  // sides of c), whatever the order of faces_of_curve; a face node across the diagonal may carry
+  // s's face alone.
   Index other = kNone;
-  for (Index f : cad.faces_of_curve(c))
-    if (f != s.face) other = f;
+  for (const Index v : {b, prev, next}) {
+    const auto lv = labels.find(v);
+    if (lv == labels.end()) continue;
+    for (const auto& [part, f] : lv->second)
+      if (part == s.part && f != s.face && std::find(fs.begin(), fs.end(), f) != fs.end() &&
+          (other == kNone || f < other))
+        other = f;
+  }
   if (other == kNone) return false;
   // Into the other face: of the two pushes along the quad's face normal, the one whose projection
   // onto the (trimmed) other face leaves the edge.
@@ -277,7 +308,7 @@ bool demote(Mesh& mesh, const SkinQuad& s, Index b, Index prev, Index next, Inde
 // sides of its diagonal. The one of them nearer C goes onto C's other face (demote). Found on
 // gmsh_part --hexes 8000, curve 58: a face-22 node 0.116 off the curve, both hexes on it inverted.
 Index demote_across_diagonal(Mesh& mesh, const SkinQuad& s, const CadQuery& cad, const Sharp& sh,
-                             std::vector<Index>& held) {
+                             const NodeLabels& labels, std::vector<Index>& held) {
   const auto& od = mesh.nodes.owner_dim;
   const auto& oi = mesh.nodes.owner_id;
   for (int k = 0; k < 2; ++k) {
@@ -293,7 +324,7 @@ Index demote_across_diagonal(Mesh& mesh, const SkinQuad& s, const CadQuery& cad,
     const Index x = pb.distance <= pd.distance ? b : d;
     SkinQuad on_f = s;
     on_f.face = oi[b];
-    if (demote(mesh, on_f, x, a, c, curve, cad)) {
+    if (demote(mesh, on_f, x, a, c, curve, cad, labels)) {
       held.push_back(x);
       return 1;
     }
@@ -357,6 +388,7 @@ Index demote_flat_corner(Mesh& mesh, const SkinQuad& s, const CadQuery& cad, std
 Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
                             const Sharp& sh, std::vector<Index>& held) {
   Index moved = 0;
+  const NodeLabels labels = node_labels(skin);
   for (const SkinQuad& s : skin) {
     if (s.face == kNone) continue;
     for (int k = 0; k < 4; ++k) {
@@ -364,17 +396,17 @@ Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const
       const auto& od = mesh.nodes.owner_dim;
       const auto& oi = mesh.nodes.owner_id;
       if (od[b] == OwnerDim::kCurve && on_curve(mesh, cad, sh, a, oi[b]) && on_curve(mesh, cad, sh, c, oi[b])) {
-        if (demote(mesh, s, b, a, c, oi[b], cad)) { held.push_back(b); ++moved; }
+        if (demote(mesh, s, b, a, c, oi[b], cad, labels)) { held.push_back(b); ++moved; }
       } else if (od[b] == OwnerDim::kVertex && od[a] == OwnerDim::kCurve && od[c] == OwnerDim::kCurve &&
                  oi[a] == oi[c]) {
         const Vec3 v = mesh.nodes.point(b);
         const bool far_a = (mesh.nodes.point(a) - v).norm() >= (mesh.nodes.point(c) - v).norm();
         const Index x = far_a ? a : c;
         const Index curve = oi[x];
-        if (demote(mesh, s, x, b, s.q[(k + 2) % 4], curve, cad)) { held.push_back(x); ++moved; }
+        if (demote(mesh, s, x, b, s.q[(k + 2) % 4], curve, cad, labels)) { held.push_back(x); ++moved; }
       }
     }
-    moved += demote_across_diagonal(mesh, s, cad, sh, held);
+    moved += demote_across_diagonal(mesh, s, cad, sh, labels, held);
   }
   return moved;
 }

@@ -342,6 +342,64 @@ TEST(Grid, FoldAcrossTheDiagonalDemoted) {
   EXPECT_NE(std::find(rep.held.begin(), rep.held.end(), d), rep.held.end());
 }
 
+// Where three faces meet at a curve (a part junction) a demoted node goes onto the face on its own
+// part's side. Part 0 is a block x in [1, 2], z in [1, 2] beside part 1, a pin x < 1, z in [0, 2]:
+// the line x = 1, z = 1 (curve 0) bounds part 0's free bottom (face 0, z = 1), the contact face
+// (face 1, x = 1, z in [1, 2]) and the pin's free side below the block (face 2, x = 1, z < 1). A
+// bottom quad a b c d of part 0 folded over its diagonal a c (on curve 0) has its d demoted onto
+// face 1, up the contact, which part 0's interface quads at a and c carry; the last other face of
+// the curve, face 2, is the pin's and lies outside the block (as1_assembly: a nut's bottom node
+// went down the bolt's shaft, and the nut's hex there stayed inverted).
+TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
+  test::AnalyticCad cad;
+  const Index v0 = cad.add_vertex(Vec3(1, 0, 1)), v1 = cad.add_vertex(Vec3(1, 2, 1));
+  const Index v2 = cad.add_vertex(Vec3(2, 0, 1)), v3 = cad.add_vertex(Vec3(2, 2, 1));
+  const Index v4 = cad.add_vertex(Vec3(1, 0, 2)), v5 = cad.add_vertex(Vec3(1, 2, 2));
+  const Index v6 = cad.add_vertex(Vec3(1, 0, 0)), v7 = cad.add_vertex(Vec3(1, 2, 0));
+  ASSERT_EQ(cad.add_line(v0, v1), 0);
+  for (const auto& [p, q] : std::vector<std::pair<Index, Index>>{
+           {v1, v3}, {v3, v2}, {v2, v0}, {v0, v4}, {v4, v5}, {v5, v1}, {v0, v6}, {v6, v7}, {v7, v1}})
+    cad.add_line(p, q);
+  ASSERT_EQ(cad.add_plane_polygon({v0, v1, v3, v2}), 0);  // part 0's bottom, outward -z
+  ASSERT_EQ(cad.add_plane_polygon({v0, v4, v5, v1}), 1);  // the contact, outward -x of part 0
+  ASSERT_EQ(cad.add_plane_polygon({v0, v6, v7, v1}), 2);  // the pin's side below, outward +x
+  ASSERT_EQ(cad.faces_of_curve(0), (std::vector<Index>{0, 1, 2}));
+  Mesh m;
+  const Index a = m.nodes.add(Vec3(1.0, 0.8, 1.0)), b = m.nodes.add(Vec3(1.1, 1.0, 1.0));
+  const Index c = m.nodes.add(Vec3(1.0, 1.2, 1.0)), d = m.nodes.add(Vec3(1.05, 1.0, 1.0));
+  std::vector<SkinQuad> skin(5);
+  skin[0].q = {a, b, c, d};
+  skin[0].part = 0;
+  skin[0].face = 0;
+  // a and c also carry the contact (interface quads of parts 0 and 1 up x = 1) and the pin's side
+  // (outer quads of part 1 down x = 1): they own curve 0.
+  for (int k = 0; k < 2; ++k) {
+    const Index e = k ? c : a;
+    const Vec3 x = m.nodes.point(e);
+    const double s = k ? 0.2 : -0.2;
+    for (int up = 0; up < 2; ++up) {
+      const double z = up ? 1.0 : -1.0;
+      SkinQuad& q = skin[1 + 2 * k + up];
+      q.q = {e, m.nodes.add(x + Vec3(0, s, 0.05 * z)), m.nodes.add(x + Vec3(0, s, 0.25 * z)),
+             m.nodes.add(x + Vec3(0, 0, 0.2 * z))};
+      q.part = up ? 0 : 1;
+      q.other = up ? 1 : -1;
+      q.face = up ? 1 : 2;
+    }
+  }
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, cad, 0.2, rep);
+  EXPECT_EQ(m.nodes.owner(a).dim, OwnerDim::kCurve);
+  EXPECT_EQ(m.nodes.owner(c).dim, OwnerDim::kCurve);
+  EXPECT_EQ(m.nodes.owner(b).dim, OwnerDim::kSurface);
+  EXPECT_EQ(m.nodes.owner_id[b], 0);
+  EXPECT_EQ(rep.demoted, 1);
+  EXPECT_EQ(m.nodes.owner(d).dim, OwnerDim::kSurface);
+  EXPECT_EQ(m.nodes.owner_id[d], 1);  // the contact, not the pin's side
+  EXPECT_NEAR(m.nodes.point(d).x(), 1.0, 1e-12);
+  EXPECT_GT(m.nodes.point(d).z(), 1.01);  // up into the block's side of the rim
+}
+
 // A skin quad a b c d labelled with face 2 (y = 0) of a box, a and b on the edge y = z = 0 (curve
 // 0, between faces 2 and 4), c on face 4 (z = 0) 0.002 across the edge and d up face 2: the
 // corner at b is 179.6 degrees and c, sliding on face 4, cannot open it. demote_flat_corners puts
