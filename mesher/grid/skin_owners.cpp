@@ -53,7 +53,9 @@ struct Sharp {
   std::vector<char> curve, vertex;
 };
 
-// The unit tangents, pointing away from `vertex`, of the curves flagged in `curve` that end there.
+// The unit tangents, pointing away from `vertex`, of the ends there of the curves flagged in
+// `curve` (a closed curve through it: two); a zero tangent (a curve with repeated end poles) is
+// returned as zero, so that it still counts as an end.
 std::vector<Vec3> tangents_from(const CadQuery& cad, const std::vector<char>& curve, Index vertex) {
   std::vector<Vec3> t;
   for (Index c : cad.curves_of_vertex(vertex)) {
@@ -63,23 +65,32 @@ std::vector<Vec3> tangents_from(const CadQuery& cad, const std::vector<char>& cu
     for (int e = 0; e < 2; ++e) {
       if (ends[e] != vertex) continue;
       const Vec3 d = cad.eval_curve(c, e == 0 ? r.lo : r.hi).d1;
-      if (d.norm() > 0) t.push_back((e == 0 ? 1.0 : -1.0) * d.normalized());
+      t.push_back(d.norm() > 0 ? Vec3((e == 0 ? 1.0 : -1.0) * d.normalized()) : Vec3::Zero());
     }
   }
   return t;
 }
 
-// A vertex of sharp curves is a corner to capture unless exactly two sharp curves end there and
-// continue each other within the sharp angle (tangents from the vertex nearer than that to
-// opposite). Such a vertex (a line running on tangentially into an arc on a flat face's rim, the
-// faces across the smooth curve through it tangent) is a smooth point of one sharp edge: a node
-// held there had to be a corner of the staircase, and its quad on the flat face was flat at it
-// (pump_housing: 12 of the 15 clusters of invalid hexes sat at such vertices, each with a pair of
-// curves at 180 degrees and a third, smooth curve at 90).
-bool sharp_corner(const CadQuery& cad, const std::vector<char>& curve, Index vertex, double cos_max) {
+// Two sharp curves continue each other through a vertex when their tangents there are within this
+// of opposite (degrees). Not --sharp-angle, which says how sharply two faces meet, not how sharply
+// an edge turns: the vertices this rule is for are tangent joins (pump_housing: a line running into
+// an arc at 180 degrees), and a turn of a few degrees more is a corner the staircase must not cut
+// (review A finding 4).
+constexpr double kContinueDeg = 5.0;
+
+// A vertex of sharp curves is a corner to capture unless exactly two ends of sharp curves meet
+// there, both with a tangent, and continue each other (kContinueDeg). Such a vertex (a line
+// running on tangentially into an arc on a flat face's rim, the faces across the smooth curve
+// through it tangent) is a smooth point of one sharp edge: a node held there had to be a corner of
+// the staircase, and its quad on the flat face was flat at it (pump_housing: 12 of the 15 clusters
+// of invalid hexes sat at such vertices, each with a pair of curves at 180 degrees and a third,
+// smooth curve at 90). The curve ends are counted, not the tangents: a sharp curve with a zero end
+// tangent would otherwise hide a third curve (review A finding 3).
+bool sharp_corner(const CadQuery& cad, const std::vector<char>& curve, Index vertex) {
   const std::vector<Vec3> t = tangents_from(cad, curve, vertex);
   if (t.empty()) return false;
-  return t.size() != 2 || -t[0].dot(t[1]) < cos_max;
+  if (t.size() != 2 || !(t[0].norm() > 0 && t[1].norm() > 0)) return true;
+  return -t[0].dot(t[1]) < std::cos(kContinueDeg * std::acos(-1.0) / 180.0);
 }
 
 // A curve is sharp when it bounds one face only or three or more, or when the outward normals of
@@ -108,7 +119,7 @@ Sharp sharp_entities(const CadQuery& cad, const std::vector<Index>& faces, doubl
     }
     if (sharp) sh.curve[c] = 1;
   }
-  for (Index v : verts) sh.vertex[v] = sharp_corner(cad, sh.curve, v, cos_max);
+  for (Index v : verts) sh.vertex[v] = sharp_corner(cad, sh.curve, v);
   return sh;
 }
 

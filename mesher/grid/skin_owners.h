@@ -50,7 +50,7 @@ void label_skin_quads(const Mesh& mesh, const std::vector<TriangulatedPart>& par
 // sharp curves are captured: where the outward normals of a curve's two faces differ by more
 // than sharp_angle_deg somewhere along it (a tangent edge, such as a fillet's, is left to the
 // faces: a node there owns the nearer face), and the corners of sharp curves (not a vertex where
-// exactly two sharp curves meet and continue each other within sharp_angle_deg).
+// exactly two sharp curves meet and continue each other within 5 degrees of straight).
 // With `node_h` (#nodes, model units), the cell size at each node (a locally refined grid,
 // grid_refine.h) stands for `h` wherever a node's neighbourhood is measured.
 void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,

@@ -520,5 +520,58 @@ TEST(Grid, VertexWhereTwoSharpCurvesContinueIsNoCorner) {
   EXPECT_GT(on_rims, 2 * static_cast<Index>(L / 0.5));
   EXPECT_GE(hex_quality(m).sj.min, 0.3);
 }
+
+// A prism over the convex pentagon (0, 0), (1.6, 0), (3.2, 0.28), (3.2, 2.7), (0, 2.7), 2.1 tall: at
+// (1.6, 0) its front turns by 9.9 degrees, so the two side faces there meet smoothly (the vertical
+// line is no sharp curve) while the bottom and top rims turn by 9.9 degrees at its ends. Those two
+// vertices are corners (skin_owners.cpp sharp_corner: rims continue each other only within 5
+// degrees of straight, not within --sharp-angle): all 10 vertices are held by nodes.
+TEST(Grid, RimTurningByTenDegreesIsACorner) {
+  const std::vector<Vec3> p = {{0, 0, 0}, {1.6, 0, 0}, {3.2, 0.28, 0}, {3.2, 2.7, 0}, {0, 2.7, 0}};
+  const double D = 2.1;
+  const Index n = static_cast<Index>(p.size());
+  test::AnalyticCad c;
+  for (const Vec3& x : p) c.add_vertex(x);
+  for (const Vec3& x : p) c.add_vertex(x + Vec3(0, 0, D));
+  for (Index i = 0; i < n; ++i) {
+    c.add_line(i, (i + 1) % n);
+    c.add_line(n + i, n + (i + 1) % n);
+    c.add_line(i, n + i);
+  }
+  std::vector<std::vector<Index>> polys = {{0, 4, 3, 2, 1}, {5, 6, 7, 8, 9}};
+  for (Index i = 0; i < n; ++i) polys.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
+  TriangulatedPart part;
+  part.points = c.verts;
+  std::vector<Index> fs;
+  for (const auto& poly : polys) {
+    const Index f = c.add_plane_polygon(poly);
+    fs.push_back(f);
+    for (std::size_t k = 1; k + 1 < poly.size(); ++k) {
+      part.triangles.push_back({poly[0], poly[k], poly[k + 1]});
+      part.triangle_face.push_back(f);
+    }
+  }
+  c.add_volume(fs);
+  const double area = 3.2 * 2.7 - 0.5 * 1.6 * 0.28;
+  ASSERT_NEAR(enclosed_volume(part), area * D, 1e-12);
+  GridOptions o;
+  o.size = 0.5;
+  Mesh m;
+  GridReport r;
+  const Status s = mesh_one_part(part, &c, o, m, r);
+  ASSERT_NE(s.code, StatusCode::kBadInput) << s.message;
+  EXPECT_EQ(r.skin.vertices, 10);
+  EXPECT_EQ(r.skin.vertices_captured, 10);
+  EXPECT_EQ(r.skin.curves, 14);  // 15 lines less the smooth vertical at the turn
+  EXPECT_EQ(r.skin.curves_captured, 14);
+  for (const Index v : {Index{1}, Index{6}}) {
+    Index held = 0;
+    for (Index k = 0; k < m.nodes.size(); ++k)
+      held += m.nodes.owner_dim[k] == OwnerDim::kVertex && m.nodes.owner_id[k] == v;
+    EXPECT_EQ(held, 1) << "vertex " << v;
+  }
+  expect_valid(m);
+  EXPECT_GE(hex_quality(m).sj.min, 0.25);  // 0.3033 measured
+}
 }  // namespace
 }  // namespace geode
