@@ -49,12 +49,24 @@ std::optional<MapSides> map_sides(const CadQuery& cad, const FaceBoundary& b, co
   if (!four_strict && !four_relaxed) return std::nullopt;
   std::array<std::size_t, 4> pick{order[0], order[1], order[2], order[3]};
   std::sort(pick.begin(), pick.end());  // loop order
+  std::array<Index, 4> corners;
+  for (int c = 0; c < 4; ++c) corners[c] = b.vertex_positions[pick[c]];
+  return sides_at(cad, b, mesh, corners);
+}
+
+std::optional<MapSides> sides_at(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh,
+                                 const std::array<Index, 4>& corners) {
+  if (b.num_loops() != 1) return std::nullopt;
+  const Index n = b.loop_offsets[1];
+  for (int c = 0; c < 4; ++c)
+    if (corners[c] < 0 || corners[c] >= n || (c > 0 && corners[c] <= corners[c - 1]))
+      return std::nullopt;
   MapSides s;
+  s.corners = corners;
   for (int c = 0; c < 4; ++c) {
-    s.corners[c] = b.vertex_positions[pick[c]];
-    s.angles[c] = angle[pick[c]];
+    s.angles[c] = boundary_angle(cad, b, mesh, 0, corners[c]);
+    s.counts[c] = (s.corners[(c + 1) % 4] - s.corners[c] + n) % n;
   }
-  for (int c = 0; c < 4; ++c) s.counts[c] = (s.corners[(c + 1) % 4] - s.corners[c] + n) % n;
   return s;
 }
 

@@ -35,6 +35,12 @@ struct MapSidesOptions {
 double boundary_angle(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh, Index l,
                       Index k);
 
+// The MapSides of a single-loop face with the given corners (positions in loop_nodes, loop
+// order): side counts and corner angles. nullopt when the face has several loops or a corner is
+// out of range or out of order.
+std::optional<MapSides> sides_at(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh,
+                                 const std::array<Index, 4>& corners);
+
 // The four corners of a single-loop face whose CAD vertices show four logical sides, or nullopt
 // (several loops, a degenerate side of zero length such as a pole or apex, or not four sides).
 std::optional<MapSides> map_sides(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh,

@@ -131,7 +131,11 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
   surface::LocalMesh lm;
   FaceMeshReport rep;
   std::optional<surface::MapSides> sides;
-  if (opt.scheme != FaceScheme::kPave) sides = surface::map_sides(cad, b, mesh, opt.sides);
+  if (opt.map_corners && opt.scheme != FaceScheme::kPave) {
+    sides = surface::sides_at(cad, b, mesh, *opt.map_corners);
+  } else if (opt.scheme != FaceScheme::kPave) {
+    sides = surface::map_sides(cad, b, mesh, opt.sides);
+  }
   const bool map = sides && sides->counts_match();
   if (opt.scheme == FaceScheme::kMap && !map)
     return Status::Failed("face " + std::to_string(b.face) + ": not mappable (4 sides, equal "
@@ -146,7 +150,7 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
       const surface::SmoothReport sr = surface::smooth_local_mesh(cad, lm, opt.smooth);
       // A badly shaped four-sided face (strongly concave sides) maps poorly: pave it instead,
       // unless mapping was asked for.
-      if (opt.scheme == FaceScheme::kAuto && sr.min_sj < opt.map_min_sj) {
+      if (opt.scheme == FaceScheme::kAuto && !opt.map_corners && sr.min_sj < opt.map_min_sj) {
         if (worst_sj(lm) > 0) poor_map = std::move(lm);
         lm = surface::LocalMesh{};
         paved = true;

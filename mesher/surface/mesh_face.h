@@ -4,6 +4,7 @@
 // topological cleanup (cleanup.h, paved faces only) and smoothing with untangling on the surface
 // (smooth.h), and for a paved face left with a near-flat or inverted quad, untangle.h. New nodes are owned by the face with their (u,v); boundary nodes are not modified.
 #pragma once
+#include <array>
 #include <optional>
 #include <string>
 
@@ -30,6 +31,14 @@ struct FaceMeshOptions {
   surface::SmoothOptions smooth;
   bool smooth_mapped = true;  // smooth mapped faces too (moves are kept only where they help)
   double map_min_sj = 0.2;    // kAuto: a mapped face whose worst quad stays below this is paved
+  // The four corners (positions in the boundary's loop_nodes, loop 0, loop order) that a caller's
+  // interval constraint fixed for this face (mesh_surfaces.h extra_constraints: a sweep's side
+  // face, whose quads must be the sweep's columns). Used instead of map_sides()' corners, which
+  // are measured on the mesh's chords and can differ (exhaust_manifold.brep's transition: four
+  // cylinder side faces with a 158-degree corner were paved and its multisweep failed), and the
+  // map is kept whatever its quality: a paved side face breaks the sweep for certain, a poor
+  // map is the volume's to judge. Empty: none (map_sides() decides).
+  std::optional<std::array<Index, 4>> map_corners;
   // Paving variants (mesh_face.cpp) are tried until one's worst quad reaches this; the best is
   // kept (the first valid one was kept before, and the cleanup guard of pave_once() then made a
   // 0.10 closure on a cone face win over the next variant's 0.38).

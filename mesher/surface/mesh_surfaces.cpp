@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <optional>
 #include <unordered_map>
 
 #include "mesher/curve/face_boundaries.h"
@@ -73,6 +74,35 @@ bool sides_of(const std::vector<FaceLoop::Use>& uses, const CurveMesh& cm,
     } while (start[i] != b);
   }
   return true;
+}
+
+// The inverse of sides_of(): the positions in the boundary's loop_nodes (ascending) where the four
+// sides a caller gave the face (curve ids, each side in loop order) start, found by rotating loop
+// 0's uses until the sides run through them in turn. nullopt when they do not.
+std::optional<std::array<Index, 4>> corners_of(const std::vector<FaceLoop::Use>& uses,
+                                               const CurveMesh& cm,
+                                               const std::array<std::vector<Index>, 4>& sides) {
+  const std::size_t n = uses.size();
+  std::size_t total = 0;
+  for (const auto& side : sides) {
+    if (side.empty()) return std::nullopt;
+    total += side.size();
+  }
+  if (total != n) return std::nullopt;
+  const std::vector<Index> start = use_starts(uses, cm);
+  for (std::size_t r = 0; r < n; ++r) {
+    std::array<Index, 4> corners;
+    std::size_t i = r;
+    bool match = true;
+    for (int k = 0; k < 4 && match; ++k) {
+      corners[k] = start[i % n];
+      for (Index c : sides[k]) match = match && uses[i++ % n].curve == c;
+    }
+    if (!match) continue;
+    std::sort(corners.begin(), corners.end());
+    return corners;
+  }
+  return std::nullopt;
 }
 
 // The curve uses of loop 0 by lattice direction (map_lattice.h: the submap's balance rows are the
@@ -150,14 +180,20 @@ Status drop_map_sides(IntervalProblem& pb, const IntervalProblem& plain,
   return assign_intervals(pb, quick, rep.intervals, ctx);
 }
 
+// `caller_sides`: per face, the map sides the caller's extra_constraints gave it (empty: none).
 Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMeshOptions& opt,
-                       SurfaceMeshReport& rep, std::vector<Index>& count, const Context& ctx) {
+                       SurfaceMeshReport& rep, std::vector<Index>& count,
+                       std::vector<std::array<std::vector<Index>, 4>>& caller_sides,
+                       const Context& ctx) {
   IntervalProblem pb;
   Status s = build_interval_problem(cad, size, opt.interval_build, pb, ctx);
   if (!s.ok()) return s;
   // The caller's constraints first: add_map_sides() leaves faces that already have sides alone,
   // and the fallback without map sides keeps them.
   if (opt.extra_constraints) opt.extra_constraints(pb);
+  caller_sides.assign(cad.num_faces(), {});
+  for (Index f = 0; f < cad.num_faces() && f < static_cast<Index>(pb.faces.size()); ++f)
+    caller_sides[f] = pb.faces[f].sides;
   IntervalProblem plain = pb;
   if (opt.map_constraints) rep.mapped_constraints = add_map_sides(cad, size, opt, pb, ctx);
   // Programs that are retried with fewer constraints are not diagnosed (intervals.h); the last
@@ -209,7 +245,8 @@ struct LocalFace {
 };
 
 void mesh_local(const CadQuery& cad, const FaceBoundary& b, const Nodes& nodes, const SizeFn& size,
-                const SurfaceMeshOptions& opt, const Context& ctx, LocalFace& out) {
+                const SurfaceMeshOptions& opt, const std::optional<std::array<Index, 4>>& corners,
+                const Context& ctx, LocalFace& out) {
   std::unordered_map<Index, Index> local;
   FaceBoundary lb = b;
   for (std::size_t i = 0; i < b.loop_nodes.size(); ++i) {
@@ -237,7 +274,9 @@ void mesh_local(const CadQuery& cad, const FaceBoundary& b, const Nodes& nodes, 
   // A cone apex gets a fan of 4 quads and the rest of the face is meshed around it (apex_cap.h).
   surface::ApexCap cap;
   const bool capped = opt.apex_fan && surface::apex_cap(cad, lb, out.mesh, {}, cap);
-  out.status = mesh_face(cad, capped ? cap.rest : lb, size, opt.face, out.mesh, fctx, &out.report);
+  FaceMeshOptions fo = opt.face;
+  if (!capped) fo.map_corners = corners;  // a cap's rest is re-ordered (apex_cap.h)
+  out.status = mesh_face(cad, capped ? cap.rest : lb, size, fo, out.mesh, fctx, &out.report);
   if (capped && out.status.ok()) {
     out.mesh.quads.insert(out.mesh.quads.end(), cap.quads.begin(), cap.quads.end());
     out.report.quads += static_cast<Index>(cap.quads.size());
@@ -288,7 +327,8 @@ Status mesh_surfaces(const CadQuery& cad, const SurfaceMeshOptions& opt, Mesh& o
 
   t0 = Clock::now();
   std::vector<Index> count;
-  s = solve_intervals(cad, size, opt, rep, count, ctx);
+  std::vector<std::array<std::vector<Index>, 4>> caller_sides;
+  s = solve_intervals(cad, size, opt, rep, count, caller_sides, ctx);
   rep.seconds_intervals = since(t0);
   if (!s.ok()) return s;
 
@@ -314,7 +354,12 @@ Status mesh_surfaces(const CadQuery& cad, const SurfaceMeshOptions& opt, Mesh& o
       if (ctx.stop()) { local[f].status = Status::Failed("cancelled"); return; }
       Status bs = face_boundary(cad, cm, out.nodes, f, bounds[f]);
       if (!bs.ok()) { local[f].status = bs; return; }
-      mesh_local(cad, bounds[f], out.nodes, size, opt, ctx, local[f]);
+      // A face the caller gave map sides (a sweep's side face) is mapped between their corners.
+      std::optional<std::array<Index, 4>> corners;
+      const std::vector<FaceLoop> loops = caller_sides[f][0].empty() ? std::vector<FaceLoop>{}
+                                                                     : cad.face_loops(f);
+      if (loops.size() == 1) corners = corners_of(loops[0].uses, cm, caller_sides[f]);
+      mesh_local(cad, bounds[f], out.nodes, size, opt, corners, ctx, local[f]);
       local[f].seconds = since(tf);
     });
   });
