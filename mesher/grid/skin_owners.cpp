@@ -157,6 +157,21 @@ Candidate node_owner(const CadQuery& cad, const Sharp& sh, const std::vector<Ind
         const Candidate k = project(cad, OwnerDim::kCurve, c, x);
         if (k.d < best.d) best = k;
       }
+  if (best.owner.dim == OwnerDim::kCurve) {
+    // A projection that ran to an end of its curve where the edge runs on into another sharp curve
+    // (a vertex that is no corner, so no node holds it): the node lies past the vertex, on the
+    // continuing curve, whose faces it need not carry (its quads may all be labelled with the
+    // faces of the first). It takes the continuing curve where that is nearer; otherwise two such
+    // nodes, one from each side, both land on the vertex (review A finding 2).
+    for (Index v : cad.vertices_of_curve(best.owner.id)) {
+      if (v == kNone || sh.vertex[v] || (best.p - cad.vertex_point(v)).norm() > 1e-6 * h) continue;
+      for (Index c : cad.curves_of_vertex(v))
+        if (c != best.owner.id && sh.curve[c]) {
+          const Candidate k = project(cad, OwnerDim::kCurve, c, x);
+          if (k.d < best.d) best = k;
+        }
+    }
+  }
   if (best.owner.dim != OwnerDim::kNone) return best;
   for (Index f : faces) {
     const Candidate k = project(cad, OwnerDim::kSurface, f, x);

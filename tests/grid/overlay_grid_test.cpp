@@ -477,6 +477,33 @@ SplitBox split_box(double L, double W, double D, double s) {
   return b;
 }
 
+// Skin nodes past such a vertex whose quads carry only the faces of the curve before it: two
+// nodes at x = 1.8 and 2.0 near the bottom front rim of split_box(3.3, 2.7, 2.1, 1.61), each on a
+// quad of the bottom (face 0) and one of the front face left of the split (face 2), which share
+// only the rim curve x < 1.61. Projected onto that curve they both ran to its end, the vertex
+// (1.61, 0, 0), which no node holds: a collapsed edge. They take the continuing curve instead
+// (skin_owners.cpp node_owner) and keep their own x.
+TEST(Grid, NodePastAContinuingVertexTakesTheNextCurve) {
+  const SplitBox sb = split_box(3.3, 2.7, 2.1, 1.61);
+  const Index first_rim = static_cast<Index>(sb.cad.curves.size()) - 5;  // (0, v8), then (v8, 1)
+  Mesh m;
+  auto at = [&](double x, double y, double z) { return m.nodes.add(Vec3(x, y, z)); };
+  const Index n0 = at(1.8, 0.05, 0.05), n1 = at(2.0, 0.05, 0.05);
+  std::vector<SkinQuad> skin(2);
+  skin[0].q = {n0, n1, at(2.0, 0.25, 0.05), at(1.8, 0.25, 0.05)};
+  skin[0].face = 0;
+  skin[1].q = {n0, at(1.8, 0.05, 0.25), at(2.0, 0.05, 0.25), n1};
+  skin[1].face = 2;
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, sb.cad, 0.2, rep);
+  for (const auto& [n, x] : std::vector<std::pair<Index, double>>{{n0, 1.8}, {n1, 2.0}}) {
+    EXPECT_EQ(m.nodes.owner_dim[n], OwnerDim::kCurve);
+    EXPECT_EQ(m.nodes.owner_id[n], first_rim + 1);
+    EXPECT_NEAR((m.nodes.point(n) - Vec3(x, 0, 0)).norm(), 0.0, 1e-9);
+  }
+  EXPECT_GT((m.nodes.point(n0) - m.nodes.point(n1)).norm(), 0.19);
+}
+
 TEST(Grid, VertexWhereTwoSharpCurvesContinueIsNoCorner) {
   const double L = 3.3, W = 2.7, D = 2.1;
   const SplitBox sb = split_box(L, W, D, 1.61);
