@@ -504,6 +504,40 @@ TEST(Grid, NodePastAContinuingVertexTakesTheNextCurve) {
   EXPECT_GT((m.nodes.point(n0) - m.nodes.point(n1)).norm(), 0.19);
 }
 
+// A skin quad straddling such a vertex (review A finding 5): a bottom quad (face 0) of
+// split_box(3.3, 2.7, 2.1, 1.61) whose corners a, b, c run along the bottom front rim across the
+// split, a on the curve left of it, b and c on the curve right of it, is flat at b. The two curves
+// are one edge chain through the vertex (skin_owners.cpp continues, on_curve), so b is demoted:
+// onto the front face right of the split (face 3), up from the rim. Were the chain cut at the
+// vertex, a would not count as on b's curve and the quad would stay flat.
+TEST(Grid, FlatQuadAcrossAContinuingVertexDemoted) {
+  const double s = 1.61;
+  const SplitBox sb = split_box(3.3, 2.7, 2.1, s);
+  const Index first_rim = static_cast<Index>(sb.cad.curves.size()) - 5;
+  Mesh m;
+  auto at = [&](double x, double y, double z) { return m.nodes.add(Vec3(x, y, z)); };
+  const Index a = at(s - 0.2, 0, 0), b = at(s + 0.05, 0, 0), c = at(s + 0.25, 0, 0);
+  const Index d = at(s + 0.05, 0.2, 0);
+  std::vector<SkinQuad> skin(3);
+  skin[0].q = {a, b, c, d};
+  skin[0].face = 0;
+  skin[1].q = {a, at(s - 0.2, 0, 0.2), at(s - 0.4, 0, 0.2), at(s - 0.4, 0, 0)};
+  skin[1].face = 2;
+  skin[2].q = {b, at(s + 0.05, 0, 0.2), at(s + 0.25, 0, 0.2), c};
+  skin[2].face = 3;
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, sb.cad, 0.2, rep);
+  EXPECT_EQ(m.nodes.owner_dim[a], OwnerDim::kCurve);
+  EXPECT_EQ(m.nodes.owner_id[a], first_rim);
+  EXPECT_EQ(m.nodes.owner_dim[c], OwnerDim::kCurve);
+  EXPECT_EQ(m.nodes.owner_id[c], first_rim + 1);
+  EXPECT_EQ(rep.demoted, 1);
+  EXPECT_EQ(m.nodes.owner_dim[b], OwnerDim::kSurface);
+  EXPECT_EQ(m.nodes.owner_id[b], 3);
+  EXPECT_NEAR(m.nodes.point(b).y(), 0.0, 1e-12);
+  EXPECT_GT(m.nodes.point(b).z(), 0.01);
+}
+
 TEST(Grid, VertexWhereTwoSharpCurvesContinueIsNoCorner) {
   const double L = 3.3, W = 2.7, D = 2.1;
   const SplitBox sb = split_box(L, W, D, 1.61);
