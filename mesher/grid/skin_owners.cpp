@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <memory>
 
@@ -545,6 +546,60 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
   return best;
 }
 
+// A sharp curve shorter than a cell whose end vertices went to two nodes with no skin edge
+// between them but a common neighbour has no edge of its own: the curve runs across the diagonal
+// of a skin quad, which is folded whatever the improvement does (pump_housing's 2-long curves at
+// vertices 72 and 88: a curve node between the two vertex nodes ended 0.05 from one). The common
+// neighbour nearest one of the two vertices takes that vertex, so the curve is one skin edge; the
+// node that held it takes a curve or face as a loser of a vertex does (away_from_vertex).
+template <class CellSize>
+void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
+                           const std::map<Index, std::vector<Index>>& nbrs, const std::vector<Vec3>& xs,
+                           const std::map<Index, std::size_t>& pick_of, std::vector<Pick>& picks,
+                           const CellSize& H) {
+  std::map<Index, Index> vertex_node;
+  for (const Pick& pk : picks)
+    if (mesh.nodes.owner_dim[pk.node] == OwnerDim::kVertex) vertex_node[mesh.nodes.owner_id[pk.node]] = pk.node;
+  for (Index c = 0; c < static_cast<Index>(sh.curve.size()); ++c) {
+    if (!sh.curve[c]) continue;
+    const auto ends = cad.vertices_of_curve(c);
+    if (ends[0] == kNone || ends[1] == kNone || ends[0] == ends[1]) continue;
+    const auto i0 = vertex_node.find(ends[0]), i1 = vertex_node.find(ends[1]);
+    if (i0 == vertex_node.end() || i1 == vertex_node.end()) continue;
+    const Index n[2] = {i0->second, i1->second};
+    if ((cad.vertex_point(ends[0]) - cad.vertex_point(ends[1])).norm() >= std::min(H(n[0]), H(n[1]))) continue;
+    const auto a0 = nbrs.find(n[0]), a1 = nbrs.find(n[1]);
+    if (a0 == nbrs.end() || a1 == nbrs.end() || std::binary_search(a0->second.begin(), a0->second.end(), n[1])) continue;
+    std::vector<Index> common;
+    std::set_intersection(a0->second.begin(), a0->second.end(), a1->second.begin(), a1->second.end(),
+                          std::back_inserter(common));
+    Index best = kNone;
+    int move = 0;
+    double best_d = 1e300;
+    for (Index x : common) {
+      if (mesh.nodes.owner_dim[x] == OwnerDim::kVertex || !pick_of.count(x)) continue;
+      for (int e = 0; e < 2; ++e) {
+        const double d = (mesh.nodes.point(x) - cad.vertex_point(ends[e])).norm();
+        if (d < best_d) { best_d = d; best = x; move = e; }
+      }
+    }
+    if (best == kNone) continue;
+    const Index vx = ends[move], loser = n[move];
+    const std::size_t k = pick_of.at(loser);
+    Candidate lost = node_owner(cad, sh, picks[k].faces, xs[k], H(loser), false);
+    away_from_vertex(cad, vx, xs[k], H(loser), lost);
+    if (lost.owner.dim == OwnerDim::kNone) continue;
+    picks[k].c = lost;
+    mesh.nodes.set_point(loser, lost.p);
+    mesh.nodes.set_owner(loser, lost.owner);
+    Pick& win = picks[pick_of.at(best)];
+    win.c = project(cad, OwnerDim::kVertex, vx, mesh.nodes.point(best));
+    mesh.nodes.set_point(best, win.c.p);
+    mesh.nodes.set_owner(best, win.c.owner);
+    vertex_node[vx] = best;
+  }
+}
+
 }  // namespace
 
 std::vector<char> sharp_curves(const CadQuery& cad, const std::vector<Index>& faces, double sharp_angle_deg) {
@@ -649,6 +704,7 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
     picks[win].c = project(cad, OwnerDim::kVertex, vx, p);
     held[vx] = 1;
   }
+  pair_short_curve_ends(mesh, cad, sh, nbrs, xs, pick_of, picks, H);
   // A curve node whose projection ran to the curve's end lies on the node holding that end vertex:
   // slid back along the curve (away_from_vertex).
   std::map<Index, Index> vertex_node;

@@ -400,6 +400,43 @@ TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
   EXPECT_GT(m.nodes.point(d).z(), 1.01);  // up into the block's side of the rim
 }
 
+// A sharp curve shorter than a cell whose end vertices went to two skin nodes with no edge between
+// them: the box 2 x 2 x 0.15 has its vertical edge x = y = 0 (curve 2, vertices 0 and 4) under the
+// cell size 0.2. n1 holds vertex 0 and n2 vertex 4, diagonal in the quad q = n1 x n2 y bent over
+// that edge; y, on the edge 0.05 below vertex 4, is their common neighbour. Without a skin edge of
+// its own the curve runs across q's diagonal (pump_housing's 2-long curves at vertices 72 and 88).
+// y takes vertex 4 (skin_owners.cpp pair_short_curve_ends), so the curve is the skin edge n1 y,
+// and n2 goes onto a curve of vertex 4, off it.
+TEST(Grid, ShortCurveBetweenTwoVertexNodesBecomesOneEdge) {
+  const test::AnalyticCad cad = test::make_box(2.0, 2.0, 0.15);
+  ASSERT_EQ(cad.vertices_of_curve(2), (std::array<Index, 2>{0, 4}));
+  Mesh m;
+  auto at = [&](double x, double y, double z) { return m.nodes.add(Vec3(x, y, z)); };
+  const Index n1 = at(0.01, 0.01, -0.01), n2 = at(0.01, 0.01, 0.16);
+  const Index x = at(0.0, 0.2, 0.07), y = at(0.02, 0.0, 0.1);
+  std::vector<SkinQuad> skin;
+  auto quad = [&](std::array<Index, 4> q, Index face) {
+    SkinQuad s;
+    s.q = q;
+    s.face = face;
+    skin.push_back(s);
+  };
+  // Faces: 0 x = 0, 2 y = 0, 4 z = 0, 5 z = 0.15.
+  quad({n1, x, n2, y}, 0);
+  quad({n1, y, at(0.2, 0.0, 0.1), at(0.2, 0.0, -0.01)}, 2);   // n1 on faces 0, 2, 4
+  quad({n1, at(0.2, 0.01, 0.0), at(0.2, 0.2, 0.0), at(0.01, 0.2, 0.0)}, 4);
+  quad({n2, at(0.01, 0.2, 0.15), at(0.2, 0.2, 0.15), at(0.2, 0.01, 0.15)}, 5);  // n2 on 0, 2, 5
+  quad({y, n2, at(0.2, 0.0, 0.16), at(0.2, 0.0, 0.1)}, 2);
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, cad, 0.2, rep);
+  EXPECT_EQ(m.nodes.owner_dim[n1], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[n1], 0);
+  EXPECT_EQ(m.nodes.owner_dim[y], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[y], 4);
+  EXPECT_NE(m.nodes.owner_dim[n2], OwnerDim::kVertex);
+  EXPECT_GT((m.nodes.point(n2) - cad.vertex_point(4)).norm(), 0.05);
+}
+
 // A skin quad a b c d labelled with face 2 (y = 0) of a box, a and b on the edge y = z = 0 (curve
 // 0, between faces 2 and 4), c on face 4 (z = 0) 0.002 across the edge and d up face 2: the
 // corner at b is 179.6 degrees and c, sliding on face 4, cannot open it. demote_flat_corners puts
