@@ -94,14 +94,11 @@ bool sharp_corner(const CadQuery& cad, const std::vector<char>& curve, Index ver
   return -t[0].dot(t[1]) < std::cos(kContinueDeg * std::acos(-1.0) / 180.0);
 }
 
-// A curve is sharp when it bounds one face only or three or more, or when the outward normals of
-// its two faces differ by more than `deg` at one of 7 points along it (projected onto each face); a
-// vertex is sharp when it is a corner of the sharp curves (sharp_corner). Curves of `faces` only
-// (the others stay 0).
-Sharp sharp_entities(const CadQuery& cad, const std::vector<Index>& faces, double deg) {
-  Sharp sh;
-  sh.curve.assign(cad.num_curves(), 0);
-  sh.vertex.assign(cad.num_vertices(), 0);
+// Per CAD curve, 1 when it is sharp: it bounds one face only or three or more, or the outward
+// normals of its two faces differ by more than `deg` at one of 7 points along it (projected onto
+// each face). Curves of `faces` only (the others stay 0).
+std::vector<char> sharp_curve_flags(const CadQuery& cad, const std::vector<Index>& faces, double deg) {
+  std::vector<char> sharp_curve(cad.num_curves(), 0);
   const double cos_max = std::cos(deg * std::acos(-1.0) / 180.0);
   std::vector<Index> curves, verts;
   curves_and_vertices(cad, faces, curves, verts);
@@ -118,8 +115,18 @@ Sharp sharp_entities(const CadQuery& cad, const std::vector<Index>& faces, doubl
       const Vec3 na = cad.eval_face(fs[0], a.u, a.v).normal, nb = cad.eval_face(fs[1], b.u, b.v).normal;
       sharp = na.dot(nb) < cos_max;
     }
-    if (sharp) sh.curve[c] = 1;
+    if (sharp) sharp_curve[c] = 1;
   }
+  return sharp_curve;
+}
+
+// The sharp curves (sharp_curve_flags) and the vertices that are a corner of them (sharp_corner).
+Sharp sharp_entities(const CadQuery& cad, const std::vector<Index>& faces, double deg) {
+  Sharp sh;
+  sh.curve = sharp_curve_flags(cad, faces, deg);
+  sh.vertex.assign(cad.num_vertices(), 0);
+  std::vector<Index> curves, verts;
+  curves_and_vertices(cad, faces, curves, verts);
   for (Index v : verts) sh.vertex[v] = sharp_corner(cad, sh.curve, v);
   return sh;
 }
@@ -602,8 +609,9 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
 
 }  // namespace
 
+// The curves only: feature_cells (grid_features.cpp) has no use for the corners (review A finding 10).
 std::vector<char> sharp_curves(const CadQuery& cad, const std::vector<Index>& faces, double sharp_angle_deg) {
-  return sharp_entities(cad, faces, sharp_angle_deg).curve;
+  return sharp_curve_flags(cad, faces, sharp_angle_deg);
 }
 
 void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,
