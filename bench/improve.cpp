@@ -96,7 +96,8 @@ Run run(const geode::Mesh& start, int threads) {
 
 // Mesh mode (see the header comment).
 // Options overridden by KEY=VALUE arguments after the threads count (rounds, rings, sweeps,
-// min_step, min_gain, margin (both stop margins), tmargin, target, start_step, wake); the rest are
+// min_step, min_gain, margin (both stop margins), tmargin, target, start_step, wake,
+// untangle_first, stop_if_tangled); the rest are
 // `geode mesh`'s.
 geode::ImproveOptions mesh_mode_options(int argc, char** argv) {
   // geode mesh's options at its --improve-rounds default (cmd_mesh.cpp)
@@ -117,6 +118,8 @@ geode::ImproveOptions mesh_mode_options(int argc, char** argv) {
     else if (k == "target") io.target_min_sj = v;
     else if (k == "start_step") io.optimizer.start_step = v;
     else if (k == "wake") io.optimizer.wake_steps = v;
+    else if (k == "untangle_first") io.untangle_first = v != 0;
+    else if (k == "stop_if_tangled") io.stop_if_tangled = v != 0;
     else std::printf("unknown option %s\n", k.c_str());
     std::printf("option %s = %g\n", k.c_str(), v);
   }

@@ -314,7 +314,8 @@ void polish_run(const MeshArgs& a, const CadModel& cad, const RetryPolicyOptions
 
 // improve_run, then while hexes stay invalid the retry policy's strategies (retry_policy.h), each
 // listed in `attempts`: flat_top meshes the volumes again at the same H with the flat-top necklace
-// map; finer meshes them at H / 1.25 (a finer run that fails ends the retries). Each strategy
+// map; finer meshes them at H / 1.25 (a finer retry that fails or is not better than the best so
+// far ends the retries, RetryPolicy::retried). Each strategy
 // follows from the last attempt (its H, its map), and the best attempt so far is kept in r: fewer
 // invalid hexes, then the higher min SJ (better_attempt); neither map is the better one after
 // improvement everywhere (best-fit measured cube_iges_faces.igs 100 k min 0.203 -> 0.300 and
@@ -364,7 +365,7 @@ void improve_with_retries(const MeshArgs& a, const CadModel& cad, const Canonica
     if (!s.ok()) {
       at.outcome = "failed: " + s.message;
       attempts.push_back(at);
-      if (st == RetryStrategy::kFiner) return;
+      policy.retried(st, false);
       continue;
     }
     clock.start("smoothed");
@@ -374,6 +375,7 @@ void improve_with_retries(const MeshArgs& a, const CadModel& cad, const Canonica
                      ? std::string("valid")
                      : std::to_string(next.improve.invalid_after) + " invalid";
     at.kept = better_attempt(outcome_of(next, geode), outcome_of(r, geode));
+    policy.retried(st, at.kept);
     if (at.kept) {
       keep_run(next, r);
       last = &r;
@@ -413,6 +415,7 @@ int finish(const MeshArgs& a, const CadModel& cad, Run& r, StageClock& clock, co
                 {"improve", { {"invalid_before", ir.invalid_before}, {"invalid_after", ir.invalid_after},
                              {"min_sj_before", ir.min_sj_before}, {"min_sj_after", ir.min_sj_after},
                              {"nodes_moved", ir.nodes_moved}, {"rounds", ir.rounds},
+                             {"untangle_rounds", ir.untangle_rounds},
                              {"bad_before", ir.bad_before}, {"bad_after", ir.bad_after},
                              {"status", is.message}}}};
   j["volume"] = volume_json(hq.volume, cad);

@@ -21,6 +21,7 @@ RetryStrategy RetryPolicy::next(const RunOutcome& o) {
     polished_ = true;
     return RetryStrategy::kPolish;
   }
+  if (stalled_) return RetryStrategy::kNone;
   const bool flat_tried =
       std::find(flat_sizes_.begin(), flat_sizes_.end(), o.size) != flat_sizes_.end();
   if (!o.failed && o.best_fit_map && !flat_tried) {

@@ -18,6 +18,12 @@
 //                                                              hexes below it seed the patches), up
 //                                                              to 8 rounds; kept if its min is higher
 //
+// The retries stop at the first finer retry that is not better than the best attempt so far
+// (better_attempt; a failed one is not): pocket_block.stp --scheme geode --hexes 20000 made 8
+// meshes of ~100 k hexes (search, flat_top and finer three times, a final flat_top), none better
+// than the first, each improved ~190 s (> 600 s in all). A flat_top that is not better does not
+// stop them: it is the other map at the same H, and screw.step --hexes 20000 (H 2.186: 3 invalid,
+// flat_top 4) is valid only after the finer retry.
 // Nothing else is retried here: a map or sweep that fails is rerouted by `geode mesh` (to the
 // multisweep or Geode), and a --size run never changes its size.
 // Why these: flat_top measured l_bracket --hexes 20000 exit 3 -> 0 (best-fit left 4 invalid,
@@ -73,6 +79,11 @@ class RetryPolicy {
 
   // The strategy to try for `o` (kNone when none applies or they are used up), counted as used.
   RetryStrategy next(const RunOutcome& o);
+  // Whether the last retry by `s` was better than the best so far (kept); after a finer one that
+  // was not, next() gives kNone for an invalid or failed run.
+  void retried(RetryStrategy s, bool better) {
+    stalled_ = stalled_ || (s == RetryStrategy::kFiner && !better);
+  }
   // The H of the retry by `s` of a run at `size`.
   double size_for(RetryStrategy s, double size) const;
   int finer_used() const { return finer_; }
@@ -82,6 +93,7 @@ class RetryPolicy {
   RetryPolicyOptions opt_;
   int finer_ = 0;
   bool polished_ = false;
+  bool stalled_ = false;  // a finer retry was not better than the best so far
   std::vector<double> flat_sizes_;  // the sizes flat_top was tried at
 };
 

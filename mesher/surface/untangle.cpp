@@ -10,6 +10,13 @@
 namespace geode::surface {
 namespace {
 
+double patch_min(const LocalMesh& lm, const NodeQuads& nq, Index i) {
+  double m = std::numeric_limits<double>::infinity();
+  for (Index s = nq.off[i]; s < nq.off[i + 1]; ++s)
+    m = std::min(m, guarded_quad_sj(lm, lm.quads[nq.idx[s]]));
+  return m;
+}
+
 // What a repair is judged by: the quads at or below UntangleOptions::flat (fewer is better), then
 // the worst quad, then (the worst not lower) the quads at or below UntangleOptions::poor. (Poor
 // quads before the worst let the repair lower as1_assembly.stp faces 107 and 190 from 0.088 to
@@ -167,7 +174,7 @@ std::vector<Index> apply_split(const CadQuery& cad, LocalMesh& lm, Index q1, Ind
 
 // One round of swaps over the bad quads (header, step 2). Returns the swaps kept.
 int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, Score& current,
-               int& moves, const Context& ctx) {
+               int& moves) {
   std::vector<Index> bad;
   for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
     if (lm.quads[q][0] != kNone && guarded_quad_sj(lm, lm.quads[q]) <= swap_below(opt))
@@ -175,7 +182,6 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
   int swaps = 0;
   static const std::vector<Split> splits = hexagon_splits();
   for (Index q1 : bad) {
-    if (ctx.stop()) break;
     if (lm.quads[q1][0] == kNone || guarded_quad_sj(lm, lm.quads[q1]) > swap_below(opt)) continue;
     const HalfEdges half = half_edges(lm);
     LocalMesh best;
@@ -209,7 +215,7 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
 }  // namespace
 
 UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const SmoothOptions& smooth,
-                                   const UntangleOptions& opt, const Context& ctx) {
+                                   const UntangleOptions& opt) {
   UntangleReport r;
   Score current = score(lm, opt);
   if (current.worst > opt.below) {
@@ -228,8 +234,7 @@ UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const Smo
     }
   }
   for (int round = 0; round < opt.swap_rounds && current.worst <= swap_below(opt); ++round) {
-    if (ctx.stop()) break;
-    const int s = swap_round(cad, lm, opt, current, r.moves, ctx);
+    const int s = swap_round(cad, lm, opt, current, r.moves);
     r.swaps += s;
     if (s == 0) break;
   }

@@ -254,16 +254,28 @@ void setup(Work& w, ImproveReport& report) {
   report.min_sj_before = nh ? *std::min_element(w.state.sj.begin(), w.state.sj.end()) : 0.0;
 }
 
-// One round (improve.h steps 1-4); false when no seed is left.
-bool run_round(Work& w, int round, ImproveReport& report) {
-  const std::vector<Hex>& hexes = w.mesh.hexes;
+// The seeds of a round: the bad hexes not given up, or with `invalid_only` the invalid ones.
+std::vector<Index> round_seeds(const Work& w, bool invalid_only) {
   std::vector<Index> seeds;
   for (Index h = 0; h < w.mesh.num_hexes(); ++h)
-    if (w.state.bad(h, w.opt.target_min_sj) && w.stall[h] < w.opt.patience) seeds.push_back(h);
-  if (seeds.empty()) return false;
-  report.rounds = round + 1;
+    if ((invalid_only ? !w.state.valid[h] : w.state.bad(h, w.opt.target_min_sj)) &&
+        w.stall[h] < w.opt.patience)
+      seeds.push_back(h);
+  return seeds;
+}
+
+bool all_valid(const Work& w) {
+  return std::all_of(w.state.valid.begin(), w.state.valid.end(), [](char v) { return v != 0; });
+}
+
+// One round (improve.h steps 1-4) on `seeds` (not empty); `round` counts the rounds of its phase
+// (`untangling`: the seeds are invalid hexes only, improve.h untangle_first).
+void run_round(Work& w, int round, bool untangling, const std::vector<Index>& seeds,
+               ImproveReport& report) {
+  const std::vector<Hex>& hexes = w.mesh.hexes;
+  const int stamp = ++report.rounds;  // unique over both phases (mark starts at -1)
   const std::vector<Index> patch =
-      grow_patch(seeds, w.opt.rings + round, hexes, w.star, w.mark, w.node_mark, round);
+      grow_patch(seeds, w.opt.rings + round, hexes, w.star, w.mark, w.node_mark, stamp);
   for (Index h : seeds)
     for (Index n : hexes[h]) w.seed_node[n] = 1;
   std::vector<Index> nodes;
@@ -271,7 +283,7 @@ bool run_round(Work& w, int round, ImproveReport& report) {
   std::vector<Index> move_of;
   std::vector<char> active;
   const RoundInput in{w.mesh, w.cad, w.star, w.boundary};
-  patch_nodes(in, patch, w.mark, round, round > 0, w.seed_node, nodes, moves, move_of, active);
+  patch_nodes(in, patch, w.mark, stamp, round > 0, w.seed_node, nodes, moves, move_of, active);
   for (Index h : seeds)
     for (Index n : hexes[h]) w.seed_node[n] = 0;
   Index invalid_in = 0;
@@ -289,7 +301,7 @@ bool run_round(Work& w, int round, ImproveReport& report) {
   const bool cheap = round == 0 && !tangled;
   w.optimizer.good_enough =
       w.opt.target_min_sj + (cheap ? w.opt.valid_stop_margin : w.opt.stop_margin);
-  w.optimizer.wake_steps = round == 0 ? w.opt.optimizer.wake_steps : kRetryWakeSteps;
+  w.optimizer.wake_steps = round == 0 && !untangling ? w.opt.optimizer.wake_steps : kRetryWakeSteps;
   const OptimizeNodesResult r =
       optimize_nodes(w.pts, hexes, w.star, nodes, moves, move_of, active, w.optimizer, w.threads);
   w.state.evaluate(w.pts, hexes, patch, w.threads);
@@ -313,13 +325,15 @@ bool run_round(Work& w, int round, ImproveReport& report) {
   }
   report.patch_hexes += static_cast<Index>(patch.size());
   report.visits += r.visits;
-  w.log(("round " + std::to_string(round)).c_str(),
-        ": " + std::to_string(seeds.size()) + " seeds, " + std::to_string(patch.size()) +
+  Index invalid_now = 0;
+  for (Index h : patch) invalid_now += !w.state.valid[h];
+  w.log(((untangling ? "untangling round " : "round ") + std::to_string(round)).c_str(),
+        ": " + std::to_string(seeds.size()) + " seeds, " + std::to_string(invalid_now) +
+            " invalid in the patch after, " + std::to_string(patch.size()) +
             " patch hexes, " + std::to_string(nodes.size()) + " movable nodes, " +
             std::to_string(r.sweeps) + " sweeps, " + std::to_string(r.visits) + " visits (" + std::to_string(r.idle_visits) + " idle)" +
             sweep_profile(r.sweep_visits));
   if (w.ctx.progress) w.ctx.progress("improve", double(round + 1) / w.opt.max_rounds);
-  return true;
 }
 
 // Writes the coordinates back and fills the "after" half of the report.
@@ -369,8 +383,19 @@ Status improve_hex_mesh(Mesh& mesh, const CadQuery* cad, const ImproveOptions& o
                                 std::to_string(n) + ", not in the mesh");
   Work w(mesh, cad, opt, ctx);
   setup(w, report);
-  for (int round = 0; round < opt.max_rounds && !ctx.stop(); ++round)
-    if (!run_round(w, round, report)) break;
+  for (int round = 0; opt.untangle_first && round < opt.max_rounds && !ctx.stop(); ++round) {
+    const std::vector<Index> seeds = round_seeds(w, true);
+    if (seeds.empty()) break;
+    run_round(w, round, true, seeds, report);
+    ++report.untangle_rounds;
+  }
+  // Hexes the untangling gave up on fail the mesh whatever the poor hexes do: end here, cheaply.
+  const bool failed = opt.untangle_first && opt.stop_if_tangled && !all_valid(w);
+  for (int round = 0; !failed && round < opt.max_rounds && !ctx.stop(); ++round) {
+    const std::vector<Index> seeds = round_seeds(w, false);
+    if (seeds.empty()) break;
+    run_round(w, round, false, seeds, report);
+  }
   return finish(w, report);
 }
 

@@ -68,6 +68,16 @@ struct ImproveOptions {
   // such moves measured 138 -> 559 invalid hexes on square_duct.brep. Off by default (the
   // behaviour of the earlier releases); `geode mesh` turns it on.
   bool revert_worse_rounds = false;
+  // Untangle first, locally: while some hex is invalid (and not given up), a round's seeds are the
+  // invalid hexes only, so its patch is their neighbourhood (the seed: "smooth locally"); the
+  // rounds of the poor hexes follow, with their own max_rounds. Off, every bad hex seeds every
+  // round: on pocket_block.stp's raw Geode mesh (96,294 hexes, 129 invalid, 45,931 below 0.3)
+  // each of the 4 rounds then moved ~100 k nodes for all 40 sweeps (190 s at load 10), since a
+  // round with an invalid seed stops its nodes only at target_min_sj + stop_margin. `geode mesh`
+  // turns it on.
+  bool untangle_first = false;
+  // With untangle_first: no rounds of the poor hexes when the untangling left a hex invalid.
+  bool stop_if_tangled = false;
 };
 
 // The improvement `geode mesh` runs (cli/cmd_mesh.cpp; bench/improve.cpp measures the same):
@@ -77,6 +87,8 @@ inline ImproveOptions mesh_improve_defaults(int max_rounds) {
   ImproveOptions io;
   io.max_rounds = max_rounds;
   io.revert_worse_rounds = true;
+  io.untangle_first = true;
+  io.stop_if_tangled = true;
   io.optimizer.untangle_keeps_valid = true;
   return io;
 }
@@ -88,7 +100,8 @@ struct ImproveReport {
                                  // hex of minimum scaled Jacobian
   Vec3 worst_point = Vec3::Zero();  // its centroid (mean of its corners)
   Index nodes_moved = 0;         // nodes whose coordinates changed
-  int rounds = 0;                // rounds run
+  int rounds = 0;                // rounds run (untangling rounds included)
+  int untangle_rounds = 0;       // of them, rounds seeded by invalid hexes only (untangle_first)
   Index bad_before = 0, bad_after = 0;  // hexes invalid or below target_min_sj
   Index patch_hexes = 0;         // hexes in the patches, summed over rounds
   Index visits = 0;              // node visits of the optimizer, summed over rounds

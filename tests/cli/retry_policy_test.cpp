@@ -1,6 +1,7 @@
 // The retry policy of `geode mesh` (cli/retry_policy.h): its table tried in order, flat_top once
-// per size before finer, finer at most max_finer times in all, polish once for a valid mesh below
-// 0.2, nothing without a Geode volume, and no size change with --size.
+// per size before finer, finer at most max_finer times in all, no retry after one that was not
+// better, polish once for a valid mesh below 0.2, nothing without a Geode volume, and no size
+// change with --size.
 #include <gtest/gtest.h>
 
 #include "cli/retry_policy.h"
@@ -39,6 +40,25 @@ TEST(RetryPolicy, InvalidMeshTriesFlatTopThenFinerAtEachSize) {
   EXPECT_EQ(p.finer_used(), 3);
   EXPECT_EQ(p.next(invalid_at(H)), RetryStrategy::kFlatTop);  // flat_top still once at a new size
   EXPECT_EQ(p.next(invalid_at(H)), RetryStrategy::kNone);     // finer used up
+}
+
+TEST(RetryPolicy, RetriesStopAtTheFirstFinerThatIsNotBetter) {
+  // pocket_block.stp --hexes 20000 made 8 meshes, none better than the first.
+  RetryPolicy p;
+  EXPECT_EQ(p.next(invalid_at(10.0)), RetryStrategy::kFlatTop);
+  p.retried(RetryStrategy::kFlatTop, false);  // flat_top worse: the finer retry still follows
+  EXPECT_EQ(p.next(invalid_at(10.0)), RetryStrategy::kFiner);
+  p.retried(RetryStrategy::kFiner, true);  // kept: go on
+  EXPECT_EQ(p.next(invalid_at(8.0)), RetryStrategy::kFlatTop);
+  p.retried(RetryStrategy::kFlatTop, true);
+  EXPECT_EQ(p.next(invalid_at(8.0, false)), RetryStrategy::kFiner);
+  p.retried(RetryStrategy::kFiner, false);  // not better than the best so far: stop
+  EXPECT_EQ(p.next(invalid_at(6.4)), RetryStrategy::kNone);
+  EXPECT_EQ(p.next(failed_at(6.4)), RetryStrategy::kNone);
+  RunOutcome valid = invalid_at(8.0, false);  // the kept run is valid below the bound: polish
+  valid.invalid = 0;
+  valid.min_sj = 0.1;
+  EXPECT_EQ(p.next(valid), RetryStrategy::kPolish);
 }
 
 TEST(RetryPolicy, FlatTopRunKeptGoesFiner) {

@@ -313,5 +313,55 @@ TEST(Improve, HopelessHexFailsNamingIt) {
   EXPECT_EQ(hex_quality(m).invalid, 1u);
 }
 
+// A 12 x 4 x 4 grid of unit cubes, every node unowned (the boundary stays fixed), with a poor but
+// valid hex far from x = 0 (node (9, 2, 2) pushed towards a corner) and, with `hopeless`, hex 0
+// made invalid for good (two coincident vertex-owned corners), else a fixable fold at (2, 2, 2).
+Mesh poor_far_from_fold(bool hopeless) {
+  Mesh m = grid(12, 4, 4, [](int i, int j, int k) { return Vec3(i, j, k); });
+  for (Index v = 0; v < m.nodes.size(); ++v) m.nodes.set_owner(v, {OwnerDim::kNone, kNone, 0, 0});
+  auto id = [](int i, int j, int k) { return Index(i + 13 * (j + 5 * k)); };
+  m.nodes.set_point(id(9, 2, 2), Vec3(9.3, 2.3, 2.3));
+  if (hopeless) {
+    m.nodes.set_owner(0, {OwnerDim::kVertex, 0, 0, 0});
+    m.nodes.set_owner(1, {OwnerDim::kVertex, 1, 0, 0});
+    m.nodes.set_point(1, m.nodes.point(0));
+  } else {
+    m.nodes.set_point(id(2, 2, 2), Vec3(3.2, 3.3, 3.1));
+  }
+  return m;
+}
+
+TEST(Improve, UntanglesFirstAndGivesUpCheaplyWhereAHexStaysInvalid) {
+  // geode mesh's improvement (mesh_improve_defaults): the invalid hexes seed their own rounds
+  // first; when one stays invalid, the poor hexes elsewhere are not worked on (the mesh fails
+  // anyway: pocket_block.stp's raw 96,294-hex mesh, 129 invalid and 45,931 below 0.3, then took
+  // 190 s to end with 2 invalid).
+  const Index far = 9 + 13 * (2 + 5 * 2);
+  Mesh poor = poor_far_from_fold(false);
+  poor.nodes.set_point(2 + 13 * (2 + 5 * 2), Vec3(2, 2, 2));  // the poor hex alone: valid, < 0.3
+  const HexQuality q = hex_quality(poor);
+  ASSERT_EQ(q.invalid, 0u);
+  ASSERT_LT(q.sj.min, 0.3);
+  Mesh m = poor_far_from_fold(true);
+  const Vec3 far_before = m.nodes.point(far);
+  ImproveReport rep;
+  EXPECT_EQ(improve_hex_mesh(m, nullptr, mesh_improve_defaults(4), rep).code, StatusCode::kFailed);
+  EXPECT_EQ(rep.invalid_after, 1);
+  EXPECT_GT(rep.untangle_rounds, 0);
+  EXPECT_EQ(rep.rounds, rep.untangle_rounds);
+  EXPECT_EQ(m.nodes.point(far), far_before);
+
+  // A fold that untangles: its untangling round, then the poor hexes'
+  // rounds run and lift the far hex too.
+  Mesh fixable = poor_far_from_fold(false);
+  EXPECT_LT(hex_quality(fixable).sj.min, 0.0);
+  const Status s = improve_hex_mesh(fixable, nullptr, mesh_improve_defaults(4), rep);
+  EXPECT_NE(s.code, StatusCode::kFailed) << s.message;
+  EXPECT_EQ(rep.invalid_after, 0);
+  EXPECT_GT(rep.untangle_rounds, 0);
+  EXPECT_GT(rep.rounds, rep.untangle_rounds);
+  EXPECT_EQ(rep.bad_after, 0);  // the far hex lifted above 0.3 too
+}
+
 }  // namespace
 }  // namespace geode
