@@ -119,7 +119,8 @@ double guarded_quad_sj(const LocalMesh& lm, const LocalQuad& q) {
     hi = std::max(hi, l);
   }
   const double sj = local_quad_sj(lm, q);
-  return lo < kMinEdgeRatio * hi ? std::min(sj, 0.0) : sj;
+  if (lo < kMinEdgeRatio * hi) return std::min(sj, 0.0);
+  return lo < kEdgeRatioRamp * hi ? sj * lo / (kEdgeRatioRamp * hi) : sj;
 }
 
 double guarded_min_sj(const LocalMesh& lm) {

@@ -111,7 +111,7 @@ Status pave_with_retries(const CadQuery& cad, const FaceBoundary& b, const Mesh&
   if (!good)
     for (Trial& t : done)
       if (t.worst <= opt.untangle.below && !ctx.stop()) {
-        surface::untangle_local_mesh(cad, t.lm, opt.smooth, opt.untangle);
+        surface::untangle_local_mesh(cad, t.lm, opt.smooth, opt.untangle, ctx);
         t.worst = worst_sj(t.lm);
       }
   std::size_t best = 0;
@@ -173,6 +173,10 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
     // Loops that touch at a node are paved as the one loop they are (merge_touching_loops.h).
     const FaceBoundary pb = surface::merge_touching_loops(b);
     const Status s = pave_with_retries(cad, pb, mesh, size, opt, lm, rep.cleanup, ctx);
+    // The quality repair before the comparison with the poor map, so a paved face that the repair
+    // lifts above the map is kept (review B6 of the ninth session).
+    if (s.ok() && opt.repair.below >= -1 && worst_sj(lm) <= opt.repair.below && !ctx.stop())
+      surface::untangle_local_mesh(cad, lm, opt.smooth, opt.repair, ctx);
     // The poor map, when paving fails or does worse (piattello.stp face 46: a 0.3 x 47 fillet
     // strip whose long sides are 17 + 2 and 19 intervals, where every paving variant is stuck).
     if (!poor_map.quads.empty() && (!s.ok() || worst_sj(lm) < worst_sj(poor_map))) {
@@ -181,8 +185,6 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
       rep.cleanup = surface::CleanupReport{};
     } else if (!s.ok()) {
       return s;
-    } else if (opt.repair.below >= -1 && worst_sj(lm) <= opt.repair.below && !ctx.stop()) {
-      surface::untangle_local_mesh(cad, lm, opt.smooth, opt.repair);
     }
   }
   rep.min_sj = std::numeric_limits<double>::infinity();

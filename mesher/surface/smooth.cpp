@@ -19,13 +19,14 @@ NodeQuads node_quads(const LocalMesh& lm) {
   return nq;
 }
 
-namespace {
-
 double patch_min(const LocalMesh& lm, const NodeQuads& nq, Index i) {
   double m = std::numeric_limits<double>::infinity();
-  for (Index s = nq.off[i]; s < nq.off[i + 1]; ++s) m = std::min(m, local_quad_sj(lm, lm.quads[nq.idx[s]]));
+  for (Index s = nq.off[i]; s < nq.off[i + 1]; ++s)
+    m = std::min(m, guarded_quad_sj(lm, lm.quads[nq.idx[s]]));
   return m;
 }
+
+namespace {
 
 int corner_of(const LocalQuad& q, Index i) {
   for (int k = 0; k < 4; ++k) if (q[k] == i) return k;
@@ -116,7 +117,7 @@ void optimize_sweeps(const CadQuery& cad, LocalMesh& lm, const NodeQuads& nq,
     std::vector<char> todo(lm.size(), 0);
     bool any = false;
     for (const LocalQuad& q : lm.quads) {
-      if (q[0] == kNone || local_quad_sj(lm, q) >= opt.optimize_below) continue;
+      if (q[0] == kNone || guarded_quad_sj(lm, q) >= opt.optimize_below) continue;
       for (Index k : q) if (!lm.fixed(k)) { todo[k] = 1; any = true; }
     }
     if (!any) break;

@@ -12,6 +12,8 @@
 //    minimum oriented scaled Jacobian of those quads. With a negative value to start from, this is
 //    the untangling step (the objective is the same, cf. Knupp, "Hexahedral and tetrahedral mesh
 //    untangling", Eng. Comput. 17, 2001, which maximises the minimum Jacobian).
+// Both judge a quad by guarded_quad_sj() (local_mesh.h): the scaled Jacobian, lowered for a quad
+// with an edge below a tenth of its longest, so that maximising it does not run nodes together.
 #pragma once
 #include "mesher/core/cad_query.h"
 #include "mesher/surface/local_mesh.h"
@@ -38,5 +40,8 @@ struct NodeQuads {
   std::vector<Index> off, idx;
 };
 NodeQuads node_quads(const LocalMesh& lm);
+// The worst guarded_quad_sj() (local_mesh.h) of the quads around node i: the objective of the
+// smoothing here and of untangle.h's moves.
+double patch_min(const LocalMesh& lm, const NodeQuads& nq, Index i);
 
 }  // namespace geode::surface

@@ -10,13 +10,6 @@
 namespace geode::surface {
 namespace {
 
-double patch_min(const LocalMesh& lm, const NodeQuads& nq, Index i) {
-  double m = std::numeric_limits<double>::infinity();
-  for (Index s = nq.off[i]; s < nq.off[i + 1]; ++s)
-    m = std::min(m, guarded_quad_sj(lm, lm.quads[nq.idx[s]]));
-  return m;
-}
-
 // What a repair is judged by: the quads at or below UntangleOptions::flat (fewer is better), then
 // the worst quad, then (the worst not lower) the quads at or below UntangleOptions::poor. (Poor
 // quads before the worst let the repair lower as1_assembly.stp faces 107 and 190 from 0.088 to
@@ -174,7 +167,7 @@ std::vector<Index> apply_split(const CadQuery& cad, LocalMesh& lm, Index q1, Ind
 
 // One round of swaps over the bad quads (header, step 2). Returns the swaps kept.
 int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, Score& current,
-               int& moves) {
+               int& moves, const Context& ctx) {
   std::vector<Index> bad;
   for (Index q = 0; q < static_cast<Index>(lm.quads.size()); ++q)
     if (lm.quads[q][0] != kNone && guarded_quad_sj(lm, lm.quads[q]) <= swap_below(opt))
@@ -182,6 +175,7 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
   int swaps = 0;
   static const std::vector<Split> splits = hexagon_splits();
   for (Index q1 : bad) {
+    if (ctx.stop()) break;
     if (lm.quads[q1][0] == kNone || guarded_quad_sj(lm, lm.quads[q1]) > swap_below(opt)) continue;
     const HalfEdges half = half_edges(lm);
     LocalMesh best;
@@ -215,7 +209,7 @@ int swap_round(const CadQuery& cad, LocalMesh& lm, const UntangleOptions& opt, S
 }  // namespace
 
 UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const SmoothOptions& smooth,
-                                   const UntangleOptions& opt) {
+                                   const UntangleOptions& opt, const Context& ctx) {
   UntangleReport r;
   Score current = score(lm, opt);
   if (current.worst > opt.below) {
@@ -234,7 +228,8 @@ UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const Smo
     }
   }
   for (int round = 0; round < opt.swap_rounds && current.worst <= swap_below(opt); ++round) {
-    const int s = swap_round(cad, lm, opt, current, r.moves);
+    if (ctx.stop()) break;
+    const int s = swap_round(cad, lm, opt, current, r.moves, ctx);
     r.swaps += s;
     if (s == 0) break;
   }

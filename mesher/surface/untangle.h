@@ -22,6 +22,7 @@
 //    smoothed (smooth.h) once at the end, kept if that does not make it worse.
 #pragma once
 #include "mesher/core/cad_query.h"
+#include "mesher/core/context.h"
 #include "mesher/surface/local_mesh.h"
 #include "mesher/surface/smooth.h"
 
@@ -53,7 +54,8 @@ struct UntangleReport {
   std::size_t inverted = 0;  // quads at or below UntangleOptions::flat after
 };
 
+// ctx.stop() is polled between re-splits (a stopped repair keeps what it has kept so far).
 UntangleReport untangle_local_mesh(const CadQuery& cad, LocalMesh& lm, const SmoothOptions& smooth,
-                                   const UntangleOptions& opt = {});
+                                   const UntangleOptions& opt = {}, const Context& ctx = {});
 
 }  // namespace geode::surface

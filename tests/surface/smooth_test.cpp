@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "mesher/surface/hexagon_split.h"
 #include "tests/surface/analytic_faces.h"
 
 namespace geode::test {
@@ -113,6 +116,37 @@ TEST(Smooth, SmoothingKeepsNodesOutOfTheFacesHole) {
     for (Index i = 0; i < lm.size(); ++i) any_in_hole = any_in_hole || cad.in_hole(lm.p[i]);
     EXPECT_EQ(any_in_hole, !check) << "check_trim " << check;
     if (check) EXPECT_GE((lm.p[5] - cad.centre).norm(), cad.radius);
+  }
+}
+
+// The 2 x 1 rectangle's hexagon (h0 the middle of the bottom side) split into four quads on two
+// free nodes p, q (hexagon_split.h) that start 0.02 apart. The plain scaled Jacobian (the sine at
+// each corner, blind to edge lengths) is no better with them apart, so maximising it left the
+// needle edge p-q (as on pocket_block.stp's 2H faces); the guarded score (local_mesh.h) the
+// smoothing maximises moves them apart, to every edge at 0.1 of its quad's longest or more.
+TEST(Smooth, SmoothingDoesNotRunANodeIntoItsNeighbour) {
+  AnalyticCad cad;
+  cad.faces.push_back({Surf::kPlane, 1.0, 0});
+  LocalMesh lm;
+  lm.face = 0;
+  const double xy[6][2] = {{1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}, {0, 0}};
+  std::array<Index, 6> h;
+  for (int k = 0; k < 6; ++k) h[k] = lm.add({xy[k][0], xy[k][1], 0}, {0, 0, 1}, xy[k][0], xy[k][1], 1000 + k);
+  // p and q start 0.02 apart (paving put them so); the plain objective left them 0.018 of the
+  // longest edge of their quad apart.
+  const Index p = lm.add({0.99, 0.5, 0}, {0, 0, 1}, 0.99, 0.5, kNone);
+  const Index q = lm.add({1.01, 0.5, 0}, {0, 0, 1}, 1.01, 0.5, kNone);
+  for (const auto& quad : surface::four_quad_split(h, p, q)) lm.quads.push_back(quad);
+  const auto r = surface::smooth_local_mesh(cad, lm);
+  EXPECT_EQ(r.inverted, 0u);
+  for (const auto& quad : lm.quads) {
+    double lo = 1e300, hi = 0;
+    for (int k = 0; k < 4; ++k) {
+      const double l = (lm.p[quad[(k + 1) % 4]] - lm.p[quad[k]]).norm();
+      lo = std::min(lo, l);
+      hi = std::max(hi, l);
+    }
+    EXPECT_GE(lo, 0.1 * hi) << "p (" << lm.p[p].transpose() << ") q (" << lm.p[q].transpose() << ")";
   }
 }
 

@@ -89,6 +89,25 @@ TEST(Untangle, ScoreSeesANearZeroEdge) {
   EXPECT_NEAR(surface::guarded_min_sj(lm), 1.0, 1e-12);
 }
 
+// A needle: a quad whose corners are all 55 or 125 degrees (plain scaled Jacobian 0.81)
+// but whose top edge is 0.005 of its longest (two interior nodes 0.05 apart in quads of 10, as on
+// pocket_block.stp face 0 at 2H = 13.04). The score ramps it down to 0.81 x 0.005 / 0.1, a poor quad
+// for the repair; a 10:1 rectangle keeps its 1.
+TEST(Untangle, ScoreSeesANeedleEdge) {
+  const AnalyticCad cad = plane_cad();
+  LocalMesh lm = plane_local_mesh();
+  const Index a = add(cad, lm, 0, 0, true), b = add(cad, lm, 10, 0, true),
+              c = add(cad, lm, 5.025, 7, true), d = add(cad, lm, 4.975, 7, true);
+  lm.quads = {{a, b, c, d}};
+  const double sj = surface::local_quad_sj(lm, lm.quads[0]);
+  ASSERT_GT(sj, 0.8);
+  EXPECT_LT(surface::guarded_quad_sj(lm, lm.quads[0]), 0.3);
+  EXPECT_NEAR(surface::guarded_quad_sj(lm, lm.quads[0]), sj * 0.05 / 10 / 0.1, 1e-3);
+  const Index e = add(cad, lm, 10, 1, true), f = add(cad, lm, 0, 1, true);
+  lm.quads = {{a, b, e, f}};
+  EXPECT_NEAR(surface::guarded_quad_sj(lm, lm.quads[0]), 1.0, 1e-12);
+}
+
 // A quad with two boundary edges at a boundary node of 165 degrees scores sin(165) = 0.26 whatever
 // its free node does (pump_housing.stp face 2 at 2H = 23.9 kept two such quads after paving and
 // smoothing). The flat-quad untangling leaves it (nothing at or below flat); with the quality
