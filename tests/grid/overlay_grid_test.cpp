@@ -345,11 +345,12 @@ TEST(Grid, FoldAcrossTheDiagonalDemoted) {
 // Where three faces meet at a curve (a part junction) a demoted node goes onto the face on its own
 // part's side. Part 0 is a block x in [1, 2], z in [1, 2] beside part 1, a pin x < 1, z in [0, 2]:
 // the line x = 1, z = 1 (curve 0) bounds part 0's free bottom (face 0, z = 1), the contact face
-// (face 1, x = 1, z in [1, 2]) and the pin's free side below the block (face 2, x = 1, z < 1). A
+// (face 2, x = 1, z in [1, 2]) and the pin's free side below the block (face 1, x = 1, z < 1). A
 // bottom quad a b c d of part 0 folded over its diagonal a c (on curve 0) has its d demoted onto
-// face 1, up the contact, which part 0's interface quads at a and c carry; the last other face of
-// the curve, face 2, is the pin's and lies outside the block (as1_assembly: a nut's bottom node
-// went down the bolt's shaft, and the nut's hex there stayed inverted).
+// face 2, up the contact, which part 0's interface quads at a and c carry; face 1, the pin's, lies
+// outside the block (as1_assembly: a nut's bottom node went down the bolt's shaft, and the nut's
+// hex there stayed inverted). The pin's side has the lower id, so only the part filter, not the
+// lowest other face of the curve, picks the contact.
 TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
   test::AnalyticCad cad;
   const Index v0 = cad.add_vertex(Vec3(1, 0, 1)), v1 = cad.add_vertex(Vec3(1, 2, 1));
@@ -361,8 +362,8 @@ TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
            {v1, v3}, {v3, v2}, {v2, v0}, {v0, v4}, {v4, v5}, {v5, v1}, {v0, v6}, {v6, v7}, {v7, v1}})
     cad.add_line(p, q);
   ASSERT_EQ(cad.add_plane_polygon({v0, v1, v3, v2}), 0);  // part 0's bottom, outward -z
-  ASSERT_EQ(cad.add_plane_polygon({v0, v4, v5, v1}), 1);  // the contact, outward -x of part 0
-  ASSERT_EQ(cad.add_plane_polygon({v0, v6, v7, v1}), 2);  // the pin's side below, outward +x
+  ASSERT_EQ(cad.add_plane_polygon({v0, v6, v7, v1}), 1);  // the pin's side below, outward +x
+  ASSERT_EQ(cad.add_plane_polygon({v0, v4, v5, v1}), 2);  // the contact, outward -x of part 0
   ASSERT_EQ(cad.faces_of_curve(0), (std::vector<Index>{0, 1, 2}));
   Mesh m;
   const Index a = m.nodes.add(Vec3(1.0, 0.8, 1.0)), b = m.nodes.add(Vec3(1.1, 1.0, 1.0));
@@ -384,7 +385,7 @@ TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
              m.nodes.add(x + Vec3(0, 0, 0.2 * z))};
       q.part = up ? 0 : 1;
       q.other = up ? 1 : -1;
-      q.face = up ? 1 : 2;
+      q.face = up ? 2 : 1;
     }
   }
   SkinOwnerReport rep;
@@ -395,7 +396,7 @@ TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
   EXPECT_EQ(m.nodes.owner_id[b], 0);
   EXPECT_EQ(rep.demoted, 1);
   EXPECT_EQ(m.nodes.owner(d).dim, OwnerDim::kSurface);
-  EXPECT_EQ(m.nodes.owner_id[d], 1);  // the contact, not the pin's side
+  EXPECT_EQ(m.nodes.owner_id[d], 2);  // the contact, not the pin's side
   EXPECT_NEAR(m.nodes.point(d).x(), 1.0, 1e-12);
   EXPECT_GT(m.nodes.point(d).z(), 1.01);  // up into the block's side of the rim
 }
