@@ -133,9 +133,10 @@ Sharp sharp_entities(const CadQuery& cad, const std::vector<Index>& faces, doubl
 
 // The owner of a skin node at x whose quads carry the CAD faces `faces` (sorted, unique): a sharp
 // vertex, else a sharp curve, else the nearest face (across a smooth curve the quads may bend
-// freely, and a node on it would only make them fold, so it is not captured).
+// freely, and a node on it would only make them fold, so it is not captured). Curve skip_curve is
+// never taken.
 Candidate node_owner(const CadQuery& cad, const Sharp& sh, const std::vector<Index>& faces,
-                     const Vec3& x, double h, bool allow_vertex = true) {
+                     const Vec3& x, double h, bool allow_vertex = true, Index skip_curve = kNone) {
   std::map<Index, int> curve_count, vertex_count;
   for (Index f : faces) {
     std::vector<Index> cs = cad.curves_of_face(f);
@@ -161,7 +162,7 @@ Candidate node_owner(const CadQuery& cad, const Sharp& sh, const std::vector<Ind
   if (best.owner.dim != OwnerDim::kNone) return best;
   if (faces.size() >= 2)
     for (const auto& [c, n] : curve_count)
-      if (n >= 2 && sh.curve[c]) {
+      if (n >= 2 && sh.curve[c] && c != skip_curve) {
         const Candidate k = project(cad, OwnerDim::kCurve, c, x);
         if (k.d < best.d) best = k;
       }
@@ -174,7 +175,7 @@ Candidate node_owner(const CadQuery& cad, const Sharp& sh, const std::vector<Ind
     for (Index v : cad.vertices_of_curve(best.owner.id)) {
       if (v == kNone || sh.vertex[v] || (best.p - cad.vertex_point(v)).norm() > 1e-6 * h) continue;
       for (Index c : cad.curves_of_vertex(v))
-        if (c != best.owner.id && sh.curve[c]) {
+        if (c != best.owner.id && sh.curve[c] && c != skip_curve) {
           const Candidate k = project(cad, OwnerDim::kCurve, c, x);
           if (k.d < best.d) best = k;
         }
@@ -558,7 +559,10 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
 // of a skin quad, which is folded whatever the improvement does (pump_housing's 2-long curves at
 // vertices 72 and 88: a curve node between the two vertex nodes ended 0.05 from one). The common
 // neighbour nearest one of the two vertices takes that vertex, so the curve is one skin edge; the
-// node that held it takes a curve or face as a loser of a vertex does (away_from_vertex).
+// node that held it takes a curve or face as a loser of a vertex does (away_from_vertex), not
+// the short curve itself: slid along it by at least h / 2 it would stop on the other vertex node
+// or mid-curve, and the curve would not be one edge. Where it still ends within h / 4 of either
+// vertex the pair is left as it is (a collapsed edge is worse than the fold).
 template <class CellSize>
 void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
                            const std::map<Index, std::vector<Index>>& nbrs, const std::vector<Vec3>& xs,
@@ -593,9 +597,12 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
     if (best == kNone) continue;
     const Index vx = ends[move], loser = n[move];
     const std::size_t k = pick_of.at(loser);
-    Candidate lost = node_owner(cad, sh, picks[k].faces, xs[k], H(loser), false);
+    Candidate lost = node_owner(cad, sh, picks[k].faces, xs[k], H(loser), false, c);
     away_from_vertex(cad, vx, xs[k], H(loser), lost);
     if (lost.owner.dim == OwnerDim::kNone) continue;
+    bool collapses = false;
+    for (Index e : ends) collapses |= (lost.p - cad.vertex_point(e)).norm() < 0.25 * H(loser);
+    if (collapses) continue;
     picks[k].c = lost;
     mesh.nodes.set_point(loser, lost.p);
     mesh.nodes.set_owner(loser, lost.owner);

@@ -407,13 +407,14 @@ TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
 // that edge; y, on the edge 0.05 below vertex 4, is their common neighbour. Without a skin edge of
 // its own the curve runs across q's diagonal (pump_housing's 2-long curves at vertices 72 and 88).
 // y takes vertex 4 (skin_owners.cpp pair_short_curve_ends), so the curve is the skin edge n1 y,
-// and n2 goes onto a curve of vertex 4, off it.
+// and n2 goes onto a curve of vertex 4 other than curve 2 (on curve 2, which is shorter than h,
+// it would end on top of n1 or mid-curve, and the curve would not be one edge).
 TEST(Grid, ShortCurveBetweenTwoVertexNodesBecomesOneEdge) {
   const test::AnalyticCad cad = test::make_box(2.0, 2.0, 0.15);
   ASSERT_EQ(cad.vertices_of_curve(2), (std::array<Index, 2>{0, 4}));
   Mesh m;
   auto at = [&](double x, double y, double z) { return m.nodes.add(Vec3(x, y, z)); };
-  const Index n1 = at(0.01, 0.01, -0.01), n2 = at(0.01, 0.01, 0.16);
+  const Index n1 = at(0.01, 0.01, -0.01), n2 = at(0.01, 0.01, 0.12);
   const Index x = at(0.0, 0.2, 0.07), y = at(0.02, 0.0, 0.1);
   std::vector<SkinQuad> skin;
   auto quad = [&](std::array<Index, 4> q, Index face) {
@@ -435,7 +436,10 @@ TEST(Grid, ShortCurveBetweenTwoVertexNodesBecomesOneEdge) {
   EXPECT_EQ(m.nodes.owner_dim[y], OwnerDim::kVertex);
   EXPECT_EQ(m.nodes.owner_id[y], 4);
   EXPECT_NE(m.nodes.owner_dim[n2], OwnerDim::kVertex);
+  EXPECT_FALSE(m.nodes.owner_dim[n2] == OwnerDim::kCurve && m.nodes.owner_id[n2] == 2);
   EXPECT_GT((m.nodes.point(n2) - cad.vertex_point(4)).norm(), 0.05);
+  EXPECT_GT((m.nodes.point(n2) - m.nodes.point(n1)).norm(), 0.05);  // 0.25 h: not collapsed
+  EXPECT_GT((m.nodes.point(n2) - m.nodes.point(y)).norm(), 0.05);
 }
 
 // A skin quad a b c d labelled with face 2 (y = 0) of a box, a and b on the edge y = z = 0 (curve
