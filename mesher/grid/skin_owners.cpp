@@ -558,7 +558,9 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
 // between them but a common neighbour has no edge of its own: the curve runs across the diagonal
 // of a skin quad, which is folded whatever the improvement does (pump_housing's 2-long curves at
 // vertices 72 and 88: a curve node between the two vertex nodes ended 0.05 from one). The common
-// neighbour nearest one of the two vertices takes that vertex, so the curve is one skin edge; the
+// neighbour nearest one of the two vertices takes that vertex, so the curve is one skin edge; only
+// a neighbour whose quads carry all the curve's faces, or that lies on a curve of that vertex, is
+// taken: a node of another face, snapped up to a cell onto the vertex, folds its other quads. The
 // node that held it takes a curve or face as a loser of a vertex does (away_from_vertex), not
 // the short curve itself: slid along it by at least h / 2 it would stop on the other vertex node
 // or mid-curve, and the curve would not be one edge. Where it still ends within h / 4 of either
@@ -584,12 +586,22 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
     std::vector<Index> common;
     std::set_intersection(a0->second.begin(), a0->second.end(), a1->second.begin(), a1->second.end(),
                           std::back_inserter(common));
+    std::vector<Index> cf = cad.faces_of_curve(c);
+    std::sort(cf.begin(), cf.end());
+    cf.erase(std::unique(cf.begin(), cf.end()), cf.end());
     Index best = kNone;
     int move = 0;
     double best_d = 1e300;
     for (Index x : common) {
       if (mesh.nodes.owner_dim[x] == OwnerDim::kVertex || !pick_of.count(x)) continue;
+      const std::vector<Index>& xf = picks[pick_of.at(x)].faces;
+      const bool carries = std::includes(xf.begin(), xf.end(), cf.begin(), cf.end());
       for (int e = 0; e < 2; ++e) {
+        if (!carries) {
+          if (mesh.nodes.owner_dim[x] != OwnerDim::kCurve) continue;
+          const auto xe = cad.vertices_of_curve(mesh.nodes.owner_id[x]);
+          if (xe[0] != ends[e] && xe[1] != ends[e]) continue;
+        }
         const double d = (mesh.nodes.point(x) - cad.vertex_point(ends[e])).norm();
         if (d < best_d) { best_d = d; best = x; move = e; }
       }
