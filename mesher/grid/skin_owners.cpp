@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 
+#include "mesher/curve/curve_density.h"
 #include "mesher/grid/cut_surface.h"
 
 namespace geode {
@@ -554,7 +555,7 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
   return best;
 }
 
-// A sharp curve shorter than a cell whose end vertices went to two nodes with no skin edge
+// A sharp curve shorter than a cell (its length) whose end vertices went to two nodes with no skin edge
 // between them but a common neighbour has no edge of its own: the curve runs across the diagonal
 // of a skin quad, which is folded whatever the improvement does (pump_housing's 2-long curves at
 // vertices 72 and 88: a curve node between the two vertex nodes ended 0.05 from one). The common
@@ -580,7 +581,9 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
     const auto i0 = vertex_node.find(ends[0]), i1 = vertex_node.find(ends[1]);
     if (i0 == vertex_node.end() || i1 == vertex_node.end()) continue;
     const Index n[2] = {i0->second, i1->second};
-    if ((cad.vertex_point(ends[0]) - cad.vertex_point(ends[1])).norm() >= std::min(H(n[0]), H(n[1]))) continue;
+    // Shorter than a cell along the curve, not by its chord: an arc whose ends are close but whose
+    // length is over a cell (a small half-circle) needs nodes of its own, and one edge would cut it.
+    if (curve_density(cad, c, [](const Vec3&) { return 1.0; }).length >= std::min(H(n[0]), H(n[1]))) continue;
     const auto a0 = nbrs.find(n[0]), a1 = nbrs.find(n[1]);
     if (a0 == nbrs.end() || a1 == nbrs.end() || std::binary_search(a0->second.begin(), a0->second.end(), n[1])) continue;
     std::vector<Index> common;
