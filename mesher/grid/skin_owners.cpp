@@ -97,12 +97,10 @@ bool sharp_corner(const CadQuery& cad, const std::vector<char>& curve, Index ver
 
 // Per CAD curve, 1 when it is sharp: it bounds one face only or three or more, or the outward
 // normals of its two faces differ by more than `deg` at one of 7 points along it (projected onto
-// each face). Curves of `faces` only (the others stay 0).
-std::vector<char> sharp_curve_flags(const CadQuery& cad, const std::vector<Index>& faces, double deg) {
+// each face). Of `curves` only (the others stay 0).
+std::vector<char> sharp_curve_flags(const CadQuery& cad, const std::vector<Index>& curves, double deg) {
   std::vector<char> sharp_curve(cad.num_curves(), 0);
   const double cos_max = std::cos(deg * std::acos(-1.0) / 180.0);
-  std::vector<Index> curves, verts;
-  curves_and_vertices(cad, faces, curves, verts);
   for (Index c : curves) {
     std::vector<Index> fs = cad.faces_of_curve(c);
     std::sort(fs.begin(), fs.end());
@@ -124,10 +122,10 @@ std::vector<char> sharp_curve_flags(const CadQuery& cad, const std::vector<Index
 // The sharp curves (sharp_curve_flags) and the vertices that are a corner of them (sharp_corner).
 Sharp sharp_entities(const CadQuery& cad, const std::vector<Index>& faces, double deg) {
   Sharp sh;
-  sh.curve = sharp_curve_flags(cad, faces, deg);
-  sh.vertex.assign(cad.num_vertices(), 0);
   std::vector<Index> curves, verts;
   curves_and_vertices(cad, faces, curves, verts);
+  sh.curve = sharp_curve_flags(cad, curves, deg);
+  sh.vertex.assign(cad.num_vertices(), 0);
   for (Index v : verts) sh.vertex[v] = sharp_corner(cad, sh.curve, v);
   return sh;
 }
@@ -570,10 +568,7 @@ template <class CellSize>
 void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
                            const std::map<Index, std::vector<Index>>& nbrs, const std::vector<Vec3>& xs,
                            const std::map<Index, std::size_t>& pick_of, std::vector<Pick>& picks,
-                           const CellSize& H) {
-  std::map<Index, Index> vertex_node;
-  for (const Pick& pk : picks)
-    if (mesh.nodes.owner_dim[pk.node] == OwnerDim::kVertex) vertex_node[mesh.nodes.owner_id[pk.node]] = pk.node;
+                           const CellSize& H, std::map<Index, Index>& vertex_node) {
   for (Index c = 0; c < static_cast<Index>(sh.curve.size()); ++c) {
     if (!sh.curve[c]) continue;
     const auto ends = cad.vertices_of_curve(c);
@@ -633,7 +628,9 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
 
 // The curves only: feature_cells (grid_features.cpp) has no use for the corners (review A finding 10).
 std::vector<char> sharp_curves(const CadQuery& cad, const std::vector<Index>& faces, double sharp_angle_deg) {
-  return sharp_curve_flags(cad, faces, sharp_angle_deg);
+  std::vector<Index> curves, verts;
+  curves_and_vertices(cad, faces, curves, verts);
+  return sharp_curve_flags(cad, curves, sharp_angle_deg);
 }
 
 void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double h,
@@ -734,12 +731,13 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
     picks[win].c = project(cad, OwnerDim::kVertex, vx, p);
     held[vx] = 1;
   }
-  pair_short_curve_ends(mesh, cad, sh, nbrs, xs, pick_of, picks, H);
+  // The skin node holding each CAD vertex (pair_short_curve_ends keeps it up to date).
+  std::map<Index, Index> vertex_node;
+  for (const Pick& pk : picks)
+    if (mesh.nodes.owner_dim[pk.node] == OwnerDim::kVertex) vertex_node[mesh.nodes.owner_id[pk.node]] = pk.node;
+  pair_short_curve_ends(mesh, cad, sh, nbrs, xs, pick_of, picks, H, vertex_node);
   // A curve node whose projection ran to the curve's end lies on the node holding that end vertex:
   // slid back along the curve (away_from_vertex).
-  std::map<Index, Index> vertex_node;
-  for (const auto& [v, f] : nf)
-    if (mesh.nodes.owner_dim[v] == OwnerDim::kVertex) vertex_node[mesh.nodes.owner_id[v]] = v;
   for (std::size_t i = 0; i < nf.size(); ++i) {
     const Index v = nf[i].first;
     if ((i > 0 && nf[i - 1].first == v) || mesh.nodes.owner_dim[v] != OwnerDim::kCurve) continue;
