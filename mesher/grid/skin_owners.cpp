@@ -77,7 +77,7 @@ std::vector<Vec3> tangents_from(const CadQuery& cad, const std::vector<char>& cu
 // of opposite (degrees). Not --sharp-angle, which says how sharply two faces meet, not how sharply
 // an edge turns: the vertices this rule is for are tangent joins (pump_housing: a line running into
 // an arc at 180 degrees), and a turn of a few degrees more is a corner the staircase must not cut
-// (review A finding 4).
+// (Grid.RimTurningByTenDegreesIsACorner: within 30 degrees the two turn vertices went unheld).
 constexpr double kContinueDeg = 5.0;
 
 // A vertex of sharp curves is a corner to capture unless exactly two ends of sharp curves meet
@@ -87,7 +87,7 @@ constexpr double kContinueDeg = 5.0;
 // the staircase, and its quad on the flat face was flat at it (pump_housing: 12 of the 15 clusters
 // of invalid hexes sat at such vertices, each with a pair of curves at 180 degrees and a third,
 // smooth curve at 90). The curve ends are counted, not the tangents: a sharp curve with a zero end
-// tangent would otherwise hide a third curve (review A finding 3).
+// tangent would otherwise hide a third curve (the vertex would look like a two-curve join).
 bool sharp_corner(const CadQuery& cad, const std::vector<char>& curve, Index vertex) {
   const std::vector<Vec3> t = tangents_from(cad, curve, vertex);
   if (t.empty()) return false;
@@ -170,7 +170,7 @@ Candidate node_owner(const CadQuery& cad, const Sharp& sh, const std::vector<Ind
     // (a vertex that is no corner, so no node holds it): the node lies past the vertex, on the
     // continuing curve, whose faces it need not carry (its quads may all be labelled with the
     // faces of the first). It takes the continuing curve where that is nearer; otherwise two such
-    // nodes, one from each side, both land on the vertex (review A finding 2).
+    // nodes, one from each side, both land on the vertex: a collapsed edge.
     for (Index v : cad.vertices_of_curve(best.owner.id)) {
       if (v == kNone || sh.vertex[v] || (best.p - cad.vertex_point(v)).norm() > 1e-6 * h) continue;
       for (Index c : cad.curves_of_vertex(v))
@@ -626,7 +626,8 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
 
 }  // namespace
 
-// The curves only: feature_cells (grid_features.cpp) has no use for the corners (review A finding 10).
+// The curves only: feature_cells (grid_features.cpp) uses no corners, and sharp_corner evaluates
+// the curve tangents at every vertex.
 std::vector<char> sharp_curves(const CadQuery& cad, const std::vector<Index>& faces, double sharp_angle_deg) {
   std::vector<Index> curves, verts;
   curves_and_vertices(cad, faces, curves, verts);

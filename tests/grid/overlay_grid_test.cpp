@@ -546,12 +546,12 @@ TEST(Grid, NodePastAContinuingVertexTakesTheNextCurve) {
   EXPECT_GT((m.nodes.point(n0) - m.nodes.point(n1)).norm(), 0.19);
 }
 
-// A skin quad straddling such a vertex (review A finding 5): a bottom quad (face 0) of
-// split_box(3.3, 2.7, 2.1, 1.61) whose corners a, b, c run along the bottom front rim across the
-// split, a on the curve left of it, b and c on the curve right of it, is flat at b. The two curves
-// are one edge chain through the vertex (skin_owners.cpp continues, on_curve), so b is demoted:
-// onto the front face right of the split (face 3), up from the rim. Were the chain cut at the
-// vertex, a would not count as on b's curve and the quad would stay flat.
+// A skin quad straddling such a vertex: a bottom quad (face 0) of split_box(3.3, 2.7, 2.1, 1.61)
+// whose corners a, b, c run along the bottom front rim across the split, a on the curve left of
+// it, b and c on the curve right of it, is flat at b. The two curves are one edge chain through
+// the vertex (skin_owners.cpp continues, on_curve), so b is demoted: onto the front face right of
+// the split (face 3), up from the rim. Were the chain cut at the vertex, a would not count as on
+// b's curve and the quad would stay flat.
 TEST(Grid, FlatQuadAcrossAContinuingVertexDemoted) {
   const double s = 1.61;
   const SplitBox sb = split_box(3.3, 2.7, 2.1, s);
