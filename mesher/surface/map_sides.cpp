@@ -33,10 +33,6 @@ double boundary_angle(const CadQuery& cad, const FaceBoundary& b, const Mesh& me
 std::optional<MapSides> map_sides(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh,
                                   const MapSidesOptions& opt) {
   if (b.num_loops() != 1 || b.vertex_positions.size() < 4) return std::nullopt;
-  const Index n = b.loop_offsets[1];
-  // A degenerate side (two consecutive entries of one node) cannot be a mapped side.
-  for (Index k = 0; k < n; ++k)
-    if (b.loop_nodes[k] == b.loop_nodes[(k + 1) % n]) return std::nullopt;
   const std::size_t nv = b.vertex_positions.size();
   std::vector<double> angle(nv);
   for (std::size_t i = 0; i < nv; ++i) angle[i] = boundary_angle(cad, b, mesh, 0, b.vertex_positions[i]);
@@ -61,6 +57,10 @@ std::optional<MapSides> sides_at(const CadQuery& cad, const FaceBoundary& b, con
   for (int c = 0; c < 4; ++c)
     if (corners[c] < 0 || corners[c] >= n || (c > 0 && corners[c] <= corners[c - 1]))
       return std::nullopt;
+  // A degenerate side (two consecutive entries of one node, a pole or apex) cannot be a mapped
+  // side: its quads would collapse. Checked here, so map_sides() and a caller's corners share it.
+  for (Index k = 0; k < n; ++k)
+    if (b.loop_nodes[k] == b.loop_nodes[(k + 1) % n]) return std::nullopt;
   MapSides s;
   s.corners = corners;
   for (int c = 0; c < 4; ++c) {

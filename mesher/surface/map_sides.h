@@ -36,8 +36,8 @@ double boundary_angle(const CadQuery& cad, const FaceBoundary& b, const Mesh& me
                       Index k);
 
 // The MapSides of a single-loop face with the given corners (positions in loop_nodes, loop
-// order): side counts and corner angles. nullopt when the face has several loops or a corner is
-// out of range or out of order.
+// order): side counts and corner angles. nullopt when the face has several loops, a corner is
+// out of range or out of order, or the loop has a degenerate side (a pole or apex).
 std::optional<MapSides> sides_at(const CadQuery& cad, const FaceBoundary& b, const Mesh& mesh,
                                  const std::array<Index, 4>& corners);
 

@@ -156,6 +156,12 @@ Status mesh_face(const CadQuery& cad, const FaceBoundary& b, const SizeFn& size,
         paved = true;
       }
     }
+    // A caller's corners keep the map below map_min_sj (mesh_face.h map_corners), but not folded:
+    // a folded map is no sweep column either, so it goes to the submap or paving as before.
+    if (opt.scheme == FaceScheme::kAuto && opt.map_corners && worst_sj(lm) <= 0) {
+      lm = surface::LocalMesh{};
+      paved = true;
+    }
   }
   if (paved && opt.scheme == FaceScheme::kAuto && opt.submap) {
     if (const auto dir = surface::submap_directions(cad, b, mesh, opt.submap_options)) {

@@ -36,8 +36,9 @@ struct FaceMeshOptions {
   // face, whose quads must be the sweep's columns). Used instead of map_sides()' corners, which
   // are measured on the mesh's chords and can differ (exhaust_manifold.brep's transition: four
   // cylinder side faces with a 158-degree corner were paved and its multisweep failed), and the
-  // map is kept whatever its quality: a paved side face breaks the sweep for certain, a poor
-  // map is the volume's to judge. Empty: none (map_sides() decides).
+  // map is kept below map_min_sj (a paved side face breaks the sweep for certain, a poor map is
+  // the volume's to judge) but not when folded (worst quad <= 0: submap or pave as without).
+  // Empty: none (map_sides() decides).
   std::optional<std::array<Index, 4>> map_corners;
   // Paving variants (mesh_face.cpp) are tried until one's worst quad reaches this; the best is
   // kept (the first valid one was kept before, and the cleanup guard of pave_once() then made a
