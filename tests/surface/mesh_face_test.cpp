@@ -238,6 +238,88 @@ TEST(MeshFace, PoorMapIsKeptWhenPavingFails) {
   EXPECT_FALSE(mesh_face(cad, b, [](const Vec3&) { return 1.0; }, opt, mesh, {}).ok());
 }
 
+// sides_at(): the MapSides between given corners (a caller's, mesh_face.h map_corners).
+TEST(MeshFace, SidesAtCountsBetweenTheGivenCorners) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceBoundary sq = square_face(cad, mesh, 4);
+  const auto s = surface::sides_at(cad, sq, mesh, {0, 5, 8, 12});
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->corners, (std::array<Index, 4>{0, 5, 8, 12}));
+  EXPECT_EQ(s->counts, (std::array<Index, 4>{5, 3, 4, 4}));
+  EXPECT_FALSE(s->counts_match());
+  EXPECT_NEAR(s->angles[0], M_PI / 2, 1e-12);
+  EXPECT_NEAR(s->angles[1], M_PI, 1e-12);  // a straight node, as asked
+  EXPECT_FALSE(surface::sides_at(cad, sq, mesh, {4, 0, 8, 12}).has_value());   // out of order
+  EXPECT_FALSE(surface::sides_at(cad, sq, mesh, {0, 4, 8, 16}).has_value());   // out of range
+  // A cone's apex side (two consecutive entries of the apex node) cannot be mapped, whatever
+  // corners are given (map_sides() refuses it too).
+  const int n = 16, m = 6;
+  const FaceBoundary cone = cone_face(cad, mesh, n, m, 1, 2);
+  ASSERT_EQ(cone.loop_nodes[0], cone.loop_nodes[1]);
+  EXPECT_FALSE(surface::sides_at(cad, cone, mesh, {0, 1, m + 1, m + n + 1}).has_value());
+}
+
+// A plane pentagon A(0,0) B(4,0) C(4,2) D(0.6,2) E(0,1.5) with 4, 2, 4, 1, 1 intervals: its
+// sharpest four vertices (map_sides(), chord angles 90, 90, 90 at A B C and 130 at E, 140 at D)
+// are A B C E, whose counts 4 2 5 1 do not match; between A B C D (4 2 4 2) it maps.
+FaceBoundary pentagon(AnalyticCad& cad, Mesh& mesh) {
+  cad.faces.push_back({Surf::kPlane, 1.0, 0});
+  LoopBuilder lb(cad, mesh, cad.num_faces() - 1);
+  const auto add = [&](double x, double y, bool vertex) { lb.entry(lb.node(x, y), x, y, vertex); };
+  for (int i = 0; i < 4; ++i) add(i, 0, i == 0);                   // A..B, positions 0-3
+  add(4, 0, true);                                                 // B, 4
+  add(4, 1, false);
+  for (int i = 0; i < 4; ++i) add(4 - 0.85 * i, 2, i == 0);        // C..D, 6-9
+  add(0.6, 2, true);                                               // D, 10
+  add(0, 1.5, true);                                               // E, 11
+  lb.end_loop();
+  return lb.b;
+}
+
+TEST(MeshFace, GivenCornersMapWhereTheChordCornersDiffer) {
+  const std::array<Index, 4> given{0, 4, 6, 10};
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceBoundary b = pentagon(cad, mesh);
+  const auto chord = map_sides(cad, b, mesh);
+  ASSERT_TRUE(chord.has_value());
+  EXPECT_EQ(chord->corners, (std::array<Index, 4>{0, 4, 6, 11}));
+  EXPECT_FALSE(chord->counts_match());
+  const auto s = surface::sides_at(cad, b, mesh, given);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->counts, (std::array<Index, 4>{4, 2, 4, 2}));
+  FaceMeshOptions opt;
+  opt.map_corners = given;
+  FaceMeshReport rep;
+  const Index before = mesh.nodes.size();
+  const Status st = mesh_face(cad, b, [](const Vec3&) { return 1.0; }, opt, mesh, {}, &rep);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_EQ(rep.scheme, "map");
+  EXPECT_EQ(rep.quads, 8);                              // the 4 x 2 lattice
+  EXPECT_EQ(mesh.nodes.size() - before, 3);             // its (4 - 1) x (2 - 1) inner nodes
+  EXPECT_EQ(rep.inverted, 0u);
+  EXPECT_GT(rep.min_sj, 0.0);
+}
+
+// Corners given at straight nodes of a square (one past each vertex) map it with a 180-degree
+// quad corner at each, a folded map (scaled Jacobian 0): it is not kept, the square submaps or
+// paves as without the corners.
+TEST(MeshFace, FoldedMapBetweenGivenCornersIsNotKept) {
+  AnalyticCad cad;
+  Mesh mesh;
+  const FaceBoundary sq = square_face(cad, mesh, 4);
+  FaceMeshOptions opt;
+  opt.map_corners = std::array<Index, 4>{1, 5, 9, 13};
+  ASSERT_TRUE(surface::sides_at(cad, sq, mesh, *opt.map_corners)->counts_match());
+  FaceMeshReport rep;
+  const Status st = mesh_face(cad, sq, [](const Vec3&) { return 0.25; }, opt, mesh, {}, &rep);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_NE(rep.scheme, "map");
+  EXPECT_EQ(rep.inverted, 0u);
+  EXPECT_GT(rep.min_sj, 0.5);
+}
+
 TEST(MeshFace, OddBoundaryFailsCleanly) {
   AnalyticCad cad;
   Mesh mesh;
