@@ -180,10 +180,10 @@ Status drop_map_sides(IntervalProblem& pb, const IntervalProblem& plain,
   return assign_intervals(pb, quick, rep.intervals, ctx);
 }
 
-// `caller_sides`: per face, the map sides the caller's extra_constraints gave it (empty: none).
+// `plain`: the problem with the caller's constraints only, whose faces[f].sides are the map sides
+// the caller's extra_constraints gave face f (empty: none); no fallback below drops them.
 Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMeshOptions& opt,
-                       SurfaceMeshReport& rep, std::vector<Index>& count,
-                       std::vector<std::array<std::vector<Index>, 4>>& caller_sides,
+                       SurfaceMeshReport& rep, std::vector<Index>& count, IntervalProblem& plain,
                        const Context& ctx) {
   IntervalProblem pb;
   Status s = build_interval_problem(cad, size, opt.interval_build, pb, ctx);
@@ -191,10 +191,7 @@ Status solve_intervals(const CadQuery& cad, const SizeFn& size, const SurfaceMes
   // The caller's constraints first: add_map_sides() leaves faces that already have sides alone,
   // and the fallback without map sides keeps them.
   if (opt.extra_constraints) opt.extra_constraints(pb);
-  caller_sides.assign(cad.num_faces(), {});
-  for (Index f = 0; f < cad.num_faces() && f < static_cast<Index>(pb.faces.size()); ++f)
-    caller_sides[f] = pb.faces[f].sides;
-  IntervalProblem plain = pb;
+  plain = pb;
   if (opt.map_constraints) rep.mapped_constraints = add_map_sides(cad, size, opt, pb, ctx);
   // Programs that are retried with fewer constraints are not diagnosed (intervals.h); the last
   // one is, when it fails.
@@ -327,8 +324,8 @@ Status mesh_surfaces(const CadQuery& cad, const SurfaceMeshOptions& opt, Mesh& o
 
   t0 = Clock::now();
   std::vector<Index> count;
-  std::vector<std::array<std::vector<Index>, 4>> caller_sides;
-  s = solve_intervals(cad, size, opt, rep, count, caller_sides, ctx);
+  IntervalProblem plain;
+  s = solve_intervals(cad, size, opt, rep, count, plain, ctx);
   rep.seconds_intervals = since(t0);
   if (!s.ok()) return s;
 
@@ -356,9 +353,10 @@ Status mesh_surfaces(const CadQuery& cad, const SurfaceMeshOptions& opt, Mesh& o
       if (!bs.ok()) { local[f].status = bs; return; }
       // A face the caller gave map sides (a sweep's side face) is mapped between their corners.
       std::optional<std::array<Index, 4>> corners;
-      const std::vector<FaceLoop> loops = caller_sides[f][0].empty() ? std::vector<FaceLoop>{}
-                                                                     : cad.face_loops(f);
-      if (loops.size() == 1) corners = corners_of(loops[0].uses, cm, caller_sides[f]);
+      const bool given =
+          f < static_cast<Index>(plain.faces.size()) && !plain.faces[f].sides[0].empty();
+      const std::vector<FaceLoop> loops = given ? cad.face_loops(f) : std::vector<FaceLoop>{};
+      if (loops.size() == 1) corners = corners_of(loops[0].uses, cm, plain.faces[f].sides);
       mesh_local(cad, bounds[f], out.nodes, size, opt, corners, ctx, local[f]);
       local[f].seconds = since(tf);
     });
