@@ -442,6 +442,47 @@ TEST(Grid, ShortCurveBetweenTwoVertexNodesBecomesOneEdge) {
   EXPECT_GT((m.nodes.point(n2) - m.nodes.point(y)).norm(), 0.05);
 }
 
+// The same skin, but curve 2 is a half-circle of radius 0.075 from vertex 0 to vertex 4 (its
+// geometry alone is changed, bulging into x > 0 where the nodes are): its chord, 0.15, is under
+// the cell size 0.2 but its length, 0.236, is over it, so it is not made one skin edge (one edge
+// would cut the arc): y stays off the vertex and n2 keeps vertex 4.
+TEST(Grid, ShortChordArcLongerThanACellKeepsItsNodes) {
+  test::AnalyticCad cad = test::make_box(2.0, 2.0, 0.15);
+  ASSERT_EQ(cad.vertices_of_curve(2), (std::array<Index, 2>{0, 4}));
+  test::AnalyticCad::Curve& arc = cad.curves[2];
+  arc.kind = test::AnalyticCad::CurveKind::kCircle;
+  arc.c = Vec3(0, 0, 0.075);
+  arc.ex = Vec3(0, 0, -1);
+  arc.ey = Vec3(1, 0, 0);
+  arc.r = 0.075;
+  arc.lo = 0.0;
+  arc.hi = std::acos(-1.0);
+  ASSERT_NEAR((cad.eval_curve(2, arc.hi).p - cad.vertex_point(4)).norm(), 0.0, 1e-12);
+  Mesh m;
+  auto at = [&](double x, double y, double z) { return m.nodes.add(Vec3(x, y, z)); };
+  const Index n1 = at(0.01, 0.01, -0.01), n2 = at(0.01, 0.01, 0.12);
+  const Index x = at(0.0, 0.2, 0.07), y = at(0.02, 0.0, 0.1);
+  std::vector<SkinQuad> skin;
+  auto quad = [&](std::array<Index, 4> q, Index face) {
+    SkinQuad s;
+    s.q = q;
+    s.face = face;
+    skin.push_back(s);
+  };
+  quad({n1, x, n2, y}, 0);
+  quad({n1, y, at(0.2, 0.0, 0.1), at(0.2, 0.0, -0.01)}, 2);
+  quad({n1, at(0.2, 0.01, 0.0), at(0.2, 0.2, 0.0), at(0.01, 0.2, 0.0)}, 4);
+  quad({n2, at(0.01, 0.2, 0.15), at(0.2, 0.2, 0.15), at(0.2, 0.01, 0.15)}, 5);
+  quad({y, n2, at(0.2, 0.0, 0.16), at(0.2, 0.0, 0.1)}, 2);
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, cad, 0.2, rep);
+  EXPECT_EQ(m.nodes.owner_dim[n1], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[n1], 0);
+  EXPECT_EQ(m.nodes.owner_dim[n2], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[n2], 4);
+  EXPECT_NE(m.nodes.owner_dim[y], OwnerDim::kVertex);
+}
+
 // A skin quad a b c d labelled with face 2 (y = 0) of a box, a and b on the edge y = z = 0 (curve
 // 0, between faces 2 and 4), c on face 4 (z = 0) 0.002 across the edge and d up face 2: the
 // corner at b is 179.6 degrees and c, sliding on face 4, cannot open it. demote_flat_corners puts
