@@ -442,6 +442,40 @@ TEST(Grid, ShortCurveBetweenTwoVertexNodesBecomesOneEdge) {
   EXPECT_GT((m.nodes.point(n2) - m.nodes.point(y)).norm(), 0.05);
 }
 
+// The same skin with one more common neighbour of n1 and n2, w, a node of face 0 alone (its
+// quad n1 w n2 z is on face 0) and nearer vertex 4 than y: it carries neither curve 2's face 2 nor
+// lies on a curve of vertex 4, so it is not snapped onto the vertex (a face node moved up to a
+// cell folds its other quads); y, on curve 2, takes vertex 4 as before and w stays on face 0.
+TEST(Grid, ShortCurveVertexNotGivenToANodeOfAnotherFace) {
+  const test::AnalyticCad cad = test::make_box(2.0, 2.0, 0.15);
+  Mesh m;
+  auto at = [&](double x, double y, double z) { return m.nodes.add(Vec3(x, y, z)); };
+  const Index n1 = at(0.01, 0.01, -0.01), n2 = at(0.01, 0.01, 0.12);
+  const Index x = at(0.0, 0.2, 0.07), y = at(0.02, 0.0, 0.1);
+  const Index w = at(0.0, 0.03, 0.14), z = at(0.0, 0.1, 0.07);
+  std::vector<SkinQuad> skin;
+  auto quad = [&](std::array<Index, 4> q, Index face) {
+    SkinQuad s;
+    s.q = q;
+    s.face = face;
+    skin.push_back(s);
+  };
+  quad({n1, x, n2, y}, 0);
+  quad({n1, w, n2, z}, 0);
+  quad({n1, y, at(0.2, 0.0, 0.1), at(0.2, 0.0, -0.01)}, 2);
+  quad({n1, at(0.2, 0.01, 0.0), at(0.2, 0.2, 0.0), at(0.01, 0.2, 0.0)}, 4);
+  quad({n2, at(0.01, 0.2, 0.15), at(0.2, 0.2, 0.15), at(0.2, 0.01, 0.15)}, 5);
+  quad({y, n2, at(0.2, 0.0, 0.16), at(0.2, 0.0, 0.1)}, 2);
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, cad, 0.2, rep);
+  EXPECT_EQ(m.nodes.owner_dim[n1], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[n1], 0);
+  EXPECT_EQ(m.nodes.owner_dim[y], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[y], 4);
+  EXPECT_EQ(m.nodes.owner_dim[w], OwnerDim::kSurface);
+  EXPECT_EQ(m.nodes.owner_id[w], 0);
+}
+
 // The same skin, but curve 2 is a half-circle of radius 0.075 from vertex 0 to vertex 4 (its
 // geometry alone is changed, bulging into x > 0 where the nodes are): its chord, 0.15, is under
 // the cell size 0.2 but its length, 0.236, is over it, so it is not made one skin edge (one edge
