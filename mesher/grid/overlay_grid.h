@@ -35,6 +35,18 @@
 
 namespace geode {
 
+// geode mesh's improvement without its untangle-first path (improve.h untangle_first,
+// stop_if_tangled). On the grid's meshes the rounds seeded by all poor hexes, invalid ones among
+// them, are what lift the minimum: seeding the first rounds by the invalid hexes only took
+// screw.step's default grid from min 0.3048 to 0.090 (valid both ways) and torus.brep's from
+// 0.4001 to 0.363 (9b2df26, which turned it on here through mesh_improve_defaults).
+inline ImproveOptions grid_improve_defaults() {
+  ImproveOptions io = mesh_improve_defaults(ImproveOptions{}.max_rounds);
+  io.untangle_first = false;
+  io.stop_if_tangled = false;
+  return io;
+}
+
 struct GridOptions {
   double size = 0.0;          // cell size h (model units); 0: from target_hexes
   Index target_hexes = 20000; // with size 0: h = cbrt(total part volume / target_hexes)
@@ -84,13 +96,13 @@ struct GridOptions {
   // improvement options it went 72 -> 64 (the plates' folded quads at the pins, 34 -> 4, gone, new
   // ones where the filled pin columns end; min -0.778 -> -0.978), so it was off then.
   bool fill_junction_notches = true;
-  // improve_hex_mesh's options, those of `geode mesh` (improve.h mesh_improve_defaults): rounds
+  // improve_hex_mesh's options, those of `geode mesh` but its untangle-first path: rounds
   // that leave more hexes invalid than they found are undone (without it untangling slid skin
   // nodes up to 18 cells along pump_housing's cylinders and ended with 54 invalid hexes and +6.7%
   // volume, with it 24 and +0.16%, default size), and an untangling move may not fold a valid hex
   // (default size: pump_housing 10 -> 9 invalid, as1_assembly 49 -> 48, screw min 0.2945 ->
   // 0.3048; torus and gmsh_part min unchanged, 0.4001 and 0.3065).
-  ImproveOptions improve = mesh_improve_defaults(ImproveOptions{}.max_rounds);
+  ImproveOptions improve = grid_improve_defaults();
 };
 
 struct GridReport {
