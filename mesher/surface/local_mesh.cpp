@@ -120,7 +120,9 @@ double guarded_quad_sj(const LocalMesh& lm, const LocalQuad& q) {
   }
   const double sj = local_quad_sj(lm, q);
   if (lo < kMinEdgeRatio * hi) return std::min(sj, 0.0);
-  return lo < kEdgeRatioRamp * hi ? sj * lo / (kEdgeRatioRamp * hi) : sj;
+  // Only a valid quad is scaled: scaling an inverted one would score it better the shorter its
+  // edge, and the untangling would run its nodes together instead of unfolding it.
+  return sj > 0 && lo < kEdgeRatioRamp * hi ? sj * lo / (kEdgeRatioRamp * hi) : sj;
 }
 
 double guarded_min_sj(const LocalMesh& lm) {

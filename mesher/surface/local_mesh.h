@@ -76,8 +76,8 @@ double oriented_quad_sj(const std::array<Vec3, 4>& p, const Vec3& face_normal);
 double local_quad_sj(const LocalMesh& lm, const LocalQuad& q);
 
 // The score smoothing, a repair and the choice between meshes of one face are judged by:
-// local_quad_sj() times min(1, r / kEdgeRatioRamp), r the quad's shortest edge over its longest,
-// and at most 0 when r < kMinEdgeRatio. Each corner's scaled Jacobian is the sine of its angle
+// local_quad_sj() times min(1, r / kEdgeRatioRamp) where it is positive, r the quad's shortest
+// edge over its longest, and at most 0 when r < kMinEdgeRatio. Each corner's scaled Jacobian is the sine of its angle
 // whatever the edge lengths, so two nodes a hair apart make a quad that looks good: maximising the
 // plain minimum ran two free nodes together (to 1e-13: pump_housing.stp face 37, SJ 0.30 reported
 // for a triangle; 0.026 apart in quads of 13: pocket_block.stp faces 0 and 18 at 2H, where the

@@ -106,6 +106,13 @@ TEST(Untangle, ScoreSeesANeedleEdge) {
   const Index e = add(cad, lm, 10, 1, true), f = add(cad, lm, 0, 1, true);
   lm.quads = {{a, b, e, f}};
   EXPECT_NEAR(surface::guarded_quad_sj(lm, lm.quads[0]), 1.0, 1e-12);
+  // Inverted (c and d crossed over a-b): scored by its plain SJ, not lifted toward 0 by the short
+  // edge, so shortening the edge further cannot look like progress to the untangling.
+  const Index g = add(cad, lm, 5.025, -7, true), k = add(cad, lm, 4.975, -7, true);
+  lm.quads = {{a, b, g, k}};
+  const double inv = surface::local_quad_sj(lm, lm.quads[0]);
+  ASSERT_LT(inv, -0.8);
+  EXPECT_DOUBLE_EQ(surface::guarded_quad_sj(lm, lm.quads[0]), inv);
 }
 
 // A quad with two boundary edges at a boundary node of 165 degrees scores sin(165) = 0.26 whatever
