@@ -667,8 +667,8 @@ void add_mesh(CLI::App& app, Runner& run) {
                 "made at 2H, degrees per 2H element (the final facets span half; default 25); it "
                 "applies to every face of a model with a Geode volume and to none otherwise")
       ->check(CLI::Range(1e-3, 180.0));
-  c->add_option("--improve-rounds", a->improve_rounds, "Rounds of local smoothing/untangling "
-                "(improve.h; default 4)")->check(CLI::NonNegativeNumber);
+  c->add_option("--improve-rounds", a->improve_rounds, "Rounds of local untangling, then as many "
+                "of local smoothing (improve.h; default 4)")->check(CLI::NonNegativeNumber);
   c->add_option("--json", a->json, "Write the JSON summary to FILE, or - for stdout");
   c->add_option("--dump-stage", a->dump_stage, "Write the named stage's result as OUT.<stage>.vtu "
                 "with owner and quality arrays: surface, necklace, tets, diced, smoothed")

@@ -51,7 +51,8 @@ inline MinSjOptions improve_optimizer_defaults() {
 struct ImproveOptions {
   double target_min_sj = 0.3;  // hexes below this scaled Jacobian (Verdict, in [-1, 1]) are bad
   int rings = 2;               // node rings grown around the bad hexes in round 0 (r + rings later)
-  int max_rounds = 30;         // rounds at most
+  int max_rounds = 30;         // rounds at most per phase: with untangle_first, up to this many
+                               // untangling rounds and then up to this many rounds of the poor hexes
   MinSjOptions optimizer = improve_optimizer_defaults();
   int patience = 3;            // rounds a seed may stay bad without progress (a gain of validity
                                // or of 1e-3 in scaled Jacobian over its best) before it is given up
