@@ -401,6 +401,38 @@ TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
   EXPECT_GT(m.nodes.point(d).z(), 1.01);  // up into the block's side of the rim
 }
 
+// The skin of the short-curve cases below, at a corner of the box 2 x 2 x 0.15 (faces: 0 x = 0,
+// 2 y = 0, 4 z = 0, 5 z = 0.15): n1 near vertex 0 on faces 0, 2, 4, n2 near vertex 4 on 0, 2, 5,
+// the quad n1 x n2 y bent over the vertical edge (curve 2), y on that edge below vertex 4. A case
+// adds its own nodes and quads, then calls own().
+struct ShortCurveSkin {
+  Mesh m;
+  std::vector<SkinQuad> skin;
+  Index n1, n2, x, y;
+  Index at(double px, double py, double pz) { return m.nodes.add(Vec3(px, py, pz)); }
+  void quad(std::array<Index, 4> q, Index face) {
+    SkinQuad s;
+    s.q = q;
+    s.face = face;
+    skin.push_back(s);
+  }
+  ShortCurveSkin() {
+    n1 = at(0.01, 0.01, -0.01);
+    n2 = at(0.01, 0.01, 0.12);
+    x = at(0.0, 0.2, 0.07);
+    y = at(0.02, 0.0, 0.1);
+    quad({n1, x, n2, y}, 0);
+    quad({n1, y, at(0.2, 0.0, 0.1), at(0.2, 0.0, -0.01)}, 2);
+    quad({n1, at(0.2, 0.01, 0.0), at(0.2, 0.2, 0.0), at(0.01, 0.2, 0.0)}, 4);
+    quad({n2, at(0.01, 0.2, 0.15), at(0.2, 0.2, 0.15), at(0.2, 0.01, 0.15)}, 5);
+    quad({y, n2, at(0.2, 0.0, 0.16), at(0.2, 0.0, 0.1)}, 2);
+  }
+  void own(const CadQuery& cad) {
+    SkinOwnerReport rep;
+    own_skin_nodes(m, skin, cad, 0.2, rep);
+  }
+};
+
 // A sharp curve shorter than a cell whose end vertices went to two skin nodes with no edge between
 // them: the box 2 x 2 x 0.15 has its vertical edge x = y = 0 (curve 2, vertices 0 and 4) under the
 // cell size 0.2. n1 holds vertex 0 and n2 vertex 4, diagonal in the quad q = n1 x n2 y bent over
@@ -412,25 +444,10 @@ TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
 TEST(Grid, ShortCurveBetweenTwoVertexNodesBecomesOneEdge) {
   const test::AnalyticCad cad = test::make_box(2.0, 2.0, 0.15);
   ASSERT_EQ(cad.vertices_of_curve(2), (std::array<Index, 2>{0, 4}));
-  Mesh m;
-  auto at = [&](double x, double y, double z) { return m.nodes.add(Vec3(x, y, z)); };
-  const Index n1 = at(0.01, 0.01, -0.01), n2 = at(0.01, 0.01, 0.12);
-  const Index x = at(0.0, 0.2, 0.07), y = at(0.02, 0.0, 0.1);
-  std::vector<SkinQuad> skin;
-  auto quad = [&](std::array<Index, 4> q, Index face) {
-    SkinQuad s;
-    s.q = q;
-    s.face = face;
-    skin.push_back(s);
-  };
-  // Faces: 0 x = 0, 2 y = 0, 4 z = 0, 5 z = 0.15.
-  quad({n1, x, n2, y}, 0);
-  quad({n1, y, at(0.2, 0.0, 0.1), at(0.2, 0.0, -0.01)}, 2);   // n1 on faces 0, 2, 4
-  quad({n1, at(0.2, 0.01, 0.0), at(0.2, 0.2, 0.0), at(0.01, 0.2, 0.0)}, 4);
-  quad({n2, at(0.01, 0.2, 0.15), at(0.2, 0.2, 0.15), at(0.2, 0.01, 0.15)}, 5);  // n2 on 0, 2, 5
-  quad({y, n2, at(0.2, 0.0, 0.16), at(0.2, 0.0, 0.1)}, 2);
-  SkinOwnerReport rep;
-  own_skin_nodes(m, skin, cad, 0.2, rep);
+  ShortCurveSkin k;
+  Mesh& m = k.m;
+  const Index n1 = k.n1, n2 = k.n2, y = k.y;
+  k.own(cad);
   EXPECT_EQ(m.nodes.owner_dim[n1], OwnerDim::kVertex);
   EXPECT_EQ(m.nodes.owner_id[n1], 0);
   EXPECT_EQ(m.nodes.owner_dim[y], OwnerDim::kVertex);
@@ -448,26 +465,12 @@ TEST(Grid, ShortCurveBetweenTwoVertexNodesBecomesOneEdge) {
 // cell folds its other quads); y, on curve 2, takes vertex 4 as before and w stays on face 0.
 TEST(Grid, ShortCurveVertexNotGivenToANodeOfAnotherFace) {
   const test::AnalyticCad cad = test::make_box(2.0, 2.0, 0.15);
-  Mesh m;
-  auto at = [&](double x, double y, double z) { return m.nodes.add(Vec3(x, y, z)); };
-  const Index n1 = at(0.01, 0.01, -0.01), n2 = at(0.01, 0.01, 0.12);
-  const Index x = at(0.0, 0.2, 0.07), y = at(0.02, 0.0, 0.1);
-  const Index w = at(0.0, 0.03, 0.14), z = at(0.0, 0.1, 0.07);
-  std::vector<SkinQuad> skin;
-  auto quad = [&](std::array<Index, 4> q, Index face) {
-    SkinQuad s;
-    s.q = q;
-    s.face = face;
-    skin.push_back(s);
-  };
-  quad({n1, x, n2, y}, 0);
-  quad({n1, w, n2, z}, 0);
-  quad({n1, y, at(0.2, 0.0, 0.1), at(0.2, 0.0, -0.01)}, 2);
-  quad({n1, at(0.2, 0.01, 0.0), at(0.2, 0.2, 0.0), at(0.01, 0.2, 0.0)}, 4);
-  quad({n2, at(0.01, 0.2, 0.15), at(0.2, 0.2, 0.15), at(0.2, 0.01, 0.15)}, 5);
-  quad({y, n2, at(0.2, 0.0, 0.16), at(0.2, 0.0, 0.1)}, 2);
-  SkinOwnerReport rep;
-  own_skin_nodes(m, skin, cad, 0.2, rep);
+  ShortCurveSkin k;
+  Mesh& m = k.m;
+  const Index n1 = k.n1, y = k.y;
+  const Index w = k.at(0.0, 0.03, 0.14), z = k.at(0.0, 0.1, 0.07);
+  k.quad({n1, w, k.n2, z}, 0);
+  k.own(cad);
   EXPECT_EQ(m.nodes.owner_dim[n1], OwnerDim::kVertex);
   EXPECT_EQ(m.nodes.owner_id[n1], 0);
   EXPECT_EQ(m.nodes.owner_dim[y], OwnerDim::kVertex);
@@ -492,24 +495,10 @@ TEST(Grid, ShortChordArcLongerThanACellKeepsItsNodes) {
   arc.lo = 0.0;
   arc.hi = std::acos(-1.0);
   ASSERT_NEAR((cad.eval_curve(2, arc.hi).p - cad.vertex_point(4)).norm(), 0.0, 1e-12);
-  Mesh m;
-  auto at = [&](double x, double y, double z) { return m.nodes.add(Vec3(x, y, z)); };
-  const Index n1 = at(0.01, 0.01, -0.01), n2 = at(0.01, 0.01, 0.12);
-  const Index x = at(0.0, 0.2, 0.07), y = at(0.02, 0.0, 0.1);
-  std::vector<SkinQuad> skin;
-  auto quad = [&](std::array<Index, 4> q, Index face) {
-    SkinQuad s;
-    s.q = q;
-    s.face = face;
-    skin.push_back(s);
-  };
-  quad({n1, x, n2, y}, 0);
-  quad({n1, y, at(0.2, 0.0, 0.1), at(0.2, 0.0, -0.01)}, 2);
-  quad({n1, at(0.2, 0.01, 0.0), at(0.2, 0.2, 0.0), at(0.01, 0.2, 0.0)}, 4);
-  quad({n2, at(0.01, 0.2, 0.15), at(0.2, 0.2, 0.15), at(0.2, 0.01, 0.15)}, 5);
-  quad({y, n2, at(0.2, 0.0, 0.16), at(0.2, 0.0, 0.1)}, 2);
-  SkinOwnerReport rep;
-  own_skin_nodes(m, skin, cad, 0.2, rep);
+  ShortCurveSkin k;
+  Mesh& m = k.m;
+  const Index n1 = k.n1, n2 = k.n2, y = k.y;
+  k.own(cad);
   EXPECT_EQ(m.nodes.owner_dim[n1], OwnerDim::kVertex);
   EXPECT_EQ(m.nodes.owner_id[n1], 0);
   EXPECT_EQ(m.nodes.owner_dim[n2], OwnerDim::kVertex);
