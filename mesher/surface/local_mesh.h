@@ -77,13 +77,15 @@ double local_quad_sj(const LocalMesh& lm, const LocalQuad& q);
 
 // The score smoothing, a repair and the choice between meshes of one face are judged by:
 // local_quad_sj() times min(1, r / kEdgeRatioRamp) where it is positive, r the quad's shortest
-// edge over its longest, and at most 0 when r < kMinEdgeRatio. Each corner's scaled Jacobian is the sine of its angle
-// whatever the edge lengths, so two nodes a hair apart make a quad that looks good: maximising the
-// plain minimum ran two free nodes together (to 1e-13: pump_housing.stp face 37, SJ 0.30 reported
-// for a triangle; 0.026 apart in quads of 13: pocket_block.stp faces 0 and 18 at 2H, where the
-// Geode necklace hexes on them invert), and a paving variant with such a quad could be preferred to
-// one without. The ramp makes a needle (r 0.002 with SJ 0.9 scores 0.018) a poor quad that the
-// smoothing moves apart and the repair (untangle.h) re-splits, while a quad of r >= 0.1 keeps its SJ.
+// edge over its longest, and at most 0 when r < kMinEdgeRatio. Each corner's scaled Jacobian is
+// the sine of its angle whatever the edge lengths, so two nodes a hair apart make a quad that
+// looks good: maximising the plain minimum ran two free nodes together (to 1e-13:
+// pump_housing.stp face 37, SJ 0.30 reported for a triangle; 0.026 apart in quads of 13:
+// pocket_block.stp faces 0 and 18 at 2H, where the Geode necklace hexes on them invert), and a
+// paving variant with such a quad could be preferred to one without. The ramp makes a needle
+// (r 0.002 with SJ 0.9 scores 0.018) a poor quad that the smoothing moves apart and the repair
+// (untangle.h) re-splits, while a quad of r >= 0.1 keeps its SJ. An inverted quad is not scaled:
+// that would score it better the shorter its edge.
 constexpr double kMinEdgeRatio = 1e-3;
 constexpr double kEdgeRatioRamp = 0.1;
 double guarded_quad_sj(const LocalMesh& lm, const LocalQuad& q);

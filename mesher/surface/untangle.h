@@ -8,8 +8,9 @@
 //    inverts a quad, and a node sitting on another node (a paving node whose projection fell back
 //    onto its neighbour) stays there. Here a free node of a bad quad tries the points along the
 //    segments to each node of its patch (the quads around it), and the mean of its edge
-//    neighbours, and keeps the one that most raises the minimum oriented scaled Jacobian of the
-//    patch (the objective of smooth.h's untangling, Knupp 2001). The segments follow the sliver.
+//    neighbours, and keeps the one that most raises the patch's minimum guarded_quad_sj()
+//    (local_mesh.h: the oriented scaled Jacobian, lowered for a quad with a needle edge; the
+//    objective of smooth.h's untangling, Knupp 2001). The segments follow the sliver.
 // 2. Hexagon re-splits judged after node moves. The hexagon of a quad at or below
 //    UntangleOptions::flat and a neighbour across one of its edges is split anew: by either other
 //    diagonal (the swaps of Canann, Muthukrishnan and Phillips 1998, which include the split
@@ -17,7 +18,8 @@
 //    node, or into four quads on two new nodes (each hexagon edge in its own quad: what a run of
 //    three straight boundary edges needs, gmsh_part.step face 23 next to an acute corner). The
 //    hexagon's free nodes and the new ones are moved as in 1, and the split is kept when the face
-//    then has fewer quads at or below flat, or as many and a better worst quad. cleanup.h judges
+//    then has fewer quads at or below flat, or as many and a better worst quad, or the same worst
+//    and fewer quads at or below UntangleOptions::poor (all by guarded_quad_sj()). cleanup.h judges
 //    its swaps before any move, where a good repair often still looks inverted. The face is
 //    smoothed (smooth.h) once at the end, kept if that does not make it worse.
 #pragma once
