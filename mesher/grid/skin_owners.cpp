@@ -754,6 +754,17 @@ struct VertexFan {
   bool owns(Index v, Index c) const {
     return mesh.nodes.owner_dim[v] == OwnerDim::kCurve && mesh.nodes.owner_id[v] == c;
   }
+  // v is the node of the vertex at curve c's other end from V's: a curve shorter than a cell whose
+  // two vertex nodes one skin edge joins (pair_short_curve_ends) has no node of its own, and that
+  // edge is its place round V (pump_housing --align: the 2-long lines C89 and C97 between vertex
+  // nodes 81/80 and 88/72, where each fan was otherwise left with a curve nowhere, and the spoke
+  // between its two other curves stayed on the far face: 2 of the 7 invalid hexes).
+  bool holds_other_end(Index v, Index V, Index c) const {
+    if (v == V || mesh.nodes.owner_dim[v] != OwnerDim::kVertex) return false;
+    const auto e = cad.vertices_of_curve(c);
+    const Index a = mesh.nodes.owner_id[V], b = mesh.nodes.owner_id[v];
+    return a != b && ((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a));
+  }
   bool in_quad_with(Index v, Index a, Index b) {
     for (std::size_t i : quads_of[v])
       if (corner_of(skin[i].q, a) < 4 && corner_of(skin[i].q, b) < 4) return true;
@@ -882,7 +893,7 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
   std::vector<Index> curve_at(n, kNone);
   for (int p = 0; p < n; ++p)
     for (Index c : sharp_at)
-      if (owns(node_at(p), c)) curve_at[p] = c;
+      if (owns(node_at(p), c) || holds_other_end(node_at(p), V, c)) curve_at[p] = c;
   for (int p = 1; p < n; p += 2)  // across a quad one of whose sides is on the curve: no place
     if (curve_at[p] != kNone && (curve_at[p - 1] == curve_at[p] || curve_at[(p + 1) % n] == curve_at[p]))
       curve_at[p] = kNone;
@@ -927,7 +938,9 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
       const bool off_face = p % 2 == 0 && od[y] == OwnerDim::kSurface && oi[y] != f &&
                             std::find(vfaces.begin(), vfaces.end(), oi[y]) != vfaces.end();
       const bool was_c = std::find_if(left.begin(), left.end(), [&](const auto& l) { return l.first == p; }) != left.end();
-      if ((off_face || was_c) && !joins_vertex(y, V) && to_face(y, f, skin[fan[p / 2]].q)) ++moved;
+      if ((off_face || was_c) && od[y] != OwnerDim::kVertex && !joins_vertex(y, V) &&
+          to_face(y, f, skin[fan[p / 2]].q))
+        ++moved;
     }
   }
   return moved;
@@ -947,11 +960,12 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
 //     edge to C's next node beyond w, not in one quad with V (the quad would have two edges on C):
 //     b takes C, so that V, b and that node are a path of skin edges, and w goes onto b's face;
 // (b) where V's quads form one closed fan and every curve of V is sharp: each curve keeps one
-//     place round V (a spoke, or across a quad), the one from which it goes on outside V's ring
-//     where it is met more than once; the fan between two kept curves lies on the face those two
-//     share (each of V's faces once), and a node of it on another of V's faces (a spoke), or at a
-//     place a curve left, goes onto that face.
-// A node joined to a second vertex node is left alone. Moved nodes go half way towards the centre
+//     place round V (a spoke, the spoke to the node of its other vertex for a curve under a cell,
+//     or across a quad), the one from which it goes on outside V's ring where it is met more than
+//     once; the fan between two kept curves lies on the face those two share (each of V's faces
+//     once), and a node of it on another of V's faces (a spoke), or at a place a curve left, goes
+//     onto that face.
+// A vertex node, or a node joined to a second vertex node, is left alone. Moved nodes go half way towards the centre
 // of the quad at V they lie in. Returns the nodes moved by (a) and (b), off a curve or from one
 // face to another.
 Index chain_from_vertex(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, const Sharp& sh,

@@ -536,6 +536,42 @@ TEST(Grid, QuadsRoundAVertexNodeGoOntoTheFaceBetweenItsCurves) {
   }
 }
 
+// Two vertex nodes joined by a skin edge along a curve shorter than a cell are one unit: that edge
+// is the short curve's place round either of them. Box 4 x 4 x 0.3, vertex 0's node V with its
+// curves 0 (x, faces 2 and 4), 1 (y, faces 0 and 4) and 2 (z, the 0.3-long edge to vertex 4,
+// faces 0 and 2), whose other end is the node W next to V. The spoke s between curves 0 and 2
+// was put on face 4 (z = 0); the face those curves share is 2 (y = 0). Without W taken as curve
+// 2's place, the fan has curve 2 nowhere and is left as it is (pump_housing --align, vertices 81
+// and 88).
+TEST(Grid, ShortCurveBetweenTwoVertexNodesIsTheirSpoke) {
+  const test::AnalyticCad cad = test::make_box(4.0, 4.0, 0.3);
+  Mesh m;
+  const Index V = add_owned(m, Vec3(0, 0, 0), {OwnerDim::kVertex, 0, 0, 0});
+  const Index W = add_owned(m, Vec3(0, 0, 0.3), {OwnerDim::kVertex, 4, 0, 0});
+  const Index px = add_owned(m, Vec3(1, 0, 0), {OwnerDim::kCurve, 0, 1, 0});
+  const Index py = add_owned(m, Vec3(0, 1, 0), {OwnerDim::kCurve, 1, 1, 0});
+  const Index s = add_owned(m, Vec3(0.6, 0.05, 0), {OwnerDim::kSurface, 4, 0, 0});
+  const Index a0 = add_owned(m, Vec3(1, 1, 0), {OwnerDim::kSurface, 4, 0, 0});
+  const Index a1 = add_owned(m, Vec3(0, 1, 0.3), {OwnerDim::kSurface, 0, 0, 0});
+  const Index a2 = add_owned(m, Vec3(1, 0, 0.2), {OwnerDim::kSurface, 2, 0, 0});
+  const Index a3 = add_owned(m, Vec3(0.5, 0, 0.3), {OwnerDim::kSurface, 2, 0, 0});
+  std::vector<SkinQuad> skin;
+  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{
+           {{V, py, a0, px}, 4}, {{V, W, a1, py}, 0}, {{V, s, a3, W}, 2}, {{V, px, a2, s}, 2}}) {
+    SkinQuad sq;
+    sq.q = q;
+    sq.face = face;
+    skin.push_back(sq);
+  }
+  std::vector<Index> held;
+  EXPECT_EQ(reroute_at_vertices(m, skin, cad, 30.0, held), 1);
+  EXPECT_EQ(m.nodes.owner_dim[s], OwnerDim::kSurface);
+  EXPECT_EQ(m.nodes.owner_id[s], 2);
+  EXPECT_NEAR(m.nodes.point(s).y(), 0.0, 1e-12);
+  EXPECT_EQ(m.nodes.owner(W).dim, OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[W], 4);
+}
+
 // Where three faces meet at a curve (a part junction) a demoted node goes onto the face on its own
 // part's side. Part 0 is a block x in [1, 2], z in [1, 2] beside part 1, a pin x < 1, z in [0, 2]:
 // the line x = 1, z = 1 (curve 0) bounds part 0's free bottom (face 0, z = 1), the contact face
