@@ -514,8 +514,47 @@ std::map<Index, std::vector<Index>> skin_neighbours(const std::vector<SkinQuad>&
   return nb;
 }
 
+// The skin quads a node holding CAD vertex vx needs round it: one per face of vx, two where the
+// face's corner at vx is reflex (its two curves' tangents from vx: a point a little along their
+// bisector is off the face, one the other way is on it), since no convex quad spans such a
+// corner. pump_housing --align, vertex 4: the flat top F2 wraps 251 degrees round a notch's
+// inner edge, and the node at the staircase's convex corner there, one top quad at it, won the
+// vertex (hex -0.79); the staircase's concave corner beside it has three top quads.
+int quads_needed(const CadQuery& cad, Index vx) {
+  const Vec3 pv = cad.vertex_point(vx);
+  std::map<Index, std::vector<std::pair<Vec3, double>>> at_face;  // face -> (tangent, chord to mid)
+  for (Index c : cad.curves_of_vertex(vx)) {
+    const auto ends = cad.vertices_of_curve(c);
+    const ParamRange r = cad.curve_range(c);
+    const double chord = (cad.eval_curve(c, 0.5 * (r.lo + r.hi)).p - pv).norm();
+    for (int e = 0; e < 2; ++e) {
+      if (ends[e] != vx) continue;
+      const Vec3 d = cad.eval_curve(c, e == 0 ? r.lo : r.hi).d1;
+      if (!(d.norm() > 0)) continue;
+      const Vec3 t = (e == 0 ? 1.0 : -1.0) * d.normalized();
+      std::vector<Index> fs = cad.faces_of_curve(c);
+      std::sort(fs.begin(), fs.end());
+      fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
+      for (Index f : fs) at_face[f].push_back({t, chord});
+    }
+  }
+  int need = 0;
+  for (const auto& [f, ts] : at_face) {
+    ++need;
+    if (ts.size() != 2) continue;
+    const Vec3 b = ts[0].first + ts[1].first;
+    if (!(b.norm() > 1e-6)) continue;  // a straight angle: no bisector to probe along
+    const double eps = 0.05 * std::min(ts[0].second, ts[1].second);
+    if (!(eps > 0)) continue;
+    const Projection in = cad.project_to_face(f, pv + eps * b.normalized());
+    const Projection out = cad.project_to_face(f, pv - eps * b.normalized());
+    if (in.ok && out.ok && in.distance > 0.25 * eps && out.distance <= 0.25 * eps) ++need;
+  }
+  return need;
+}
+
 // Of the nodes `cands` near CAD vertex vx (xs: node positions by pick), the one where the chains
-// of vx's curves meet: most neighbours that picked a curve of vx (distinct curves) or the vertex
+// of vx's curves meet: of those with the skin quads vx needs (quads_needed) if any, most neighbours that picked a curve of vx (distinct curves) or the vertex
 // (they will take a curve), then the nearest to the vertex. The nearest alone may be a node beside the junction; the
 // junction node then takes a curve that ends at vx and, put on it, has no room (untangling runs it
 // onto the vertex: screw vertex 7, gmsh_part vertex 31).
@@ -525,8 +564,11 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
                           const std::map<Index, std::vector<Index>>& nbrs) {
   std::vector<Index> vcurves = cad.curves_of_vertex(vx);
   std::sort(vcurves.begin(), vcurves.end());
+  // First a node with as many skin quads (neighbours, round a closed fan) as vx needs.
+  const std::size_t need = static_cast<std::size_t>(quads_needed(cad, vx));
   std::size_t best = cands[0];
   int best_score = -1;
+  bool best_fits = false;
   double best_d = 1e300;
   for (std::size_t k : cands) {
     std::vector<Index> seen;
@@ -545,7 +587,10 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
         }
       }
     const double d = (xs[k] - cad.vertex_point(vx)).norm();
-    if (score > best_score || (score == best_score && d < best_d)) {
+    const bool fits = nb != nbrs.end() && nb->second.size() >= need;
+    if ((fits && !best_fits) ||
+        (fits == best_fits && (score > best_score || (score == best_score && d < best_d)))) {
+      best_fits = fits;
       best_score = score;
       best_d = d;
       best = k;

@@ -572,6 +572,55 @@ TEST(Grid, ShortCurveBetweenTwoVertexNodesIsTheirSpoke) {
   EXPECT_EQ(m.nodes.owner_id[W], 4);
 }
 
+// A CAD vertex goes to a node with the skin quads it needs: one per face, two where a face's
+// corner at it is reflex. The top face 0 (z = 0) is the square [0, 2]^2 less the notch x, y > 1;
+// vertex 0 at (1, 1, 0) is its reflex corner (270 degrees), between curve 0 (+x, faces 0 and 1,
+// the wall y = 1) and curve 1 (+y, faces 0 and 2, the wall x = 1); curve 2 runs down the notch's
+// inner edge (faces 1 and 2). Node P at the vertex has three quads, one on the top, whose corner
+// at P would have to span the 270 degrees (pump_housing --align, vertex 4); node Q, 0.5 along
+// curve 1, has five, three of them on the top. P has the most curve neighbours; Q takes the
+// vertex.
+TEST(Grid, VertexAtAReflexFaceCornerGoesToANodeWithQuadsForIt) {
+  test::AnalyticCad cad;
+  const Index x = cad.add_vertex(Vec3(1, 1, 0)), ea = cad.add_vertex(Vec3(2, 1, 0)), eb = cad.add_vertex(Vec3(1, 2, 0));
+  const Index xd = cad.add_vertex(Vec3(1, 1, -1)), ead = cad.add_vertex(Vec3(2, 1, -1)), ebd = cad.add_vertex(Vec3(1, 2, -1));
+  const Index o = cad.add_vertex(Vec3(0, 0, 0)), ox = cad.add_vertex(Vec3(2, 0, 0)), oy = cad.add_vertex(Vec3(0, 2, 0));
+  ASSERT_EQ(cad.add_line(x, ea), 0);
+  ASSERT_EQ(cad.add_line(x, eb), 1);
+  ASSERT_EQ(cad.add_line(x, xd), 2);
+  for (const auto& [p, q] : std::vector<std::pair<Index, Index>>{
+           {ea, ead}, {ead, xd}, {eb, ebd}, {ebd, xd}, {o, ox}, {ox, ea}, {eb, oy}, {oy, o}})
+    cad.add_line(p, q);
+  ASSERT_EQ(cad.add_plane_polygon({o, ox, ea, x, eb, oy}), 0);  // the top, outward +z
+  ASSERT_EQ(cad.add_plane_polygon({x, ea, ead, xd}), 1);        // the wall y = 1, outward +y
+  ASSERT_EQ(cad.add_plane_polygon({x, xd, ebd, eb}), 2);        // the wall x = 1, outward +x
+  Mesh m;
+  const Index P = m.nodes.add(Vec3(1.02, 1.02, 0)), Q = m.nodes.add(Vec3(1, 1.5, 0));
+  const Index below_p = m.nodes.add(Vec3(1, 1, -0.6)), on_a = m.nodes.add(Vec3(1.5, 1, 0));
+  const Index wall_a = m.nodes.add(Vec3(1.5, 1, -0.6)), below_q = m.nodes.add(Vec3(1, 1.5, -0.6));
+  const Index wall_b = m.nodes.add(Vec3(1, 1.9, -0.6)), on_b = m.nodes.add(Vec3(1, 1.9, 0));
+  const Index t0 = m.nodes.add(Vec3(0.6, 0.6, 0)), t1 = m.nodes.add(Vec3(0.3, 1.6, 0));
+  const Index t2 = m.nodes.add(Vec3(0.4, 0.9, 0)), t3 = m.nodes.add(Vec3(0.5, 1.9, 0));
+  std::vector<SkinQuad> skin;
+  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{{{Q, t0, on_a, P}, 0},
+                                                                  {{below_q, Q, P, below_p}, 2},
+                                                                  {{wall_a, below_p, P, on_a}, 1},
+                                                                  {{below_q, wall_b, on_b, Q}, 2},
+                                                                  {{t3, t1, Q, on_b}, 0},
+                                                                  {{t1, t2, t0, Q}, 0}}) {
+    SkinQuad sq;
+    sq.q = q;
+    sq.face = face;
+    skin.push_back(sq);
+  }
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, cad, 1.0, rep);
+  EXPECT_EQ(m.nodes.owner(Q).dim, OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[Q], x);
+  EXPECT_NEAR((m.nodes.point(Q) - Vec3(1, 1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NE(m.nodes.owner(P).dim, OwnerDim::kVertex);
+}
+
 // Where three faces meet at a curve (a part junction) a demoted node goes onto the face on its own
 // part's side. Part 0 is a block x in [1, 2], z in [1, 2] beside part 1, a pin x < 1, z in [0, 2]:
 // the line x = 1, z = 1 (curve 0) bounds part 0's free bottom (face 0, z = 1), the contact face
