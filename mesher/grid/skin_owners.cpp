@@ -415,6 +415,35 @@ Index demote_flat_corner(Mesh& mesh, const SkinQuad& s, const CadQuery& cad, std
   return 0;
 }
 
+// The face of curve c on face g's side, where g bounds a sharp curve that continues c through a
+// vertex v that is no corner (continues): the face of c that meets g along another curve of v (a
+// smooth curve: the faces across it are tangent). kNone unless exactly one. A quad of g with a
+// node of c between two nodes of the edge chain lies past v on that face (pump_housing --align,
+// vertex 145: the circles C188 and C190 run on into each other, cylinder F46 goes on into F43
+// beyond it, and an F46 quad had a C188 node flat between a C190 node and a C188 node).
+Index face_across_join(const CadQuery& cad, const Sharp& sh, Index c, Index g) {
+  const auto has = [](const std::vector<Index>& fs, Index f) {
+    return std::find(fs.begin(), fs.end(), f) != fs.end();
+  };
+  const std::vector<Index> fc = cad.faces_of_curve(c);
+  Index found = kNone;
+  for (Index v : cad.vertices_of_curve(c)) {
+    if (v == kNone || sh.vertex[v]) continue;
+    for (Index c2 : cad.curves_of_vertex(v)) {
+      if (c2 == c || !continues(cad, sh, c, c2) || !has(cad.faces_of_curve(c2), g)) continue;
+      for (Index f : fc)
+        for (Index e : cad.curves_of_vertex(v)) {
+          if (e == c || e == c2) continue;
+          const std::vector<Index> fe = cad.faces_of_curve(e);
+          if (!has(fe, f) || !has(fe, g)) continue;
+          if (found != kNone && found != f) return kNone;
+          found = f;
+        }
+    }
+  }
+  return found;
+}
+
 // A skin quad with two consecutive edges on one curve is flat at their common corner: (a) a curve
 // node between two nodes of its curve is moved off it; (b) at a CAD vertex whose two quad
 // neighbours lie on one curve (the chain doubles back), the farther of them is. The moved nodes
@@ -431,7 +460,16 @@ Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const
       const auto& od = mesh.nodes.owner_dim;
       const auto& oi = mesh.nodes.owner_id;
       if (od[b] == OwnerDim::kCurve && on_curve(mesh, cad, sh, a, oi[b]) && on_curve(mesh, cad, sh, c, oi[b])) {
-        if (demote(mesh, s, b, a, c, oi[b], cad, labels)) { held.push_back(b); ++moved; }
+        // A quad of a face of the curve b's continues: b is past the join, on the face of b's
+        // curve on the quad's side (face_across_join).
+        SkinQuad on_side = s;
+        const std::vector<Index> fb = cad.faces_of_curve(oi[b]);
+        if (std::find(fb.begin(), fb.end(), s.face) == fb.end())
+          on_side.face = face_across_join(cad, sh, oi[b], s.face);
+        if (on_side.face != kNone && demote(mesh, on_side, b, a, c, oi[b], cad, labels)) {
+          held.push_back(b);
+          ++moved;
+        }
       } else if (od[b] == OwnerDim::kVertex && od[a] == OwnerDim::kCurve && od[c] == OwnerDim::kCurve &&
                  oi[a] == oi[c]) {
         const Vec3 v = mesh.nodes.point(b);

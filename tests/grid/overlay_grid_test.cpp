@@ -582,9 +582,11 @@ TEST(Grid, ShortCurveBetweenTwoVertexNodesIsTheirSpoke) {
 // vertex.
 TEST(Grid, VertexAtAReflexFaceCornerGoesToANodeWithQuadsForIt) {
   test::AnalyticCad cad;
-  const Index x = cad.add_vertex(Vec3(1, 1, 0)), ea = cad.add_vertex(Vec3(2, 1, 0)), eb = cad.add_vertex(Vec3(1, 2, 0));
-  const Index xd = cad.add_vertex(Vec3(1, 1, -1)), ead = cad.add_vertex(Vec3(2, 1, -1)), ebd = cad.add_vertex(Vec3(1, 2, -1));
-  const Index o = cad.add_vertex(Vec3(0, 0, 0)), ox = cad.add_vertex(Vec3(2, 0, 0)), oy = cad.add_vertex(Vec3(0, 2, 0));
+  const Index x = cad.add_vertex(Vec3(1, 1, 0)), ea = cad.add_vertex(Vec3(2, 1, 0));
+  const Index eb = cad.add_vertex(Vec3(1, 2, 0)), xd = cad.add_vertex(Vec3(1, 1, -1));
+  const Index ead = cad.add_vertex(Vec3(2, 1, -1)), ebd = cad.add_vertex(Vec3(1, 2, -1));
+  const Index o = cad.add_vertex(Vec3(0, 0, 0)), ox = cad.add_vertex(Vec3(2, 0, 0));
+  const Index oy = cad.add_vertex(Vec3(0, 2, 0));
   ASSERT_EQ(cad.add_line(x, ea), 0);
   ASSERT_EQ(cad.add_line(x, eb), 1);
   ASSERT_EQ(cad.add_line(x, xd), 2);
@@ -619,6 +621,54 @@ TEST(Grid, VertexAtAReflexFaceCornerGoesToANodeWithQuadsForIt) {
   EXPECT_EQ(m.nodes.owner_id[Q], x);
   EXPECT_NEAR((m.nodes.point(Q) - Vec3(1, 1, 0)).norm(), 0.0, 1e-12);
   EXPECT_NE(m.nodes.owner(P).dim, OwnerDim::kVertex);
+}
+
+// A quad of one face flat at a node of a curve that runs on through a vertex which is no corner
+// into a curve of that face: the node is past the join, and goes onto the far face of its own
+// curve. The top z = 1 of the block [0, 2] x [0, 1] x [0, 1] is split at x = 1 into faces 0
+// (x < 1) and 1 (x > 1) across the smooth line curve 2; the front y = 0 is face 2; its top edge
+// is curve 0 (x < 1, faces 0 and 2) running on into curve 1 (x > 1, faces 1 and 2) at vertex 1.
+// The face-1 quad a b c d has a and b on curve 0 and c on curve 1: two edges on the edge chain,
+// flat at b. b goes onto face 2, below the edge (pump_housing --align, vertex 145: the circles
+// C188 and C190, an F46 quad flat at a C188 node); the quad's face is not one of curve 0's.
+TEST(Grid, FlatAtANodePastAJoinDemotedOntoItsCurvesFarFace) {
+  test::AnalyticCad cad;
+  const Index A = cad.add_vertex(Vec3(0, 0, 1)), v = cad.add_vertex(Vec3(1, 0, 1));
+  const Index B = cad.add_vertex(Vec3(2, 0, 1)), A1 = cad.add_vertex(Vec3(0, 1, 1));
+  const Index v1 = cad.add_vertex(Vec3(1, 1, 1)), B1 = cad.add_vertex(Vec3(2, 1, 1));
+  const Index D = cad.add_vertex(Vec3(0, 0, 0)), E = cad.add_vertex(Vec3(2, 0, 0));
+  ASSERT_EQ(cad.add_line(A, v), 0);
+  ASSERT_EQ(cad.add_line(v, B), 1);
+  ASSERT_EQ(cad.add_line(v, v1), 2);
+  for (const auto& [p, q] : std::vector<std::pair<Index, Index>>{
+           {A, A1}, {A1, v1}, {v1, B1}, {B1, B}, {D, E}, {E, B}, {A, D}})
+    cad.add_line(p, q);
+  ASSERT_EQ(cad.add_plane_polygon({A, v, v1, A1}), 0);     // top, x < 1, outward +z
+  ASSERT_EQ(cad.add_plane_polygon({v, B, B1, v1}), 1);     // top, x > 1, outward +z
+  ASSERT_EQ(cad.add_plane_polygon({D, E, B, v, A}), 2);    // front y = 0, outward -y
+  Mesh m;
+  const Index a = m.nodes.add(Vec3(0.5, 0.02, 1)), b = m.nodes.add(Vec3(0.9, 0.02, 1));
+  const Index c = m.nodes.add(Vec3(1.5, 0.02, 1)), d = m.nodes.add(Vec3(1.2, 0.5, 1));
+  const Index fa = m.nodes.add(Vec3(0.5, 0, 0.6)), fb = m.nodes.add(Vec3(0.9, 0, 0.6));
+  const Index fc = m.nodes.add(Vec3(1.5, 0, 0.6));
+  std::vector<SkinQuad> skin;
+  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{
+           {{a, b, c, d}, 1}, {{b, a, fa, fb}, 2}, {{c, b, fb, fc}, 2}}) {
+    SkinQuad sq;
+    sq.q = q;
+    sq.face = face;
+    skin.push_back(sq);
+  }
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, cad, 0.3, rep);  // a and c more than 1.5 h from the corners 0 and 2
+  EXPECT_EQ(m.nodes.owner(a).dim, OwnerDim::kCurve);
+  EXPECT_EQ(m.nodes.owner_id[a], 0);
+  EXPECT_EQ(m.nodes.owner(c).dim, OwnerDim::kCurve);
+  EXPECT_EQ(m.nodes.owner_id[c], 1);
+  EXPECT_EQ(m.nodes.owner(b).dim, OwnerDim::kSurface);
+  EXPECT_EQ(m.nodes.owner_id[b], 2);
+  EXPECT_NEAR(m.nodes.point(b).y(), 0.0, 1e-12);
+  EXPECT_LT(m.nodes.point(b).z(), 0.99);
 }
 
 // Where three faces meet at a curve (a part junction) a demoted node goes onto the face on its own
