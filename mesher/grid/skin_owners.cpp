@@ -641,7 +641,8 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
 // between them but a common neighbour has no edge of its own: the curve runs across the diagonal
 // of a skin quad, which is folded whatever the improvement does (pump_housing's 2-long curves at
 // vertices 72 and 88: a curve node between the two vertex nodes ended 0.05 from one). The common
-// neighbour nearest one of the two vertices takes that vertex, so the curve is one skin edge; only
+// neighbour nearest one of the two vertices takes that vertex (with none, a neighbour of one
+// vertex node across a quad from the other takes the other's), so the curve is one skin edge; only
 // a neighbour whose quads carry all the curve's faces, or that lies on a curve of that vertex, is
 // taken: a node of another face, snapped up to a cell onto the vertex, folds its other quads. The
 // node that held it takes a curve or face as a loser of a vertex does (away_from_vertex), not
@@ -671,14 +672,30 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
     std::vector<Index> cf = cad.faces_of_curve(c);
     std::sort(cf.begin(), cf.end());
     cf.erase(std::unique(cf.begin(), cf.end()), cf.end());
+    // (x, e): node x may take vertex ends[e]. A common neighbour may take either; with none, a
+    // neighbour of one vertex node diagonal to the other (two common neighbours: one quad) may
+    // take the other's vertex, which then is one edge from the first (pump_housing --align, the
+    // 2-long line C67: vertex 65's node beside a C69 node across a quad from vertex 64's).
+    std::vector<std::pair<Index, int>> options;
+    for (Index x : common) options.insert(options.end(), {{x, 0}, {x, 1}});
+    for (int e = 0; e < 2 && common.empty(); ++e)
+      for (Index x : (e == 0 ? a1 : a0)->second) {
+        const auto ax = nbrs.find(x);
+        const auto& ae = (e == 0 ? a0 : a1)->second;
+        std::vector<Index> shared;
+        if (ax != nbrs.end())
+          std::set_intersection(ax->second.begin(), ax->second.end(), ae.begin(), ae.end(),
+                                std::back_inserter(shared));
+        if (shared.size() >= 2) options.push_back({x, e});
+      }
     Index best = kNone;
     int move = 0;
     double best_d = 1e300;
-    for (Index x : common) {
+    for (const auto& [x, e] : options) {
       if (mesh.nodes.owner_dim[x] == OwnerDim::kVertex || !pick_of.count(x)) continue;
       const std::vector<Index>& xf = picks[pick_of.at(x)].faces;
       const bool carries = std::includes(xf.begin(), xf.end(), cf.begin(), cf.end());
-      for (int e = 0; e < 2; ++e) {
+      {
         if (!carries) {
           if (mesh.nodes.owner_dim[x] != OwnerDim::kCurve) continue;
           const auto xe = cad.vertices_of_curve(mesh.nodes.owner_id[x]);

@@ -808,6 +808,35 @@ TEST(Grid, ShortCurveVertexNotGivenToANodeOfAnotherFace) {
   EXPECT_EQ(m.nodes.owner_id[w], 0);
 }
 
+// The short edge of the box 2 x 2 x 0.15 again (curve 2, vertices 0 and 4, under the cell 0.2),
+// its vertex nodes n1 and n2 with no common neighbour: y, on curve 2 beside n1, is across the quad
+// n2 s y t (face 2) from n2. y takes vertex 4, so the curve is the
+// skin edge n1 y, and n2 goes onto another curve of vertex 4 (pump_housing --align, the 2-long
+// line C67: vertex 65's node beside a C69 node across a quad from vertex 64's, 3 invalid hexes).
+TEST(Grid, ShortCurveVertexGivenToTheNeighbourAcrossAQuadFromIt) {
+  const test::AnalyticCad cad = test::make_box(2.0, 2.0, 0.15);
+  ASSERT_EQ(cad.vertices_of_curve(2), (std::array<Index, 2>{0, 4}));
+  ShortCurveSkin k;  // for its helpers: its own quads are replaced
+  k.skin.clear();
+  const Index n1 = k.n1, n2 = k.n2, y = k.at(0.0, 0.0, 0.05);
+  const Index s = k.at(0.05, 0.0, 0.14), t = k.at(0.1, 0.0, 0.12);
+  k.quad({n2, s, y, t}, 2);
+  k.quad({n2, k.at(0.0, 0.1, 0.15), k.at(0.0, 0.2, 0.14), k.at(0.0, 0.1, 0.1)}, 0);
+  k.quad({n1, y, k.at(0.1, 0.0, 0.05), k.at(0.1, 0.0, -0.01)}, 2);
+  k.quad({n1, k.at(0.1, 0.01, 0.0), k.at(0.1, 0.1, 0.0), k.at(0.01, 0.1, 0.0)}, 4);
+  k.quad({n1, k.at(0.0, 0.1, -0.01), k.at(0.0, 0.1, 0.05), y}, 0);
+  k.quad({n2, k.at(0.01, 0.1, 0.15), k.at(0.1, 0.1, 0.15), k.at(0.1, 0.01, 0.15)}, 5);
+  k.quad({n2, t, k.at(0.2, 0.0, 0.12), k.at(0.2, 0.0, 0.15)}, 2);
+  k.own(cad);
+  Mesh& m = k.m;
+  EXPECT_EQ(m.nodes.owner_dim[n1], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[n1], 0);
+  EXPECT_EQ(m.nodes.owner_dim[y], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[y], 4);
+  EXPECT_NE(m.nodes.owner_dim[n2], OwnerDim::kVertex);
+  EXPECT_GT((m.nodes.point(n2) - cad.vertex_point(4)).norm(), 0.05);
+}
+
 // The same skin, but curve 2 is a half-circle of radius 0.075 from vertex 0 to vertex 4 (its
 // geometry alone is changed, bulging into x > 0 where the nodes are): its chord, 0.15, is under
 // the cell size 0.2 but its length, 0.236, is over it, so it is not made one skin edge (one edge
