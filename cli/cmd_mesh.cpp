@@ -250,7 +250,9 @@ nlohmann::json routes_json(const Run& r) {
       if (!v.route.caps.empty())
         e["multisweep"] = {{"caps", v.route.caps}, {"sources", v.toolbox.sweep.sources},
                            {"targets", v.toolbox.sweep.targets},
-                           {"segments", v.toolbox.sweep.segments}, {"pinned", v.toolbox.sweep.pinned}};
+                           {"segments", v.toolbox.sweep.segments}, {"pinned", v.toolbox.sweep.pinned},
+                           {"imprinted_loops", v.toolbox.sweep.imprinted_loops},
+                           {"imprinted_sources", v.toolbox.sweep.imprinted_sources}};
     }
     if (v.route.scheme == VolumeScheme::kMap) e["lattice"] = v.toolbox.map.dims;
     if (v.route.scheme != VolumeScheme::kGeode) {

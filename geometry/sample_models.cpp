@@ -3,6 +3,7 @@
 // (or taken from SOURCE_DATE_EPOCH), so the files are byte-identical across runs.
 #include <APIHeaderSection_MakeHeader.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepAlgoAPI_Splitter.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -201,6 +202,16 @@ TopoDS_Shape ceiling_block() {
   return BRepAlgoAPI_Cut(body, cavity).Shape();
 }
 
+// A cylinder r = 20, h = 15 with a boss r = 7, h = 12 on its top, off the axis (at x = 6, y = -4),
+// fused into one solid: swept from the bottom, the top annulus is a target with the boss's foot
+// circle inside the swept section (no side column arrives there), which must be imprinted on the
+// bottom (target_imprint.h).
+TopoDS_Shape boss_block() {
+  TopoDS_Shape base = BRepPrimAPI_MakeCylinder(20, 15).Shape();
+  TopoDS_Shape boss = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(6, -4, 15), gp::DZ()), 7, 12).Shape();
+  return BRepAlgoAPI_Fuse(base, boss).Shape();
+}
+
 TopoDS_Shape single_solid(const TopoDS_Shape& s) {
   TopoDS_Shape solid;
   int n = 0;
@@ -234,6 +245,7 @@ std::vector<std::pair<std::string, std::vector<Part>>> all_models() {
                 {"middle", BRepPrimAPI_MakeCylinder(20, 20).Shape(), translation(0, 0, 20)},
                 {"upper", BRepPrimAPI_MakeCylinder(20, 20).Shape(), translation(0, 0, 40)}}});
   m.push_back({"ceiling_block", {{"ceiling_block", ceiling_block(), {}}}});
+  m.push_back({"boss_block", {{"boss_block", boss_block(), {}}}});
   return m;
 }
 

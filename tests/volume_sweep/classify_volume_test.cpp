@@ -363,6 +363,63 @@ TEST(SweepConstraints, CeilingUnderTheTopIsOrderedAndSweeps) {
   EXPECT_FALSE(sweep(false, seen, rep, without).ok());
 }
 
+// Target-boundary imprinting (target_imprint.h): the boss's foot circle lies inside the section
+// swept from the bottom, so the bottom is re-meshed with the circle projected onto it, whose nodes
+// are the tracks pinned to the circle. Without the imprint the sweep fails.
+TEST(Multisweep, BossFootIsImprintedOnTheBottom) {
+  const std::string path = std::string(GEODE_SAMPLE_DIR) + "/boss_block.step";
+  ASSERT_TRUE(std::filesystem::exists(path)) << "the sample models are built with the project";
+  CadModel cad;
+  ASSERT_TRUE(CadModel::load(path, cad).ok());
+  const VolumeRoute r = classify_volume(cad, 0);
+  ASSERT_EQ(r.scheme, VolumeScheme::kSweep) << r.reason;
+  ASSERT_EQ(r.caps.size(), 3u) << r.reason;
+  SurfaceMeshOptions opt;
+  opt.size.size = 2.5;
+  opt.extra_constraints = [&](IntervalProblem& p) { add_sweep_constraints(cad, {r}, p); };
+  Mesh surface;
+  SurfaceMeshReport rep;
+  Context ctx;
+  ctx.threads = 2;
+  ASSERT_TRUE(mesh_surfaces(cad, opt, surface, rep, ctx).ok());
+  // The bottom: the cap with the lowest node.
+  Index bottom = kNone;
+  double zmin = 0.0;
+  for (std::size_t q = 0; q < surface.quads.size(); ++q)
+    for (Index n : surface.quads[q])
+      if (std::find(r.caps.begin(), r.caps.end(), surface.quad_face[q]) != r.caps.end() &&
+          (bottom == kNone || surface.nodes.point(n).z() < zmin - 1e-9)) {
+        bottom = surface.quad_face[q];
+        zmin = surface.nodes.point(n).z();
+      }
+  SweepOptions so;
+  Mesh out;
+  SweepReport sr;
+  const Status s = mesh_volume_multisweep(cad, 0, r.caps, surface, so, out, &sr, ctx, {bottom});
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_EQ(sr.imprinted_loops, 1);
+  EXPECT_EQ(sr.imprinted_sources, std::vector<Index>{bottom});
+  EXPECT_EQ(sr.sources, std::vector<Index>{bottom});
+  EXPECT_EQ(hex_quality(out).invalid, 0u);
+  EXPECT_GT(sr.min_sj, 0.3);
+  // The bottom's new quads: every node on the bottom face, the face's own ones owned by it.
+  Index own = 0;
+  for (std::size_t q = 0; q < out.quads.size(); ++q) {
+    if (out.quad_face[q] != bottom) continue;
+    for (Index n : out.quads[q]) {
+      EXPECT_NEAR(out.nodes.point(n).z(), 0.0, 1e-9);
+      if (n < surface.nodes.size()) continue;
+      ++own;
+      EXPECT_EQ(out.nodes.owner_dim[n], OwnerDim::kSurface);
+      EXPECT_EQ(out.nodes.owner_id[n], bottom);
+    }
+  }
+  EXPECT_GT(own, 0);
+  so.imprint_targets = false;
+  Mesh without;
+  EXPECT_FALSE(mesh_volume_multisweep(cad, 0, r.caps, surface, so, without, &sr, ctx, {bottom}).ok());
+}
+
 TEST(ClassifyVolume, LBracketGoesToGeode) {
   CadModel cad;
   if (!load("l_bracket.stp", cad)) GTEST_SKIP() << "l_bracket.stp absent";

@@ -12,6 +12,7 @@
 #include "mesher/volume/sweep/lsq_projection.h"
 #include "mesher/volume/sweep/section_residual.h"
 #include "mesher/volume/sweep/sweep_levels.h"
+#include "mesher/volume/sweep/target_imprint.h"
 
 namespace geode {
 namespace {
@@ -25,6 +26,7 @@ using QuadT = std::array<Index, 4>;
 struct Section {
   std::vector<QuadT> quads;
   std::vector<Index> cur;
+  std::vector<Index> origin;  // each track's node where it joined (on its source)
 };
 
 // One stretch of layers [a, b] between two caps' levels, over a fixed section.
@@ -72,7 +74,10 @@ void add_sources(const volume::VolumeBoundary& vb, const SweepLevels& lv, Index 
       QuadT t;
       for (int i = 0; i < 4; ++i) {
         auto [it, added] = track.emplace(q[i], static_cast<Index>(s.cur.size()));
-        if (added) s.cur.push_back(q[i]);
+        if (added) {
+          s.cur.push_back(q[i]);
+          s.origin.push_back(q[i]);
+        }
         t[i] = it->second;
       }
       s.quads.push_back(t);
@@ -150,10 +155,12 @@ std::vector<Index> iota(Index n) {
   return v;
 }
 
-// Inner tracks that meet a target's rim at level b: pinned to its rim nodes (the nearest to their
-// projection, one to one); then every inner track's position at b.
+// Inner tracks that meet a target's rim at level b: pinned to its rim nodes (the track from the
+// node imprinted for it on its source, target_imprint.h, else the nearest to their projection, one
+// to one); then every inner track's position at b.
 Status pin_tracks(const volume::VolumeBoundary& vb, const SweepLevels& lv, const Nodes& nodes,
-                  const Section& s, const SweepOptions& opt, Stretch& st) {
+                  const Section& s, const SweepOptions& opt,
+                  const std::vector<std::pair<Index, Index>>& imprinted, Stretch& st) {
   const Index nc = static_cast<Index>(st.col.size());
   const AffineFit f = volume::fit_affine(st.xa, st.xb, st.rim);
   const std::vector<Vec3> pred =
@@ -161,6 +168,8 @@ Status pin_tracks(const volume::VolumeBoundary& vb, const SweepLevels& lv, const
   std::vector<char> top(nodes.size(), 0);
   for (Index t : st.col) top[climb(lv, s.cur[t], st.b - st.a)] = 1;
   st.pin.assign(st.inner.size(), kNone);
+  std::unordered_map<Index, std::size_t> inner_from;  // origin node -> position in inner
+  for (std::size_t i = 0; i < st.inner.size(); ++i) inner_from[s.origin[st.inner[i]]] = i;
   for (std::size_t c = 0; c < lv.caps.size(); ++c) {
     // A source's rim nodes are tops of columns arriving or starts of new ones, never inner.
     if (lv.level[c] != st.b || lv.source[c]) continue;
@@ -171,10 +180,17 @@ Status pin_tracks(const volume::VolumeBoundary& vb, const SweepLevels& lv, const
     for (Index m : rim_nodes) {
       if (top[m]) continue;
       std::size_t best = pred.size();
-      double bd = 0.0;
-      for (std::size_t i = 0; i < pred.size(); ++i) {
-        const double d = (pred[i] - nodes.point(m)).squaredNorm();
-        if (best == pred.size() || d < bd) { best = i; bd = d; }
+      const auto im =
+          std::lower_bound(imprinted.begin(), imprinted.end(), std::make_pair(m, Index(-1)));
+      if (im != imprinted.end() && im->first == m) {
+        const auto it = inner_from.find(im->second);
+        if (it != inner_from.end()) best = it->second;
+      } else {
+        double bd = 0.0;
+        for (std::size_t i = 0; i < pred.size(); ++i) {
+          const double d = (pred[i] - nodes.point(m)).squaredNorm();
+          if (best == pred.size() || d < bd) { best = i; bd = d; }
+        }
       }
       if (best == pred.size() || (st.pin[best] != kNone && st.pin[best] != m))
         return Status::Failed("face " + std::to_string(lv.caps[c]) + "'s rim node " +
@@ -368,6 +384,26 @@ Status mesh_volume_multisweep(const CadQuery& cad, Index volume, const std::vect
   SweepLevels lv;
   s = volume::sweep_levels(vb.quads, vb.face, out.nodes, caps, lv, keep);
   if (!s.ok()) return Status::Failed(where + s.message);
+  // Target rims inside the section imprinted on the sources (Cooper): the sources' new quads and
+  // nodes then come with the part (its own nodes after the surface's); the side columns stay.
+  // A loop that cannot be imprinted leaves every loop to the pinning by proximity (which meets a
+  // rim whose nodes the source's mesh happens to match); its reason goes with a later failure.
+  volume::TargetImprint imp;
+  std::string not_imprinted;
+  if (opt.imprint_targets) {
+    Mesh imprinted;
+    s = volume::imprint_target_rims(cad, volume, vb, lv, surface, imprinted, imp, ctx);
+    if (!s.ok()) {
+      not_imprinted = " (not imprinted: " + s.message + ")";
+      imp = {};
+    } else if (imp.loops > 0) {
+      out.nodes = imprinted.nodes;
+      s = volume::volume_boundary(cad, volume, imprinted, vb);
+      if (!s.ok()) return Status::Failed(where + "after imprinting: " + s.message);
+      rep.imprinted_loops = imp.loops;
+      rep.imprinted_sources = imp.remeshed;
+    }
+  }
   rep.layers = lv.layers;
   std::vector<Index> levels = lv.level;
   std::sort(levels.begin(), levels.end());
@@ -389,9 +425,9 @@ Status mesh_volume_multisweep(const CadQuery& cad, Index volume, const std::vect
     st.a = levels[i];
     st.b = levels[i + 1];
     s = split_tracks(sec, lv, out.nodes, st);
-    if (s.ok()) s = pin_tracks(vb, lv, out.nodes, sec, opt, st);
+    if (s.ok()) s = pin_tracks(vb, lv, out.nodes, sec, opt, imp.pins, st);
     if (s.ok()) s = cover_targets(vb, lv, sec, st);
-    if (!s.ok()) return Status::Failed(where + s.message);
+    if (!s.ok()) return Status::Failed(where + s.message + not_imprinted);
     place_stretch(cad, volume, lv, sec, opt, st, out, rep);
     finish_stretch(lv, st, sec, out, rep);
   }

@@ -15,7 +15,8 @@
 //    there and become the target's quads (so the target face is re-meshed, as in the one-to-one
 //    sweep), and their inner nodes are projected onto the target face.
 // The sections' rims must lie on the side columns; an inner track must be pinned wherever a cap's
-// rim crosses the section.
+// rim crosses the section: a target's closed rim loop there is first imprinted on the source it
+// lies over (target_imprint.h, SweepOptions::imprint_targets), whose new quads `out` then has.
 #pragma once
 #include <vector>
 

@@ -25,6 +25,8 @@ struct SweepOptions {
   bool improve = true;
   double improve_below_sj = 0.0;
   ImproveOptions improve_options;
+  // Multisweep: target rims inside the section are imprinted on the sources (target_imprint.h).
+  bool imprint_targets = true;
 };
 
 struct SweepReport {
@@ -48,6 +50,8 @@ struct SweepReport {
   Index segments = 1;
   Index pinned = 0;
   std::vector<Index> sources, targets;
+  Index imprinted_loops = 0;         // target rim loops imprinted on sources (target_imprint.h)
+  std::vector<Index> imprinted_sources;  // the source faces re-meshed for them
 };
 
 // `surface`: the model's conformal quad mesh (mesh_surfaces.h) with quad_face set; the side faces
