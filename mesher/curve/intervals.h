@@ -44,9 +44,12 @@ struct IntervalProblem {
     // listed twice counts twice). Empty sides = not mapped.
     std::array<std::vector<Index>, 4> sides;
     // The curves of a mapped side far above its opposite side are weighted after Mitchell
-    // (mark_far_above): set on the faces of map and sweep volumes and on a sweep's level rows
-    // (add_sweep_constraints), not on a Geode volume's faces, whose mapped faces the weighting
-    // moved for the worse (a1064c1, reverted in 42b234f).
+    // (mark_far_above). add_sweep_constraints sets it on every face of a map or sweep volume,
+    // a face it shares with a Geode volume included (box_sphere_imprint, assembly3, as1), and on
+    // every row it adds past the CAD faces (a multisweep's or a tube's level rows, a revolve's
+    // sector rows). A face only Geode volumes bound is not marked: there the weighting moved
+    // mapped faces for the worse (a1064c1, reverted in 42b234f), so a model without map or sweep
+    // volumes (every --scheme geode run) keeps the relative deviation.
     bool weigh_far_above = false;
     bool mapped() const { return !sides[0].empty() || !sides[1].empty(); }
   };

@@ -12,7 +12,8 @@ Index add_sweep_constraints(const CadQuery& cad, const std::vector<VolumeRoute>&
   for (std::size_t v = 0; v < routes.size(); ++v) {
     const VolumeRoute& r = routes[v];
     // The faces of map and sweep volumes weigh a curve far above its mapped partners after
-    // Mitchell (intervals.h mark_far_above), a Geode volume's faces do not.
+    // Mitchell (intervals.h mark_far_above), a face shared with a Geode volume too; faces that
+    // only Geode volumes bound do not.
     if (r.scheme == VolumeScheme::kMap || r.scheme == VolumeScheme::kSweep)
       for (Index f : cad.faces_of_volume(static_cast<Index>(v)))
         if (f >= 0 && f < static_cast<Index>(rows)) pb.faces[f].weigh_far_above = true;
