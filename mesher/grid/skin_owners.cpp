@@ -1,5 +1,6 @@
 #include "mesher/grid/skin_owners.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -134,9 +135,21 @@ Sharp sharp_entities(const CadQuery& cad, const std::vector<Index>& faces, doubl
 // The owner of a skin node at x whose quads carry the CAD faces `faces` (sorted, unique): a sharp
 // vertex, else a sharp curve, else the nearest face (across a smooth curve the quads may bend
 // freely, and a node on it would only make them fold, so it is not captured). Curve skip_curve is
-// never taken.
+// never taken. With `part_faces` (per part whose skin the node is on, the faces its quads of that
+// part carry), a curve is taken only if it bounds a face of every one of those parts: a node of two
+// parts' skins lies on both parts' boundaries.
 Candidate node_owner(const CadQuery& cad, const Sharp& sh, const std::vector<Index>& faces,
-                     const Vec3& x, double h, bool allow_vertex = true, Index skip_curve = kNone) {
+                     const Vec3& x, double h, bool allow_vertex = true, Index skip_curve = kNone,
+                     const std::vector<std::vector<Index>>* part_faces = nullptr) {
+  const auto bounds_parts = [&](Index c) {
+    if (!part_faces) return true;
+    const std::vector<Index> cf = cad.faces_of_curve(c);
+    for (const std::vector<Index>& pf : *part_faces)
+      if (std::none_of(cf.begin(), cf.end(),
+                       [&](Index f) { return std::binary_search(pf.begin(), pf.end(), f); }))
+        return false;
+    return true;
+  };
   std::map<Index, int> curve_count, vertex_count;
   for (Index f : faces) {
     std::vector<Index> cs = cad.curves_of_face(f);
@@ -162,7 +175,7 @@ Candidate node_owner(const CadQuery& cad, const Sharp& sh, const std::vector<Ind
   if (best.owner.dim != OwnerDim::kNone) return best;
   if (faces.size() >= 2)
     for (const auto& [c, n] : curve_count)
-      if (n >= 2 && sh.curve[c] && c != skip_curve) {
+      if (n >= 2 && sh.curve[c] && c != skip_curve && bounds_parts(c)) {
         const Candidate k = project(cad, OwnerDim::kCurve, c, x);
         if (k.d < best.d) best = k;
       }
@@ -175,7 +188,7 @@ Candidate node_owner(const CadQuery& cad, const Sharp& sh, const std::vector<Ind
     for (Index v : cad.vertices_of_curve(best.owner.id)) {
       if (v == kNone || sh.vertex[v] || (best.p - cad.vertex_point(v)).norm() > 1e-6 * h) continue;
       for (Index c : cad.curves_of_vertex(v))
-        if (c != best.owner.id && sh.curve[c] && c != skip_curve) {
+        if (c != best.owner.id && sh.curve[c] && c != skip_curve && bounds_parts(c)) {
           const Candidate k = project(cad, OwnerDim::kCurve, c, x);
           if (k.d < best.d) best = k;
         }
@@ -535,7 +548,12 @@ void curves_and_vertices(const CadQuery& cad, const std::vector<Index>& faces,
 
 namespace {
 
-struct Pick { Index node; std::vector<Index> faces; Candidate c; };
+struct Pick {
+  Index node;
+  std::vector<Index> faces;
+  Candidate c;
+  std::vector<std::vector<Index>> part_faces;  // per part of the node's quads, their faces (sorted)
+};
 
 // Per skin node, its neighbours along the skin quads' edges (sorted, unique).
 std::map<Index, std::vector<Index>> skin_neighbours(const std::vector<SkinQuad>& skin) {
@@ -708,7 +726,8 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
     if (best == kNone) continue;
     const Index vx = ends[move], loser = n[move];
     const std::size_t k = pick_of.at(loser);
-    Candidate lost = node_owner(cad, sh, picks[k].faces, xs[k], H(loser), false, c);
+    Candidate lost =
+        node_owner(cad, sh, picks[k].faces, xs[k], H(loser), false, c, &picks[k].part_faces);
     away_from_vertex(cad, vx, xs[k], H(loser), lost);
     if (lost.owner.dim == OwnerDim::kNone) continue;
     bool collapses = false;
@@ -733,9 +752,10 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
 // is a sliver standing on edge (as1_assembly --align: the six bolt heads' top rims, curve 120,
 // the quad F57 C120 F57 F57 all within 0.23 of the rim under h 3.4, its pillow hex inverted). C
 // is given to that row instead: in each of the two quads the corner nearer C (within kRowNear of
-// its edge to x) takes C, with the node that joins the two (their common neighbour other than x, when
-// they are not neighbours) if it is as near, so that C becomes a path of skin edges; x goes onto
-// the face of the two far corners, half way towards them. Returns the nodes x moved.
+// its edge to x) takes C, so that C becomes a path of skin edges (when those two corners are not
+// neighbours, crossing the quad between them and x along its diagonal, if the node that joins them
+// lies as near on their face); x goes onto the face of the two far corners, half way towards them.
+// Returns the nodes x moved.
 constexpr double kRowNear = 0.25;
 // The corner of q at node v (4 when v is not a corner).
 int corner_of(const Quad& q, Index v) { return static_cast<int>(std::find(q.begin(), q.end(), v) - q.begin()); }
@@ -800,17 +820,20 @@ Index chain_along_row(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQu
     if (oi[y0] != oi[y1] || oi[hinge[1][1]] != far_face || y0 == y1) continue;
     Projection p0, p1, pz;
     if (!near_row(y0, x, c, p0) || !near_row(y1, x, c, p1)) continue;
-    Index z = kNone;
     if (!adjacent(y0, y1)) {
-      // The common neighbour of y0 and y1 other than x, on their face and as near C.
+      // The common neighbour z of y0 and y1 other than x, on their face and as near C: the quad
+      // x y0 z y1 at the staircase corner. z keeps its face, and C crosses that quad along its
+      // diagonal y0 y1 (a hinge, which widen_hinges opens): given C too, z was the middle of
+      // three curve nodes of one quad, flat at z (as1_assembly --align, the bolt heads' top rims,
+      // r 7.5 under edges of 1.2 and 2.3: 167 degrees, the pillow hex's scaled Jacobian 0.22).
       const auto a0 = nbrs.find(y0), a1 = nbrs.find(y1);
       if (a0 == nbrs.end() || a1 == nbrs.end()) continue;
       std::vector<Index> common;
       std::set_intersection(a0->second.begin(), a0->second.end(), a1->second.begin(), a1->second.end(),
                             std::back_inserter(common));
-      for (Index w : common)
-        if (w != x && oi[w] == oi[y0] && near_row(w, y0, c, pz)) { z = w; break; }
-      if (z == kNone) continue;
+      if (std::none_of(common.begin(), common.end(),
+                       [&](Index w) { return w != x && oi[w] == oi[y0] && near_row(w, y0, c, pz); }))
+        continue;
     }
     // x onto the far face, half way towards the far corners.
     const Vec3 far_mid = 0.5 * (mesh.nodes.point(hinge[0][1]) + mesh.nodes.point(hinge[1][1]));
@@ -824,8 +847,7 @@ Index chain_along_row(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQu
     std::vector<Index> row_curves{c};
     for (const auto& h : hinge)
       if (od[h[2]] == OwnerDim::kCurve && oi[h[2]] != c) row_curves.push_back(oi[h[2]]);
-    for (auto [v, pr] : {std::make_pair(y0, p0), std::make_pair(y1, p1), std::make_pair(z, pz)}) {
-      if (v == kNone) continue;
+    for (auto [v, pr] : {std::make_pair(y0, p0), std::make_pair(y1, p1)}) {
       Index cv = c;
       for (std::size_t r = 1; r < row_curves.size(); ++r) {
         const Projection po = cad.project_to_curve(row_curves[r], mesh.nodes.point(v));
@@ -1081,12 +1103,37 @@ Index chain_from_vertex(Mesh& mesh, const std::vector<SkinQuad>& skin, const Cad
   return moved;
 }
 
+// A face node this near its curve (of the quad's mean edge) is on it: the direction from the curve to
+// it is round-off (review B of session 12, finding 3).
+constexpr double kOnCurve = 1e-6;
+// A point of face f `want` from curve c at pc (a projection onto c), stepped across c's tangent
+// within f: of the two steps, the one whose projection onto the (trimmed) face lies farther from c.
+// For a face node that is a grid node's projection onto the face's trimmed rim (as1_assembly
+// --align: the bolt heads' top rims, the corner z of chain_along_row's quad x y0 z y1, 0 from C).
+Projection step_off_curve(const CadQuery& cad, Index c, const Projection& pc, Index f, double want) {
+  Projection best;
+  const Projection pn = cad.project_to_face(f, pc.p);
+  const Vec3 t = cad.eval_curve(c, pc.u).d1;
+  if (!pn.ok || !(t.norm() > 0)) return best;
+  const Vec3 across = cad.eval_face(f, pn.u, pn.v).normal.cross(t);
+  if (!(across.norm() > 0)) return best;
+  double best_d = 0;
+  for (const double sign : {1.0, -1.0}) {
+    const Projection pf = cad.project_to_face(f, pc.p + sign * want * across.normalized());
+    if (!pf.ok) continue;
+    const Projection back = cad.project_to_curve(c, pf.p);
+    if (back.ok && back.distance > best_d) { best_d = back.distance; best = pf; }
+  }
+  return best;
+}
+
 // A skin quad c1 b c2 d bent over a sharp curve C along its diagonal c1 c2 (b and d on C's two
 // faces) whose corner b or d lies within kRowNear of the quad's mean edge from C has a sliver half:
 // gmsh_part --align, curve 58 (an arc in the aligned plane of face 18, slope 2 against the grid), a
 // face-22 node 0.2 from the curve under edges of 2.5 and the pillow hex's scaled Jacobian 0.18,
 // where the improvement left the node. That corner is moved on its face, away from C, to kRowNear
-// of the mean edge. Returns the nodes moved.
+// of the mean edge (stepped across C's tangent when it lies on C: step_off_curve). Returns the
+// nodes moved.
 Index widen_hinges(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, const Sharp& sh) {
   const auto& od = mesh.nodes.owner_dim;
   const auto& oi = mesh.nodes.owner_id;
@@ -1107,8 +1154,10 @@ Index widen_hinges(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery
       for (const Index y : {b, d}) {
         const Vec3 p = mesh.nodes.point(y);
         const Projection pc = cad.project_to_curve(c, p);
-        if (!pc.ok || !(pc.distance > 0) || pc.distance >= want) continue;
-        const Projection pf = cad.project_to_face(oi[y], pc.p + (p - pc.p) * (want / pc.distance));
+        if (!pc.ok || pc.distance >= want) continue;
+        const Projection pf = pc.distance > kOnCurve * edge
+                                  ? cad.project_to_face(oi[y], pc.p + (p - pc.p) * (want / pc.distance))
+                                  : step_off_curve(cad, c, pc, oi[y], want);
         if (!pf.ok) continue;
         mesh.nodes.set_point(y, pf.p);
         mesh.nodes.set_owner(y, {OwnerDim::kSurface, oi[y], pf.u, pf.v});
@@ -1164,12 +1213,19 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
   std::vector<Index> all_faces;
   std::map<Index, std::vector<Index>> curve_nodes;  // curve -> nodes owning it
   std::vector<Pick> picks;
+  const NodeLabels labels = node_labels(skin);
   for (std::size_t i = 0; i < nf.size();) {
     std::size_t j = i;
-    Pick pk{nf[i].first, {}, {}};
+    Pick pk{nf[i].first, {}, {}, {}};
     while (j < nf.size() && nf[j].first == nf[i].first) pk.faces.push_back(nf[j++].second);
     all_faces.insert(all_faces.end(), pk.faces.begin(), pk.faces.end());
-    pk.c = node_owner(cad, sh, pk.faces, mesh.nodes.point(pk.node), H(pk.node));
+    const std::vector<std::pair<int, Index>>& pl = labels.at(pk.node);  // sorted by part
+    for (std::size_t k = 0; k < pl.size(); ++k) {
+      if (k == 0 || pl[k].first != pl[k - 1].first) pk.part_faces.emplace_back();
+      pk.part_faces.back().push_back(pl[k].second);
+    }
+    pk.c = node_owner(cad, sh, pk.faces, mesh.nodes.point(pk.node), H(pk.node), true, kNone,
+                      &pk.part_faces);
     picks.push_back(std::move(pk));
     i = j;
   }
@@ -1204,7 +1260,8 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
     for (std::size_t lose : cands) {
       if (lose == win || picks[lose].c.owner.dim != OwnerDim::kVertex) continue;
       const Vec3 x = mesh.nodes.point(picks[lose].node);
-      picks[lose].c = node_owner(cad, sh, picks[lose].faces, x, H(picks[lose].node), false);
+      picks[lose].c = node_owner(cad, sh, picks[lose].faces, x, H(picks[lose].node), false, kNone,
+                                 &picks[lose].part_faces);
       away_from_vertex(cad, vx, x, H(picks[lose].node), picks[lose].c);
     }
   }

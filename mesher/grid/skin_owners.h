@@ -2,7 +2,8 @@
 // (outer boundary and the interfaces between parts) are labelled with the CAD face nearest their
 // centre (through the parts' triangulations), and each skin node takes its owner from the labels of
 // its quads, as mesher/sheet/associate.h does for nodes already on the CAD: one face -> that face;
-// two or more -> the sharp curve two of them share nearest the node; three or more with a sharp
+// two or more -> the sharp curve two of them share nearest the node (of the curves that bound a
+// face of every part whose skin the node is on); three or more with a sharp
 // vertex they share within a cell of the node -> the vertex (of several such nodes, the one where
 // the vertex's curve chains meet). A CAD vertex no node captured then takes the nearest node
 // owned by one of its curves. A curve node whose quad has two edges on the curve (the

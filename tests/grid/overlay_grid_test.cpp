@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include "mesher/core/quality.h"
 #include "mesher/core/topology.h"
@@ -378,8 +379,12 @@ TEST(Grid, FoldAcrossTheDiagonalDemoted) {
 // diagonals of the quads a g1 x y0 and x g2 c y1 (labelled face 4), while the row y0 zz y1 on face
 // 2 lies within a fraction of a cell of the edge, and the quad y0 x y1 zz between them would be a
 // sliver standing on edge. The row takes the curve and x goes onto face 4 (skin_owners.cpp
-// chain_along_row): the curve is then the edge path a y0 zz y1 c. Without it, y0 and y1 are
-// demoted onto face 2 (each was flat between a or c and x) and x stays alone on the curve.
+// chain_along_row): the curve is then the edge path a y0 y1 c, across that quad's diagonal y0 y1,
+// and zz stays on face 2, moved up it off the curve (widen_hinges; zz starts on the curve). Given
+// the curve too, zz would be the middle of three curve nodes of one quad, flat at it (180 degrees
+// on this straight edge; 167 on as1_assembly's bolt-head rims, the pillow hex's scaled Jacobian
+// 0.22). Without the repair, y0 and y1 are demoted onto face 2 (each was flat between a or c and x)
+// and x stays alone on the curve.
 TEST(Grid, CurveAlongQuadDiagonalsGivenToTheRowBesideIt) {
   const test::AnalyticCad cad = test::make_box(4.0, 4.0, 4.0);
   Mesh m;
@@ -408,12 +413,16 @@ TEST(Grid, CurveAlongQuadDiagonalsGivenToTheRowBesideIt) {
   own_skin_nodes(m, skin, cad, 0.5, rep);
   ASSERT_EQ(m.nodes.owner_dim[a], OwnerDim::kCurve);
   const Index curve = m.nodes.owner_id[a];
-  for (const Index v : {y0, zz, y1, c}) {
+  for (const Index v : {y0, y1, c}) {
     EXPECT_EQ(m.nodes.owner_dim[v], OwnerDim::kCurve) << v;
     EXPECT_EQ(m.nodes.owner_id[v], curve) << v;
     EXPECT_NEAR(m.nodes.point(v).y(), 0.0, 1e-12);
     EXPECT_NEAR(m.nodes.point(v).z(), 0.0, 1e-12);
   }
+  EXPECT_EQ(m.nodes.owner_dim[zz], OwnerDim::kSurface);
+  EXPECT_EQ(m.nodes.owner_id[zz], 2);
+  EXPECT_NEAR(m.nodes.point(zz).y(), 0.0, 1e-12);
+  EXPECT_GT(m.nodes.point(zz).z(), 0.1);  // a quarter of the hinge quad's mean edge up face 2
   EXPECT_EQ(m.nodes.owner_dim[x], OwnerDim::kSurface);
   EXPECT_EQ(m.nodes.owner_id[x], 4);
   EXPECT_GT(m.nodes.point(x).y(), 0.1);  // half way towards g1 and g2
@@ -484,6 +493,30 @@ TEST(Grid, HingeQuadsFaceCornerMovedOffItsCurve) {
   for (int e = 0; e < 4; ++e) edge += 0.25 * (m.nodes.point(s.q[e]) - m.nodes.point(s.q[(e + 1) % 4])).norm();
   EXPECT_EQ(widen_hinge_quads(m, {s}, cad, 30.0), 1);
   EXPECT_NEAR(m.nodes.point(d).z(), 0.25 * edge, 1e-9);
+  EXPECT_NEAR(m.nodes.point(d).y(), 0.0, 1e-12);
+  EXPECT_NEAR(m.nodes.point(d).x(), 1.5, 1e-9);
+  EXPECT_EQ(m.nodes.owner_id[d], 2);
+  EXPECT_EQ(m.nodes.point(b), Vec3(1.5, 0.5, 0));
+}
+
+// A hinge quad's face corner that lies on the curve itself (a grid node projected onto the face's
+// rim; as1_assembly --align, the bolt heads' top rims) has no direction from the curve to it: it
+// is stepped up its face across the curve's tangent, to a quarter of the mean edge (skin_owners.cpp
+// step_off_curve). Without that it stays on the curve and the quad on it is flat there.
+TEST(Grid, HingeQuadsFaceCornerOnItsCurveSteppedOntoItsFace) {
+  const test::AnalyticCad cad = test::make_box(4.0, 4.0, 4.0);
+  Mesh m;
+  const Index c1 = add_owned(m, Vec3(1, 0, 0), {OwnerDim::kCurve, 0, 1, 0});
+  const Index b = add_owned(m, Vec3(1.5, 0.5, 0), {OwnerDim::kSurface, 4, 0, 0});
+  const Index c2 = add_owned(m, Vec3(2, 0, 0), {OwnerDim::kCurve, 0, 2, 0});
+  const Index d = add_owned(m, Vec3(1.5, 0, 0), {OwnerDim::kSurface, 2, 0, 0});
+  SkinQuad s;
+  s.q = {c1, b, c2, d};
+  s.face = 4;
+  double edge = 0;
+  for (int e = 0; e < 4; ++e) edge += 0.25 * (m.nodes.point(s.q[e]) - m.nodes.point(s.q[(e + 1) % 4])).norm();
+  EXPECT_EQ(widen_hinge_quads(m, {s}, cad, 30.0), 1);
+  EXPECT_NEAR(m.nodes.point(d).z(), 0.25 * edge, 1e-9);  // up face 2, not down out of the box
   EXPECT_NEAR(m.nodes.point(d).y(), 0.0, 1e-12);
   EXPECT_NEAR(m.nodes.point(d).x(), 1.5, 1e-9);
   EXPECT_EQ(m.nodes.owner_id[d], 2);
@@ -728,6 +761,56 @@ TEST(Grid, FoldAtAPartJunctionDemotedOntoItsOwnPart) {
   EXPECT_EQ(m.nodes.owner_id[d], 2);  // the contact, not the pin's side
   EXPECT_NEAR(m.nodes.point(d).x(), 1.0, 1e-12);
   EXPECT_GT(m.nodes.point(d).z(), 1.01);  // up into the block's side of the rim
+}
+
+// A node on the skin of two parts takes a curve that bounds both. Part 1 (a bracket, z < 0) has
+// its top face 1 (z = 0, x in [0, 0.3]) and side face 0 (x = 0) meeting at curve 0 (x = z = 0);
+// part 0 (a bolt head on it, x in [0.3, 2], z in [0, 1]) has the contact face 2 (z = 0) with the
+// bracket and its side face 3 (x = 0.3), meeting the bracket's top at curve 1 (x = 0.3, z = 0).
+// Node n at (0, 1, 0), on curve 0, is a corner of both parts' skins (as1_assembly --align: a bolt
+// head's staircase corner on the L-bracket's edge x = 125 where the head's rim, tangent to that
+// edge, runs 3 inside it; the bolt's three hexes there 0.19). Nearest, curve 0 bounds none of the
+// bolt's faces and would put a bolt node off the bolt: n takes curve 1.
+TEST(Grid, NodeOfTwoPartsTakesACurveOfBoth) {
+  test::AnalyticCad cad;
+  const Index v0 = cad.add_vertex(Vec3(0, 0, 0)), v1 = cad.add_vertex(Vec3(0, 2, 0));
+  const Index v2 = cad.add_vertex(Vec3(0.3, 0, 0)), v3 = cad.add_vertex(Vec3(0.3, 2, 0));
+  const Index v4 = cad.add_vertex(Vec3(0, 0, -1)), v5 = cad.add_vertex(Vec3(0, 2, -1));
+  const Index v6 = cad.add_vertex(Vec3(2, 0, 0)), v7 = cad.add_vertex(Vec3(2, 2, 0));
+  const Index v8 = cad.add_vertex(Vec3(0.3, 0, 1)), v9 = cad.add_vertex(Vec3(0.3, 2, 1));
+  ASSERT_EQ(cad.add_line(v0, v1), 0);
+  ASSERT_EQ(cad.add_line(v2, v3), 1);
+  for (const auto& [p, q] : std::vector<std::pair<Index, Index>>{{v0, v2}, {v3, v1}, {v1, v5}, {v5, v4}, {v4, v0},
+                                                                 {v2, v6}, {v6, v7}, {v7, v3}, {v2, v8}, {v8, v9},
+                                                                 {v9, v3}})
+    cad.add_line(p, q);
+  ASSERT_EQ(cad.add_plane_polygon({v0, v1, v5, v4}), 0);  // bracket side, outward -x
+  ASSERT_EQ(cad.add_plane_polygon({v0, v2, v3, v1}), 1);  // bracket top, outward +z
+  ASSERT_EQ(cad.add_plane_polygon({v2, v6, v7, v3}), 2);  // the contact
+  ASSERT_EQ(cad.add_plane_polygon({v2, v8, v9, v3}), 3);  // bolt side, outward -x
+  ASSERT_EQ(cad.faces_of_curve(1), (std::vector<Index>{1, 2, 3}));
+  Mesh m;
+  const Index n = m.nodes.add(Vec3(0, 1, 0));
+  std::vector<SkinQuad> skin;
+  // Each quad: n and three nodes stepped from it along the quad's face (d1, d2).
+  for (const auto& [part, other, face, d1, d2] : std::vector<std::tuple<int, int, Index, Vec3, Vec3>>{
+           {1, -1, 0, Vec3(0, 0.2, 0), Vec3(0, 0, -0.2)},
+           {1, -1, 1, Vec3(0, 0.2, 0), Vec3(0.1, 0, 0)},
+           {0, 1, 2, Vec3(0, -0.2, 0), Vec3(0.45, 0, 0)},
+           {0, -1, 3, Vec3(0, -0.2, 0), Vec3(0.3, 0, 0.2)}}) {
+    SkinQuad s;
+    const Vec3 x = m.nodes.point(n);
+    s.q = {n, m.nodes.add(x + d1), m.nodes.add(x + d1 + d2), m.nodes.add(x + d2)};
+    s.part = part;
+    s.other = other;
+    s.face = face;
+    skin.push_back(s);
+  }
+  SkinOwnerReport rep;
+  own_skin_nodes(m, skin, cad, 0.2, rep);
+  EXPECT_EQ(m.nodes.owner_dim[n], OwnerDim::kCurve);
+  EXPECT_EQ(m.nodes.owner_id[n], 1);
+  EXPECT_NEAR((m.nodes.point(n) - Vec3(0.3, 1, 0)).norm(), 0.0, 1e-9);
 }
 
 // The skin of the short-curve cases below, at a corner of the box 2 x 2 x 0.15 (faces: 0 x = 0,
