@@ -1078,9 +1078,15 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
 // curve (the improvement slid it onto the vertex, and the hexes on its quads stayed inverted).
 // Two repairs, per curve C of V:
 // (a) C's node w nearest V is only diagonal to it, across a skin quad V b w d, and joined to no
-//     node of C, while b lies on a face of C within kRowNear of its edge to V and is joined by an
-//     edge to C's next node beyond w, not in one quad with V (the quad would have two edges on C):
-//     b takes C, so that V, b and that node are a path of skin edges, and w goes onto b's face;
+//     node of C, while b lies on a face of C within kRowNear of its edge to V and shares a quad
+//     with C's next node beyond w, not in one quad with V (the quad would have two edges on C):
+//     b takes C, so that V b is a skin edge on C, and w goes onto b's face. Beyond b, C may go on
+//     across that quad's diagonal: a curve oblique to the grid runs along quad diagonals (hinge
+//     quads, which widen_hinges opens), as screw --align's curves 1 and 15 do from vertex 1 on.
+//     Requiring an edge from b to that node (review A1 of session 12), or d already on b's face
+//     (A2), left both curves leaving vertex 1 across diagonals there, min 0.246 -> 0.205; where
+//     the fan is closed, (b) then puts the quad onto the face between V's curves (there w ends on
+//     face 6 beside d);
 // (b) where V's quads form one closed fan and every curve of V is sharp: each curve keeps one
 //     place round V (a spoke, the spoke to the node of its other vertex for a curve under a cell,
 //     or across a quad), the one from which it goes on outside V's ring where it is met more than
