@@ -114,46 +114,6 @@ std::vector<std::vector<Index>> face_curve_sets(const CadQuery& cad) {
   return out;
 }
 
-// Tangent tips: vertices where two curves of one face leave in nearly the same direction (a
-// circle tangent to a line, two fillet edges running together). The face's angle there is ~0, so
-// the one quad with its corner at the tip has its two first edges as sides and scores at most the
-// sine of the angle between those chords, which grows with their length: for a circle of radius r
-// tangent to a line, sin(d / 2r) (as1_assembly.stp face 107: r 7.53, first edges 1.32, SJ 0.088).
-// No refinement can open such a corner, so proximity sources (narrow faces, thin walls) do not
-// act within min_across x H of a tip; curvature still does. The tip's first edges then follow the
-// sizes graded from beyond that radius (cusp report, twelfth session: gmsh_part.step's 0.15-degree
-// tips of faces 18/19).
-constexpr double kTipCos = 0.99619469809174553;  // cos 5 degrees
-
-std::vector<Vec3> tangent_tips(const CadQuery& cad,
-                               const std::vector<std::vector<Index>>& face_curves) {
-  std::vector<Vec3> tips;
-  for (const std::vector<Index>& curves : face_curves) {
-    // Each curve end of the face: its vertex and the unit tangent leaving the vertex.
-    std::vector<std::pair<Index, Vec3>> ends;
-    for (Index c : curves) {
-      const auto v = cad.vertices_of_curve(c);
-      const ParamRange r = cad.curve_range(c);
-      for (int k = 0; k < 2; ++k) {
-        if (v[k] == kNone || v[0] == v[1]) continue;
-        const Vec3 d = cad.eval_curve(c, k == 0 ? r.lo : r.hi).d1 * (k == 0 ? 1.0 : -1.0);
-        if (d.norm() > 0) ends.emplace_back(v[k], d.normalized());
-      }
-    }
-    for (std::size_t i = 0; i < ends.size(); ++i)
-      for (std::size_t j = i + 1; j < ends.size(); ++j)
-        if (ends[i].first == ends[j].first && ends[i].second.dot(ends[j].second) > kTipCos)
-          tips.push_back(cad.vertex_point(ends[i].first));
-  }
-  return tips;
-}
-
-bool near_tip(const std::vector<Vec3>& tips, const Vec3& p, double r) {
-  for (const Vec3& t : tips)
-    if ((p - t).norm() < r) return true;
-  return false;
-}
-
 struct CurveTopo {
   const std::vector<std::vector<Index>>* face_curves = nullptr;  // face_curve_sets
   std::vector<std::vector<Vec3>> ends;          // per curve
@@ -195,8 +155,7 @@ double narrow_size(const CadQuery& cad, const std::vector<CurvePolyline>& pls,
 }
 
 void curve_sources(const CadQuery& cad, const SizeOptions& opt, double H, double tol,
-                   const std::vector<std::vector<Index>>& face_curves,
-                   const std::vector<Vec3>& tips, const Context& ctx,
+                   const std::vector<std::vector<Index>>& face_curves, const Context& ctx,
                    std::vector<CurvePolyline>& pls) {
   const Index nc = cad.num_curves();
   const double angle = opt.max_angle_deg * kPi / 180.0;
@@ -218,8 +177,7 @@ void curve_sources(const CadQuery& cad, const SizeOptions& opt, double H, double
       CurvePolyline& pl = pls[a];
       if (pl.degenerate) return;
       for (std::size_t i = 0; i < pl.p.size(); ++i)
-        if (!near_tip(tips, pl.p[i], r_max))
-          pl.h[i] = std::min(pl.h[i], narrow_size(cad, pls, topo, a, i, r_max, opt.min_across));
+        pl.h[i] = std::min(pl.h[i], narrow_size(cad, pls, topo, a, i, r_max, opt.min_across));
     });
     if (pass == 2) break;
     bool any = false;
@@ -393,8 +351,7 @@ Status size_sources(const CadQuery& cad, const SizeOptions& opt, double H, SizeS
   // Per face its curves, for the narrow-face and the wedge tests (min_across > 0 only).
   const std::vector<std::vector<Index>> face_curves =
       opt.min_across > 0 ? face_curve_sets(cad) : std::vector<std::vector<Index>>{};
-  const std::vector<Vec3> tips = tangent_tips(cad, face_curves);
-  curve_sources(cad, opt, H, tol, face_curves, tips, ctx, pls);
+  curve_sources(cad, opt, H, tol, face_curves, ctx, pls);
   for (Index c = 0; c < static_cast<Index>(pls.size()); ++c) {
     const CurvePolyline& pl = pls[c];
     for (std::size_t i = 0; i < pl.p.size(); ++i) {
@@ -420,7 +377,6 @@ Status size_sources(const CadQuery& cad, const SizeOptions& opt, double H, SizeS
       for (Index f : faces) {
         parallel(ctx, static_cast<Index>(fs[f].s.size()), [&](Index i) {
           FaceSample& s = fs[f].s[i];
-          if (near_tip(tips, s.p, r_max)) return;
           s.h = std::min(s.h, thickness_size(cad, fs, face_curves, faces, f, s, r_max,
                                              opt.min_across, 10 * tol));
         });

@@ -197,23 +197,5 @@ TEST(SizeField, WedgeEdgeIsNoWall) {
   }
 }
 
-TEST(SizeField, TangentTipIsNotRefinedByProximity) {
-  // A 3-degree triangle extruded 0.2: its two triangles are a wall 0.2 thick, and its three side
-  // strips are narrow faces 0.2 wide, both sized 0.1 (two across). At the tip, where the
-  // triangle's two long sides meet, the quad in the corner scores at most sin 3 degrees however
-  // small it is, so within min_across x H (2) of the tip those sources do not act and the size
-  // there is graded from the sources beyond: 0.1 + 0.3 x 1.9. The wall farther from the tip is
-  // still sized as a wall.
-  const auto sliver = make_wedge(6.0, 3.0 * 3.14159265358979323846 / 180.0, 0.2);
-  SizeOptions so;
-  so.size = 1.0;
-  SizeField sf;
-  ASSERT_TRUE(build_size_field(sliver, so, sf, {}).ok());
-  for (double y : {0.0, 0.1, 0.2}) {
-    EXPECT_GE(sf.at(Vec3(5.9, y, 0.0)), 0.5) << "the tip was refined by proximity at y = " << y;
-    EXPECT_LE(sf.at(Vec3(2.0, y, 0.0)), 0.15) << "the wall was not sized as a wall at y = " << y;
-  }
-}
-
 }  // namespace
 }  // namespace geode
