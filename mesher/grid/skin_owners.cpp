@@ -97,6 +97,14 @@ bool sharp_corner(const CadQuery& cad, const std::vector<char>& curve, Index ver
   return -t[0].dot(t[1]) < std::cos(kContinueDeg * std::acos(-1.0) / 180.0);
 }
 
+// The faces of curve c, sorted, each once (a seam curve lists its face twice).
+std::vector<Index> curve_faces(const CadQuery& cad, Index c) {
+  std::vector<Index> fs = cad.faces_of_curve(c);
+  std::sort(fs.begin(), fs.end());
+  fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
+  return fs;
+}
+
 // Per CAD curve, 1 when it is sharp: it bounds one face only or three or more, or the outward
 // normals of its two faces differ by more than `deg` at one of 7 points along it (projected onto
 // each face). Of `curves` only (the others stay 0).
@@ -104,9 +112,7 @@ std::vector<char> sharp_curve_flags(const CadQuery& cad, const std::vector<Index
   std::vector<char> sharp_curve(cad.num_curves(), 0);
   const double cos_max = std::cos(deg * std::acos(-1.0) / 180.0);
   for (Index c : curves) {
-    std::vector<Index> fs = cad.faces_of_curve(c);
-    std::sort(fs.begin(), fs.end());
-    fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
+    const std::vector<Index> fs = curve_faces(cad, c);
     bool sharp = fs.size() != 2;
     const ParamRange r = cad.curve_range(c);
     for (int k = 1; k <= 7 && !sharp; ++k) {
@@ -461,7 +467,10 @@ Index face_across_join(const CadQuery& cad, const Sharp& sh, Index c, Index g) {
 // node between two nodes of its curve is moved off it; (b) at a CAD vertex whose two quad
 // neighbours lie on one curve (the chain doubles back), the farther of them is. The moved nodes
 // go onto the curve's other face (the quad then bends over the edge, as the neighbouring quads on
-// that face expect) and are held there. Returns the nodes moved.
+// that face expect) and are held there. In (a), a quad whose face is not one of the node's
+// curve's (the chain runs on through a vertex that is no corner into a curve of the quad's face)
+// is taken as on the face of that curve across the join (face_across_join). Returns the nodes
+// moved.
 Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
                             const Sharp& sh, std::vector<Index>& held) {
   Index moved = 0;
@@ -473,8 +482,9 @@ Index demote_folded_corners(Mesh& mesh, const std::vector<SkinQuad>& skin, const
       const auto& od = mesh.nodes.owner_dim;
       const auto& oi = mesh.nodes.owner_id;
       if (od[b] == OwnerDim::kCurve && on_curve(mesh, cad, sh, a, oi[b]) && on_curve(mesh, cad, sh, c, oi[b])) {
-        // A quad of a face of the curve b's continues: b is past the join, on the face of b's
-        // curve on the quad's side (face_across_join).
+        // s's face is not one of b's curve's faces (the chain runs on through a smooth vertex into
+        // a curve of s's face): demote as from the face of b's curve that meets s's face across
+        // the join.
         SkinQuad on_side = s;
         const std::vector<Index> fb = cad.faces_of_curve(oi[b]);
         if (std::find(fb.begin(), fb.end(), s.face) == fb.end())
@@ -588,10 +598,7 @@ int quads_needed(const CadQuery& cad, Index vx) {
       const Vec3 d = cad.eval_curve(c, e == 0 ? r.lo : r.hi).d1;
       if (!(d.norm() > 0)) continue;
       const Vec3 t = (e == 0 ? 1.0 : -1.0) * d.normalized();
-      std::vector<Index> fs = cad.faces_of_curve(c);
-      std::sort(fs.begin(), fs.end());
-      fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
-      for (Index f : fs) at_face[f].push_back({t, chord});
+      for (Index f : curve_faces(cad, c)) at_face[f].push_back({t, chord});
     }
   }
   int need = 0;
@@ -610,17 +617,19 @@ int quads_needed(const CadQuery& cad, Index vx) {
 }
 
 // Of the nodes `cands` near CAD vertex vx (xs: node positions by pick), the one where the chains
-// of vx's curves meet: of those with the skin quads vx needs (quads_needed) if any, most neighbours that picked a curve of vx (distinct curves) or the vertex
-// (they will take a curve), then the nearest to the vertex. The nearest alone may be a node beside the junction; the
-// junction node then takes a curve that ends at vx and, put on it, has no room (untangling runs it
-// onto the vertex: screw vertex 7, gmsh_part vertex 31).
+// of vx's curves meet: first of those with at least as many skin neighbours as vx needs quads
+// (quads_needed; neighbours equal quads round a closed fan; the quads are not counted per face),
+// if any; then most neighbours that picked a curve of vx (distinct curves) or the vertex (they
+// will take a curve), then the nearest to the vertex. The nearest alone may be a node beside the
+// junction; the junction node then takes a curve that ends at vx and, put on it, has no room
+// (untangling runs it onto the vertex: screw vertex 7, gmsh_part vertex 31).
 std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::size_t>& cands,
                           const std::vector<Pick>& picks, const std::vector<Vec3>& xs,
                           const std::map<Index, std::size_t>& pick_of,
                           const std::map<Index, std::vector<Index>>& nbrs) {
   std::vector<Index> vcurves = cad.curves_of_vertex(vx);
   std::sort(vcurves.begin(), vcurves.end());
-  // First a node with as many skin quads (neighbours, round a closed fan) as vx needs.
+  // First a node with as many skin neighbours as vx needs quads (a total over vx's faces).
   const std::size_t need = static_cast<std::size_t>(quads_needed(cad, vx));
   std::size_t best = cands[0];
   int best_score = -1;
@@ -655,8 +664,8 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
   return best;
 }
 
-// A sharp curve shorter than a cell (its length) whose end vertices went to two nodes with no skin edge
-// between them but a common neighbour has no edge of its own: the curve runs across the diagonal
+// A sharp curve shorter than a cell (its length) whose end vertices went to two nodes with no skin
+// edge between them but a common neighbour has no edge of its own: the curve runs across the diagonal
 // of a skin quad, which is folded whatever the improvement does (pump_housing's 2-long curves at
 // vertices 72 and 88: a curve node between the two vertex nodes ended 0.05 from one). The common
 // neighbour nearest one of the two vertices takes that vertex (with none, a neighbour of one
@@ -687,13 +696,12 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
     std::vector<Index> common;
     std::set_intersection(a0->second.begin(), a0->second.end(), a1->second.begin(), a1->second.end(),
                           std::back_inserter(common));
-    std::vector<Index> cf = cad.faces_of_curve(c);
-    std::sort(cf.begin(), cf.end());
-    cf.erase(std::unique(cf.begin(), cf.end()), cf.end());
+    const std::vector<Index> cf = curve_faces(cad, c);
     // (x, e): node x may take vertex ends[e]. A common neighbour may take either; with none, a
-    // neighbour of one vertex node diagonal to the other (two common neighbours: one quad) may
-    // take the other's vertex, which then is one edge from the first (pump_housing --align, the
-    // 2-long line C67: vertex 65's node beside a C69 node across a quad from vertex 64's).
+    // neighbour of one vertex node that shares two neighbours with the other may take the other's
+    // vertex, which then is one edge from the first (pump_housing --align, the 2-long line C67:
+    // vertex 65's node beside a C69 node across a quad from vertex 64's). Two common neighbours
+    // are taken for "across a quad"; that they are two corners of one skin quad is not checked.
     std::vector<std::pair<Index, int>> options;
     for (Index x : common) options.insert(options.end(), {{x, 0}, {x, 1}});
     for (int e = 0; e < 2 && common.empty(); ++e)
@@ -713,15 +721,13 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
       if (mesh.nodes.owner_dim[x] == OwnerDim::kVertex || !pick_of.count(x)) continue;
       const std::vector<Index>& xf = picks[pick_of.at(x)].faces;
       const bool carries = std::includes(xf.begin(), xf.end(), cf.begin(), cf.end());
-      {
-        if (!carries) {
-          if (mesh.nodes.owner_dim[x] != OwnerDim::kCurve) continue;
-          const auto xe = cad.vertices_of_curve(mesh.nodes.owner_id[x]);
-          if (xe[0] != ends[e] && xe[1] != ends[e]) continue;
-        }
-        const double d = (mesh.nodes.point(x) - cad.vertex_point(ends[e])).norm();
-        if (d < best_d) { best_d = d; best = x; move = e; }
+      if (!carries) {
+        if (mesh.nodes.owner_dim[x] != OwnerDim::kCurve) continue;
+        const auto xe = cad.vertices_of_curve(mesh.nodes.owner_id[x]);
+        if (xe[0] != ends[e] && xe[1] != ends[e]) continue;
       }
+      const double d = (mesh.nodes.point(x) - cad.vertex_point(ends[e])).norm();
+      if (d < best_d) { best_d = d; best = x; move = e; }
     }
     if (best == kNone) continue;
     const Index vx = ends[move], loser = n[move];
@@ -876,16 +882,17 @@ struct VertexFan {
   bool owns(Index v, Index c) const {
     return mesh.nodes.owner_dim[v] == OwnerDim::kCurve && mesh.nodes.owner_id[v] == c;
   }
-  // v is the node of the vertex at curve c's other end from V's: a curve shorter than a cell whose
-  // two vertex nodes one skin edge joins (pair_short_curve_ends) has no node of its own, and that
-  // edge is its place round V (pump_housing --align: the 2-long lines C89 and C97 between vertex
-  // nodes 81/80 and 88/72, where each fan was otherwise left with a curve nowhere, and the spoke
-  // between its two other curves stayed on the far face: 2 of the 7 invalid hexes).
+  // v is the node of the vertex at curve c's other end from V's. Meant for a curve shorter than a
+  // cell whose two vertex nodes one skin edge joins (pair_short_curve_ends): it has no node of its
+  // own, and that edge is its place round V (pump_housing --align: the 2-long lines C89 and C97
+  // between vertex nodes 81/80 and 88/72, where each fan was otherwise left with a curve nowhere,
+  // and the spoke between its two other curves stayed on the far face: 2 of the 7 invalid hexes).
+  // It matches at any place round V, a spoke or across a quad (a pair pair_short_curve_ends left
+  // diagonal), and does not check the curve's length.
   bool holds_other_end(Index v, Index V, Index c) const {
-    if (v == V || mesh.nodes.owner_dim[v] != OwnerDim::kVertex) return false;
-    const auto e = cad.vertices_of_curve(c);
-    const Index a = mesh.nodes.owner_id[V], b = mesh.nodes.owner_id[v];
-    return a != b && ((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a));
+    return v != V && mesh.nodes.owner_dim[v] == OwnerDim::kVertex &&
+           mesh.nodes.owner_id[v] != mesh.nodes.owner_id[V] && on_curve(mesh, cad, sh, v, c) &&
+           on_curve(mesh, cad, sh, V, c);
   }
   bool in_quad_with(Index v, Index a, Index b) {
     for (std::size_t i : quads_of[v])
@@ -1093,9 +1100,9 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
 //     once; the fan between two kept curves lies on the face those two share (each of V's faces
 //     once), and a node of it on another of V's faces (a spoke), or at a place a curve left, goes
 //     onto that face.
-// A vertex node, or a node joined to a second vertex node, is left alone. Moved nodes go half way towards the centre
-// of the quad at V they lie in. Returns the nodes moved by (a) and (b), off a curve or from one
-// face to another.
+// A vertex node, or a node joined to a second vertex node, is left alone. Moved nodes go half way
+// towards the centre of the quad at V they lie in. Returns the nodes moved by (a) and (b), off a
+// curve or from one face to another.
 Index chain_from_vertex(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, const Sharp& sh,
                         const std::map<Index, std::vector<Index>>& nbrs, std::vector<Index>& held) {
   VertexFan vf{mesh, skin, cad, sh, nbrs, held, quads_at_nodes(skin)};

@@ -605,6 +605,43 @@ TEST(Grid, ShortCurveBetweenTwoVertexNodesIsTheirSpoke) {
   EXPECT_EQ(m.nodes.owner_id[W], 4);
 }
 
+// The same fan, but spoke s owns curve 2 too and goes on along it (a quad of s outside V's ring
+// has a node z of curve 2), so W's spoke is a place curve 2 left. Such a place goes onto the
+// sector's face, except that a vertex node is never moved: W keeps vertex 4, and nothing moves
+// (without the vertex-node guard in between_curves, W went onto face 0).
+TEST(Grid, ShortCurveOtherEndVertexNodeAtALeftPlaceStaysOnItsVertex) {
+  const test::AnalyticCad cad = test::make_box(4.0, 4.0, 0.3);
+  Mesh m;
+  const Index V = add_owned(m, Vec3(0, 0, 0), {OwnerDim::kVertex, 0, 0, 0});
+  const Index W = add_owned(m, Vec3(0, 0, 0.3), {OwnerDim::kVertex, 4, 0, 0});
+  const Index px = add_owned(m, Vec3(1, 0, 0), {OwnerDim::kCurve, 0, 1, 0});
+  const Index py = add_owned(m, Vec3(0, 1, 0), {OwnerDim::kCurve, 1, 1, 0});
+  const Index s = add_owned(m, Vec3(0, 0, 0.1), {OwnerDim::kCurve, 2, 0.1, 0});
+  const Index a0 = add_owned(m, Vec3(1, 1, 0), {OwnerDim::kSurface, 4, 0, 0});
+  const Index a1 = add_owned(m, Vec3(0, 1, 0.3), {OwnerDim::kSurface, 0, 0, 0});
+  const Index a2 = add_owned(m, Vec3(1, 0, 0.2), {OwnerDim::kSurface, 2, 0, 0});
+  const Index a3 = add_owned(m, Vec3(0.5, 0, 0.3), {OwnerDim::kSurface, 2, 0, 0});
+  const Index z = add_owned(m, Vec3(0, 0, 0.2), {OwnerDim::kCurve, 2, 0.2, 0});
+  const Index b = add_owned(m, Vec3(1.5, 0, 0.25), {OwnerDim::kSurface, 2, 0, 0});
+  std::vector<SkinQuad> skin;
+  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{{{V, py, a0, px}, 4},
+                                                                  {{V, W, a1, py}, 0},
+                                                                  {{V, s, a3, W}, 2},
+                                                                  {{V, px, a2, s}, 2},
+                                                                  {{s, a2, b, z}, 2}}) {
+    SkinQuad sq;
+    sq.q = q;
+    sq.face = face;
+    skin.push_back(sq);
+  }
+  const Vec3 w0 = m.nodes.point(W);
+  std::vector<Index> held;
+  EXPECT_EQ(reroute_at_vertices(m, skin, cad, 30.0, held), 0);
+  EXPECT_EQ(m.nodes.owner(W).dim, OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[W], 4);
+  EXPECT_EQ(m.nodes.point(W), w0);
+}
+
 // A CAD vertex goes to a node with the skin quads it needs: one per face, two where a face's
 // corner at it is reflex. The top face 0 (z = 0) is the square [0, 2]^2 less the notch x, y > 1;
 // vertex 0 at (1, 1, 0) is its reflex corner (270 degrees), between curve 0 (+x, faces 0 and 1,
@@ -612,7 +649,11 @@ TEST(Grid, ShortCurveBetweenTwoVertexNodesIsTheirSpoke) {
 // inner edge (faces 1 and 2). Node P at the vertex has three quads, one on the top, whose corner
 // at P would have to span the 270 degrees (pump_housing --align, vertex 4); node Q, 0.5 along
 // curve 1, has five, three of them on the top. P has the most curve neighbours; Q takes the
-// vertex.
+// vertex. AnalyticCad trims a plane to the intersection of its edges' half-planes (convex trims
+// only), so face 0 as built is [0, 1]^2, not the L: the top nodes t1 and t3 and the arms of
+// curves 0 and 1 lie off it. The bisector probe at vertex 0 still sees a reflex corner (the point
+// along the bisector, (1 + e, 1 + e), is off [0, 1]^2 and the one the other way is on it), as it
+// would on the true L.
 TEST(Grid, VertexAtAReflexFaceCornerGoesToANodeWithQuadsForIt) {
   test::AnalyticCad cad;
   const Index x = cad.add_vertex(Vec3(1, 1, 0)), ea = cad.add_vertex(Vec3(2, 1, 0));
