@@ -94,36 +94,124 @@ double hex_scaled_jacobian(const Hex8& p, double eps) {
                                                              // lengths; the clamp removes rounding
 }
 
-std::array<double, 9> hex_scaled_jacobian_terms(const Hex8& p, double eps) {
-  // The 12 edge vectors and lengths once (each corner uses 3, every edge is used at both ends: the
-  // hot path of improve_hex_mesh). p[b] - p[a] negated is exactly p[a] - p[b], so the terms are bit
-  // for bit those of the per-corner differences.
-  std::array<Vec3, 12> ev;
-  std::array<double, 12> el;
-  for (int k = 0; k < 12; ++k) {
-    ev[k] = p[kHexEdges[k][1]] - p[kHexEdges[k][0]];
-    el[k] = ev[k].norm();
+namespace {
+
+// Corner c's term of hex_scaled_jacobian_terms from the edge vectors ev[k] = p[b] - p[a] of
+// kHexEdges[k] = {a, b} and their lengths el: det[e1,e2,e3] / (|e1||e2||e3|), without the
+// degenerate-edge test. p[b] - p[a] negated is exactly p[a] - p[b], so the term is bit for bit
+// that of the per-corner differences.
+inline double corner_term(const std::array<Vec3, 12>& ev, const std::array<double, 12>& el, int c,
+                          double& shortest) {
+  Vec3 e[3];
+  double l[3];
+  for (int j = 0; j < 3; ++j) {
+    const int k = kCornerEdge[c][j];
+    e[j] = kHexEdges[k][0] == c ? ev[k] : Vec3(-ev[k]);
+    l[j] = el[k];
   }
-  std::array<double, 9> t;
-  for (int c = 0; c < 8; ++c) {
-    Vec3 e[3];
-    double l[3];
-    for (int j = 0; j < 3; ++j) {
-      const int k = kCornerEdge[c][j];
-      e[j] = kHexEdges[k][0] == c ? ev[k] : Vec3(-ev[k]);
-      l[j] = el[k];
-    }
-    const bool degenerate = l[0] <= eps || l[1] <= eps || l[2] <= eps;
-    t[c] = degenerate ? 0.0 : det3(e[0], e[1], e[2]) / (l[0] * l[1] * l[2]);
-  }
-  const HexEdges e = hex_edges(p);
-  const Vec3 au = e.u[0] + e.u[1] + e.u[2] + e.u[3];
-  const Vec3 av = e.v[0] + e.v[1] + e.v[2] + e.v[3];
-  const Vec3 aw = e.w[0] + e.w[1] + e.w[2] + e.w[3];
+  shortest = std::min(l[0], std::min(l[1], l[2]));
+  return det3(e[0], e[1], e[2]) / (l[0] * l[1] * l[2]);
+}
+
+// The centre term of hex_scaled_jacobian_terms (the principal axes: the sums of hex_edges' four
+// parallel edges, which are ev's 0 2 4 6, 3 1 7 5 and 8 9 10 11, added in that order).
+inline double centre_term(const std::array<Vec3, 12>& ev, double eps) {
+  const Vec3 au = ev[0] + ev[2] + ev[4] + ev[6];
+  const Vec3 av = ev[3] + ev[1] + ev[7] + ev[5];
+  const Vec3 aw = ev[8] + ev[9] + ev[10] + ev[11];
   const double l = au.norm() * av.norm() * aw.norm();
   const double four_eps = 4 * eps;
-  t[8] = l <= four_eps * four_eps * four_eps ? 0.0 : det3(au, av, aw) / l;
+  return l <= four_eps * four_eps * four_eps ? 0.0 : det3(au, av, aw) / l;
+}
+
+// kMovedCorners[c]: the corners whose terms involve p[c] (c and its edge neighbours); the other
+// four, kFixedCorners[c], use no edge of c.
+constexpr std::array<std::array<int, 4>, 8> moved_corners(bool moved) {
+  std::array<std::array<int, 4>, 8> t{};
+  for (int c = 0; c < 8; ++c) {
+    int n = 0;
+    for (int d = 0; d < 8; ++d) {
+      const auto& nb = kHexCornerNeighbours[c];
+      const bool m = d == c || d == nb[0] || d == nb[1] || d == nb[2];
+      if (m == moved) t[c][n++] = d;
+    }
+  }
   return t;
+}
+constexpr std::array<std::array<int, 4>, 8> kMovedCorners = moved_corners(true);
+constexpr std::array<std::array<int, 4>, 8> kFixedCorners = moved_corners(false);
+
+// Bit c of kCornerEdgeMask[d]: corner d's three edges (kCornerEdge).
+constexpr std::array<unsigned, 8> corner_edge_masks() {
+  std::array<unsigned, 8> t{};
+  for (int d = 0; d < 8; ++d)
+    for (int j = 0; j < 3; ++j) t[d] |= 1u << kCornerEdge[d][j];
+  return t;
+}
+constexpr std::array<unsigned, 8> kCornerEdgeMask = corner_edge_masks();
+
+// The 12 edge vectors, and the lengths of the edges in `mask` (bit k: kHexEdges[k]).
+inline void edge_vectors(const Hex8& p, unsigned mask, std::array<Vec3, 12>& ev,
+                         std::array<double, 12>& el) {
+  for (int k = 0; k < 12; ++k) {
+    ev[k] = p[kHexEdges[k][1]] - p[kHexEdges[k][0]];
+    if (mask >> k & 1u) el[k] = ev[k].norm();
+  }
+}
+
+}  // namespace
+
+std::array<double, 9> hex_scaled_jacobian_terms(const Hex8& p, double eps) {
+  // The 12 edge vectors and lengths once (each corner uses 3, every edge is used at both ends: the
+  // hot path of improve_hex_mesh).
+  std::array<Vec3, 12> ev;
+  std::array<double, 12> el;
+  edge_vectors(p, 0xfffu, ev, el);
+  std::array<double, 9> t;
+  for (int c = 0; c < 8; ++c) {
+    double shortest = 0.0;
+    const double v = corner_term(ev, el, c, shortest);
+    t[c] = shortest <= eps ? 0.0 : v;
+  }
+  t[8] = centre_term(ev, eps);
+  return t;
+}
+
+HexSjFixedPart hex_scaled_jacobian_fixed_part(const Hex8& p, int corner) {
+  HexSjFixedPart f;
+  f.corner = corner;
+  unsigned mask = 0;
+  for (int d : kFixedCorners[corner]) mask |= kCornerEdgeMask[d];
+  std::array<Vec3, 12> ev;
+  std::array<double, 12> el;
+  edge_vectors(p, mask, ev, el);
+  f.min_term = std::numeric_limits<double>::infinity();
+  f.shortest = std::numeric_limits<double>::infinity();
+  for (int d : kFixedCorners[corner]) {
+    double shortest = 0.0;
+    f.min_term = std::min(f.min_term, corner_term(ev, el, d, shortest));
+    f.shortest = std::min(f.shortest, shortest);
+  }
+  return f;
+}
+
+double hex_scaled_jacobian_moved(const Hex8& p, const HexSjFixedPart& f) {
+  const double eps = 1e-14 * bbox_diagonal(p.data(), 8);
+  // A fixed corner with an edge this short scores 0 in the full evaluation (the test depends on
+  // eps, so on the moved corner): leave such rare hexes to it.
+  if (!(f.shortest > eps)) return hex_scaled_jacobian(p, eps);
+  unsigned mask = 0;
+  for (int d : kMovedCorners[f.corner]) mask |= kCornerEdgeMask[d];
+  std::array<Vec3, 12> ev;
+  std::array<double, 12> el;
+  edge_vectors(p, mask, ev, el);
+  double m = f.min_term;
+  for (int d : kMovedCorners[f.corner]) {
+    double shortest = 0.0;
+    const double v = corner_term(ev, el, d, shortest);
+    m = std::min(m, shortest <= eps ? 0.0 : v);
+  }
+  return clamp_unit(std::min(m, centre_term(ev, eps)));
 }
 
 double quad_scaled_jacobian(const std::array<Vec3, 4>& p) {

@@ -26,6 +26,18 @@ double hex_scaled_jacobian(const std::array<Vec3, 8>& p, double eps);
 // The nine terms whose minimum is the hex scaled Jacobian (corners 0..7, then the centre), not
 // clamped; for optimizers that treat the terms as separate constraints (template_embedding.h).
 std::array<double, 9> hex_scaled_jacobian_terms(const std::array<Vec3, 8>& p, double eps);
+// hex_scaled_jacobian(p) for optimizers that move one corner of a hex and keep the others (a
+// pattern search trying many points for one node): the four corner terms that use no edge of the
+// moving corner are computed once by hex_scaled_jacobian_fixed_part, and each trial recomputes
+// only the other four and the centre. hex_scaled_jacobian_moved(p, f) equals hex_scaled_jacobian(p)
+// bit for bit when p differs from the hex f was made from at most at corner f.corner.
+struct HexSjFixedPart {
+  int corner = 0;         // the moving corner
+  double min_term = 0.0;  // the minimum of the four fixed corners' terms, unclamped
+  double shortest = 0.0;  // the shortest edge of those corners (their degenerate-edge test)
+};
+HexSjFixedPart hex_scaled_jacobian_fixed_part(const std::array<Vec3, 8>& p, int corner);
+double hex_scaled_jacobian_moved(const std::array<Vec3, 8>& p, const HexSjFixedPart& f);
 // Verdict's quad scaled Jacobian: the minimum over the 4 corners of the corner area signed by the
 // unit normal of the principal axes, divided by the two edge lengths. A corner with an edge of
 // length <= eps scores 0; the whole quad scores 0 when |normal| <= eps^2 (hexq.py's convention).

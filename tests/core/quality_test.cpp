@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "mesher/core/hex_table.h"
@@ -157,6 +158,32 @@ TEST(HexQuality, UndecidedAtTheBoundCountsInvalid) {
   EXPECT_FALSE(v.decided);
   EXPECT_EQ(v.boxes, 1);
   EXPECT_TRUE(hex_validity(unit_cube(), no_split).valid);  // all coefficients positive: no split
+}
+
+// The one-corner form an optimizer uses (fixed part once, then each trial point of the corner)
+// must give hex_scaled_jacobian's bits, for good, folded and inverted hexes alike, and where a
+// fixed corner's edge collapses (the degenerate-edge test, whose eps moves with the corner).
+TEST(HexQuality, MovedCornerFormEqualsTheFullEvaluation) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> d(-0.7, 0.7);
+  int checked = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Hex8 p = unit_cube();
+    for (auto& q : p) q += Vec3(d(rng), d(rng), d(rng));
+    if (trial % 50 == 0) p[6] = p[7];  // a collapsed edge, away from corner 0's terms below
+    for (int c = 0; c < 8; ++c) {
+      const HexSjFixedPart f = hex_scaled_jacobian_fixed_part(p, c);
+      Hex8 q = p;
+      for (int move = 0; move < 4; ++move) {
+        q[c] = p[c] + Vec3(d(rng), d(rng), d(rng));
+        const double full = hex_scaled_jacobian(q), moved = hex_scaled_jacobian_moved(q, f);
+        ASSERT_EQ(std::memcmp(&full, &moved, sizeof full), 0)
+            << "trial " << trial << " corner " << c << ": " << full << " vs " << moved;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 400 * 8 * 4);
 }
 
 TEST(HexQuality, RandomSmallPerturbationsAreValid) {

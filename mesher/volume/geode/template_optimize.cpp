@@ -179,7 +179,8 @@ class Visitor {
   Visitor(const Problem& pb, Index k, NodeState& st, SlideState* sl)
       : pb_(pb), node_(pb.nodes[k]), move_(pb.moves[pb.move_of[k]]), st_(st), sl_(sl),
         begin_(pb.star.hexes.data() + pb.star.offsets[node_]),
-        end_(pb.star.hexes.data() + pb.star.offsets[node_ + 1]), sj_(scratch()) {
+        end_(pb.star.hexes.data() + pb.star.offsets[node_ + 1]), sj_(scratch().sj),
+        fixed_(scratch().fixed), order_(scratch().order), hex_(scratch().hex) {
     sj_.resize(end_ - begin_);
   }
 
@@ -195,6 +196,7 @@ class Visitor {
     tangled_ = !star_valid_cached();
     cur_ = tangled_ ? score(true) : score_cached();
     if (!tangled_ && cur_.min >= pb_.opt.good_enough) { st_.step = 0.0; return -1.0; }
+    if (!tangled_) prepare_quality_trials();
     bool improved = try_point(laplacian());
     for (const Vec3& d : directions()) {
       if (d.squaredNorm() == 0.0) continue;
@@ -206,18 +208,59 @@ class Visitor {
   }
 
  private:
-  // The visits' scratch for the star's scaled Jacobians: one per thread, so a visit allocates
-  // nothing once the thread has seen its largest star.
-  static std::vector<double>& scratch() {
-    thread_local std::vector<double> buf;
+  // The visits' scratch (per star hex: scaled Jacobians, fixed parts, evaluation order): one per
+  // thread, so a visit allocates nothing once the thread has seen its largest star.
+  struct Scratch {
+    std::vector<double> sj;
+    std::vector<HexSjFixedPart> fixed;
+    std::vector<std::ptrdiff_t> order;
+    std::vector<Hex8> hex;
+  };
+  static Scratch& scratch() {
+    thread_local Scratch buf;
     return buf;
+  }
+
+  // Before the quality trials of a visit (sj_ holds the star's scaled Jacobians at the start):
+  // each star hex's corners and its terms that do not move with the node (a trial moves only
+  // node_: hex_scaled_jacobian_fixed_part), and the order in which a trial scores the hexes,
+  // lowest first.
+  void prepare_quality_trials() {
+    const std::ptrdiff_t n = end_ - begin_;
+    fixed_.resize(n);
+    order_.resize(n);
+    hex_.resize(n);
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      const Hex& hx = pb_.hexes[begin_[k]];
+      const int c = static_cast<int>(std::find(hx.begin(), hx.end(), node_) - hx.begin());
+      hex_[k] = corners(pb_.pts, hx);
+      fixed_[k] = hex_scaled_jacobian_fixed_part(hex_[k], c);
+    }
+    order_by_quality();
+  }
+
+  // order_: the star positions by ascending sj_ (ties by position).
+  void order_by_quality() {
+    for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(order_.size()); ++k) order_[k] = k;
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](std::ptrdiff_t a, std::ptrdiff_t b) { return sj_[a] < sj_[b]; });
+    soft_bound_ = soft_reject_bound();
+  }
+
+  // A trial whose partial sum of exp(-beta sj) over the hexes scored so far exceeds this cannot
+  // raise the soft-min by more than min_gain (the full sum, and so -log(sum) / beta, is bounded by
+  // the partial one). The margin (1e-9 in scaled Jacobian, against rounding of order 1e-15) keeps
+  // every decision that of the full evaluation.
+  double soft_reject_bound() const {
+    return std::exp(-pb_.opt.softmin_beta * (cur_.soft + pb_.opt.min_gain - 1e-9));
   }
 
   // The tangle measure of the star (tangled), else its quality. With `cutoff` (a trial against
   // cur_), the evaluation stops as soon as the trial is sure to be rejected: a hex below cur_.min
-  // (better_quality needs min >= cur_.min; the hex of cur_'s minimum is tried first), or a partial
-  // tangle sum (its terms are >= 0) already at the acceptance bound. The decision, and every
-  // accepted score, are bit for bit those of the full evaluation.
+  // (better_quality needs min >= cur_.min; the hexes are scored lowest first), a partial soft-min
+  // sum that already rules out a gain (soft_reject_bound), or a partial tangle sum (its terms are
+  // >= 0) already at the acceptance bound. The decision, and every accepted score, are bit for bit
+  // those of the full evaluation.
   LocalScore score(bool tangled, bool cutoff = false) {
     LocalScore s;
     if (tangled) {
@@ -230,21 +273,31 @@ class Visitor {
       return s;
     }
     const std::ptrdiff_t n = end_ - begin_;
-    if (cutoff && min_at_ < n) {
-      const double v = hex_scaled_jacobian(corners(pb_.pts, pb_.hexes[begin_[min_at_]]));
-      if (v < cur_.min) { s.min = v; return s; }
-      sj_[min_at_] = v;
+    if (cutoff) {
+      // Lowest hexes first (order_): a hex below cur_.min rejects the trial, and so does a partial
+      // soft-min sum past soft_bound_ while the minimum so far gains no more than min_gain.
+      double partial = 0.0, lo = std::numeric_limits<double>::infinity();
+      const Vec3& x = pb_.pts[node_];
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const std::ptrdiff_t k = order_[i];
+        hex_[k][fixed_[k].corner] = x;  // the trial point; the other corners are fixed
+        const double v = hex_scaled_jacobian_moved(hex_[k], fixed_[k]);
+        sj_[k] = v;
+        if (v < cur_.min) { s.min = v; return s; }
+        if (i + 1 == n) break;
+        lo = std::min(lo, v);
+        partial += std::exp(-pb_.opt.softmin_beta * v);
+        if (partial > soft_bound_ && !(lo > cur_.min + pb_.opt.min_gain)) {
+          s.min = -std::numeric_limits<double>::infinity();
+          return s;
+        }
+      }
+    } else {
+      for (std::ptrdiff_t k = 0; k < n; ++k)
+        sj_[k] = hex_scaled_jacobian(corners(pb_.pts, pb_.hexes[begin_[k]]));
     }
     double mn = std::numeric_limits<double>::infinity();
-    std::ptrdiff_t at = 0;
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      if (!(cutoff && k == min_at_)) {
-        sj_[k] = hex_scaled_jacobian(corners(pb_.pts, pb_.hexes[begin_[k]]));
-        if (cutoff && sj_[k] < cur_.min) { s.min = sj_[k]; return s; }
-      }
-      if (sj_[k] < mn) { mn = sj_[k]; at = k; }
-    }
-    trial_min_at_ = at;
+    for (std::ptrdiff_t k = 0; k < n; ++k) mn = std::min(mn, sj_[k]);
     return soft_min(s, mn);
   }
 
@@ -268,7 +321,7 @@ class Visitor {
         pb_.cache_flags[*h] |= 1;
       }
       sj_[h - begin_] = pb_.cache_sj[*h];
-      if (sj_[h - begin_] < mn) { mn = sj_[h - begin_]; min_at_ = h - begin_; }
+      mn = std::min(mn, sj_[h - begin_]);
     }
     if (mn >= pb_.opt.good_enough) { s.min = mn; return s; }
     return soft_min(s, mn);
@@ -341,11 +394,11 @@ class Visitor {
                              : better_quality(s, cur_, pb_.opt.min_gain) && star_valid();
     if (!ok) { x = old; return false; }
     cur_ = s;
-    min_at_ = trial_min_at_;
     for (const Index* h = begin_; h != end_; ++h) {  // the star's cache at the new position
       pb_.cache_flags[*h] = tangled_ ? 0 : 3;
       if (!tangled_) pb_.cache_sj[*h] = sj_[h - begin_];
     }
+    if (!tangled_) order_by_quality();
     if (move_.kind == NodeMove::Kind::kSlide) { sl_->uv = sp.uv; sl_->a = sp.a; sl_->b = sp.b; }
     return true;
   }
@@ -358,8 +411,10 @@ class Visitor {
   const Index* begin_;
   const Index* end_;
   std::vector<double>& sj_;
-  std::ptrdiff_t min_at_ = 0;  // the star position of cur_'s minimum (valid phase)
-  std::ptrdiff_t trial_min_at_ = 0;  // and of the last fully scored trial's
+  std::vector<HexSjFixedPart>& fixed_;  // per star hex (valid phase): its terms fixed in a visit
+  std::vector<std::ptrdiff_t>& order_;  // star positions by ascending scaled Jacobian
+  std::vector<Hex8>& hex_;              // per star hex (valid phase): its corners
+  double soft_bound_ = 0.0;             // soft_reject_bound() for cur_
   LocalScore cur_;
   bool tangled_ = false;
 };
