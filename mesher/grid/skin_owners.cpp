@@ -586,7 +586,7 @@ std::map<Index, std::vector<Index>> skin_neighbours(const std::vector<SkinQuad>&
 // corner. pump_housing --align, vertex 4: the flat top F2 wraps 251 degrees round a notch's
 // inner edge, and the node at the staircase's convex corner there, one top quad at it, won the
 // vertex (hex -0.79); the staircase's concave corner beside it has three top quads.
-int quads_needed(const CadQuery& cad, Index vx) {
+int quads_needed(const CadQuery& cad, Index vx, int* reflex = nullptr) {
   const Vec3 pv = cad.vertex_point(vx);
   std::map<Index, std::vector<std::pair<Vec3, double>>> at_face;  // face -> (tangent, chord to mid)
   for (Index c : cad.curves_of_vertex(vx)) {
@@ -611,7 +611,10 @@ int quads_needed(const CadQuery& cad, Index vx) {
     if (!(eps > 0)) continue;
     const Projection in = cad.project_to_face(f, pv + eps * b.normalized());
     const Projection out = cad.project_to_face(f, pv - eps * b.normalized());
-    if (in.ok && out.ok && in.distance > 0.25 * eps && out.distance <= 0.25 * eps) ++need;
+    if (in.ok && out.ok && in.distance > 0.25 * eps && out.distance <= 0.25 * eps) {
+      ++need;
+      if (reflex) ++*reflex;
+    }
   }
   return need;
 }
@@ -629,8 +632,10 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
                           const std::map<Index, std::vector<Index>>& nbrs) {
   std::vector<Index> vcurves = cad.curves_of_vertex(vx);
   std::sort(vcurves.begin(), vcurves.end());
-  // First a node with as many skin neighbours as vx needs quads (a total over vx's faces).
-  const std::size_t need = static_cast<std::size_t>(quads_needed(cad, vx));
+  // First a node with as many skin neighbours as vx needs quads (a total over vx's faces), only
+  // where a face's corner at vx is reflex: elsewhere the old ranking stands (review A4).
+  int reflex = 0;
+  const std::size_t need = static_cast<std::size_t>(quads_needed(cad, vx, &reflex));
   std::size_t best = cands[0];
   int best_score = -1;
   bool best_fits = false;
@@ -652,7 +657,7 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
         }
       }
     const double d = (xs[k] - cad.vertex_point(vx)).norm();
-    const bool fits = nb != nbrs.end() && nb->second.size() >= need;
+    const bool fits = reflex > 0 && nb != nbrs.end() && nb->second.size() >= need;
     if ((fits && !best_fits) ||
         (fits == best_fits && (score > best_score || (score == best_score && d < best_d)))) {
       best_fits = fits;
@@ -676,11 +681,15 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
 // the short curve itself: slid along it by at least h / 2 it would stop on the other vertex node
 // or mid-curve, and the curve would not be one edge. Where it still ends within h / 4 of either
 // vertex the pair is left as it is (a collapsed edge is worse than the fold).
+int corner_of(const Quad& q, Index v);
+std::map<Index, std::vector<std::size_t>> quads_at_nodes(const std::vector<SkinQuad>& skin);
+
 template <class CellSize>
-void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
+void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh, const std::vector<SkinQuad>& skin,
                            const std::map<Index, std::vector<Index>>& nbrs, const std::vector<Vec3>& xs,
                            const std::map<Index, std::size_t>& pick_of, std::vector<Pick>& picks,
                            const CellSize& H, std::map<Index, Index>& vertex_node) {
+  const std::map<Index, std::vector<std::size_t>> quads_of = quads_at_nodes(skin);
   for (Index c = 0; c < static_cast<Index>(sh.curve.size()); ++c) {
     if (!sh.curve[c]) continue;
     const auto ends = cad.vertices_of_curve(c);
@@ -700,19 +709,21 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
     // (x, e): node x may take vertex ends[e]. A common neighbour may take either; with none, a
     // neighbour of one vertex node that shares two neighbours with the other may take the other's
     // vertex, which then is one edge from the first (pump_housing --align, the 2-long line C67:
-    // vertex 65's node beside a C69 node across a quad from vertex 64's). Two common neighbours
-    // are taken for "across a quad"; that they are two corners of one skin quad is not checked.
+    // vertex 65's node beside a C69 node across a quad from vertex 64's): opposite corners of one
+    // skin quad (two common neighbours alone can be two quads apart at a staircase node).
     std::vector<std::pair<Index, int>> options;
     for (Index x : common) options.insert(options.end(), {{x, 0}, {x, 1}});
     for (int e = 0; e < 2 && common.empty(); ++e)
       for (Index x : (e == 0 ? a1 : a0)->second) {
-        const auto ax = nbrs.find(x);
-        const auto& ae = (e == 0 ? a0 : a1)->second;
-        std::vector<Index> shared;
-        if (ax != nbrs.end())
-          std::set_intersection(ax->second.begin(), ax->second.end(), ae.begin(), ae.end(),
-                                std::back_inserter(shared));
-        if (shared.size() >= 2) options.push_back({x, e});
+        const auto qx = quads_of.find(x);
+        if (qx == quads_of.end()) continue;
+        for (std::size_t i : qx->second) {
+          const int kx = corner_of(skin[i].q, x), ke = corner_of(skin[i].q, n[e]);
+          if (ke < 4 && (kx + 2) % 4 == ke) {
+            options.push_back({x, e});
+            break;
+          }
+        }
       }
     Index best = kNone;
     int move = 0;
@@ -887,8 +898,9 @@ struct VertexFan {
   // own, and that edge is its place round V (pump_housing --align: the 2-long lines C89 and C97
   // between vertex nodes 81/80 and 88/72, where each fan was otherwise left with a curve nowhere,
   // and the spoke between its two other curves stayed on the far face: 2 of the 7 invalid hexes).
-  // It matches at any place round V, a spoke or across a quad (a pair pair_short_curve_ends left
-  // diagonal), and does not check the curve's length.
+  // between_curves asks it at spokes only (review A6): across a quad (a pair
+  // pair_short_curve_ends left diagonal) the curve runs along the quad's diagonal, not an edge.
+  // The curve's length is not checked.
   bool holds_other_end(Index v, Index V, Index c) const {
     return v != V && mesh.nodes.owner_dim[v] == OwnerDim::kVertex &&
            mesh.nodes.owner_id[v] != mesh.nodes.owner_id[V] && on_curve(mesh, cad, sh, v, c) &&
@@ -1022,7 +1034,7 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
   std::vector<Index> curve_at(n, kNone);
   for (int p = 0; p < n; ++p)
     for (Index c : sharp_at)
-      if (owns(node_at(p), c) || holds_other_end(node_at(p), V, c)) curve_at[p] = c;
+      if (owns(node_at(p), c) || (p % 2 == 0 && holds_other_end(node_at(p), V, c))) curve_at[p] = c;
   for (int p = 1; p < n; p += 2)  // across a quad one of whose sides is on the curve: no place
     if (curve_at[p] != kNone && (curve_at[p - 1] == curve_at[p] || curve_at[(p + 1) % n] == curve_at[p]))
       curve_at[p] = kNone;
@@ -1319,7 +1331,7 @@ void own_skin_nodes(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuer
   std::map<Index, Index> vertex_node;
   for (const Pick& pk : picks)
     if (mesh.nodes.owner_dim[pk.node] == OwnerDim::kVertex) vertex_node[mesh.nodes.owner_id[pk.node]] = pk.node;
-  pair_short_curve_ends(mesh, cad, sh, nbrs, xs, pick_of, picks, H, vertex_node);
+  pair_short_curve_ends(mesh, cad, sh, skin, nbrs, xs, pick_of, picks, H, vertex_node);
   // A curve node whose projection ran to the curve's end lies on the node holding that end vertex:
   // slid back along the curve (away_from_vertex).
   for (std::size_t i = 0; i < nf.size(); ++i) {

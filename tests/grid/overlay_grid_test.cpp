@@ -961,6 +961,35 @@ TEST(Grid, ShortCurveVertexGivenToTheNeighbourAcrossAQuadFromIt) {
   EXPECT_GT((m.nodes.point(n2) - cad.vertex_point(4)).norm(), 0.05);
 }
 
+// The same box, but y shares its two neighbours s and t with n2 without being across a quad from
+// it: n2 s p t is one quad, y s and y t edges of two others (a staircase node). y is not given
+// vertex 4 (review A1: two common neighbours alone let it snap from two quads away), and n2
+// keeps it.
+TEST(Grid, ShortCurveVertexNotGivenToANodeSharingTwoNeighboursOutsideAQuad) {
+  const test::AnalyticCad cad = test::make_box(2.0, 2.0, 0.15);
+  ASSERT_EQ(cad.vertices_of_curve(2), (std::array<Index, 2>{0, 4}));
+  ShortCurveSkin k;  // for its helpers: its own quads are replaced
+  k.skin.clear();
+  const Index n1 = k.n1, n2 = k.n2, y = k.at(0.0, 0.0, 0.05);
+  const Index s = k.at(0.05, 0.0, 0.14), t = k.at(0.1, 0.0, 0.12);
+  k.quad({n2, s, k.at(0.09, 0.0, 0.14), t}, 2);
+  k.quad({y, k.at(0.02, 0.0, 0.08), k.at(0.04, 0.0, 0.1), s}, 2);
+  k.quad({y, t, k.at(0.12, 0.0, 0.08), k.at(0.08, 0.0, 0.05)}, 2);
+  k.quad({n2, k.at(0.0, 0.1, 0.15), k.at(0.0, 0.2, 0.14), k.at(0.0, 0.1, 0.1)}, 0);
+  k.quad({n1, y, k.at(0.1, 0.0, 0.03), k.at(0.1, 0.0, -0.01)}, 2);
+  k.quad({n1, k.at(0.1, 0.01, 0.0), k.at(0.1, 0.1, 0.0), k.at(0.01, 0.1, 0.0)}, 4);
+  k.quad({n1, k.at(0.0, 0.1, -0.01), k.at(0.0, 0.1, 0.05), y}, 0);
+  k.quad({n2, k.at(0.01, 0.1, 0.15), k.at(0.1, 0.1, 0.15), k.at(0.1, 0.01, 0.15)}, 5);
+  k.quad({n2, t, k.at(0.2, 0.0, 0.12), k.at(0.2, 0.0, 0.15)}, 2);
+  k.own(cad);
+  Mesh& m = k.m;
+  EXPECT_EQ(m.nodes.owner_dim[n1], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[n1], 0);
+  EXPECT_NE(m.nodes.owner_dim[y], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_dim[n2], OwnerDim::kVertex);
+  EXPECT_EQ(m.nodes.owner_id[n2], 4);
+}
+
 // The same skin, but curve 2 is a half-circle of radius 0.075 from vertex 0 to vertex 4 (its
 // geometry alone is changed, bulging into x > 0 where the nodes are): its chord, 0.15, is under
 // the cell size 0.2 but its length, 0.236, is over it, so it is not made one skin edge (one edge
