@@ -10,6 +10,7 @@
 
 #include "mesher/curve/curve_density.h"
 #include "mesher/grid/cut_surface.h"
+#include "mesher/volume/route/face_corners.h"
 
 namespace geode {
 namespace {
@@ -581,40 +582,35 @@ std::map<Index, std::vector<Index>> skin_neighbours(const std::vector<SkinQuad>&
 }
 
 // The skin quads a node holding CAD vertex vx needs round it: one per face of vx, two where the
-// face's corner at vx is reflex (its two curves' tangents from vx: a point a little along their
-// bisector is off the face, one the other way is on it), since no convex quad spans such a
+// face's corner at vx is reflex (a corner or a reversal by route::face_corners' classification of
+// the loop junction at vx: interior angle over 225 degrees), since no convex quad spans such a
 // corner. pump_housing --align, vertex 4: the flat top F2 wraps 251 degrees round a notch's
 // inner edge, and the node at the staircase's convex corner there, one top quad at it, won the
-// vertex (hex -0.79); the staircase's concave corner beside it has three top quads.
+// vertex (hex -0.79); the staircase's concave corner beside it has three top quads. `reflex`, if
+// given, gets the number of faces with a reflex corner at vx.
 int quads_needed(const CadQuery& cad, Index vx, int* reflex = nullptr) {
-  const Vec3 pv = cad.vertex_point(vx);
-  std::map<Index, std::vector<std::pair<Vec3, double>>> at_face;  // face -> (tangent, chord to mid)
+  std::vector<Index> faces;
   for (Index c : cad.curves_of_vertex(vx)) {
     const auto ends = cad.vertices_of_curve(c);
     const ParamRange r = cad.curve_range(c);
-    const double chord = (cad.eval_curve(c, 0.5 * (r.lo + r.hi)).p - pv).norm();
-    for (int e = 0; e < 2; ++e) {
-      if (ends[e] != vx) continue;
-      const Vec3 d = cad.eval_curve(c, e == 0 ? r.lo : r.hi).d1;
-      if (!(d.norm() > 0)) continue;
-      const Vec3 t = (e == 0 ? 1.0 : -1.0) * d.normalized();
-      for (Index f : curve_faces(cad, c)) at_face[f].push_back({t, chord});
-    }
+    for (int e = 0; e < 2; ++e)
+      if (ends[e] == vx && cad.eval_curve(c, e == 0 ? r.lo : r.hi).d1.norm() > 0)
+        for (Index f : curve_faces(cad, c)) faces.push_back(f);
   }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
   int need = 0;
-  for (const auto& [f, ts] : at_face) {
+  for (Index f : faces) {
     ++need;
-    if (ts.size() != 2) continue;
-    const Vec3 b = ts[0].first + ts[1].first;
-    if (!(b.norm() > 1e-6)) continue;  // a straight angle: no bisector to probe along
-    const double eps = 0.05 * std::min(ts[0].second, ts[1].second);
-    if (!(eps > 0)) continue;
-    const Projection in = cad.project_to_face(f, pv + eps * b.normalized());
-    const Projection out = cad.project_to_face(f, pv - eps * b.normalized());
-    if (in.ok && out.ok && in.distance > 0.25 * eps && out.distance <= 0.25 * eps) {
-      ++need;
-      if (reflex) ++*reflex;
-    }
+    const route::FaceCorners fc = route::face_corners(cad, f);
+    bool at_reflex = false;
+    for (const auto& js : fc.junctions)
+      for (const route::Junction& j : js)
+        at_reflex |= j.vertex == vx && (j.type == route::JunctionType::kCorner ||
+                                        j.type == route::JunctionType::kReversal);
+    if (!at_reflex) continue;
+    ++need;
+    if (reflex) ++*reflex;
   }
   return need;
 }
