@@ -398,6 +398,11 @@ Status imprint_target_rims(const CadQuery& cad, Index volume, const VolumeBounda
           p.uv.push_back({pr.u, pr.v});
         }
       }
+      // No cap below takes the whole loop (it lands across a cap's edge, or on none): refuse, so
+      // the caller falls back to proximity pinning (review B1: eval_face(kNone) threw).
+      if (p.face == kNone)
+        return Status::Failed("the rim through node " + std::to_string(rim[0]) + " at layer " +
+                              std::to_string(b) + " lands on no single cap below it");
       if (route::face_shared(cad, volume, p.face))
         return Status::Failed("the rim through node " + std::to_string(rim[0]) + " at layer " +
                               std::to_string(b) + " lands on source face " +
