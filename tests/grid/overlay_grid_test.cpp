@@ -437,10 +437,22 @@ Index add_owned(Mesh& m, const Vec3& p, Owner o) {
   return v;
 }
 
-// A sharp curve that leaves its vertex node only across a quad's diagonal (screw --align, the slot's
-// corner vertices): box corner V (vertex 0), curve 0 along x (faces 2, y = 0, and 4, z = 0). Its
-// node w at x 0.5 is diagonal to V across quad V b w d, and joined to no node of curve 0, while b
-// (face 2, 0.1 above the curve) shares a quad with the curve's next node n at x 2. The curve is
+// The skin quads of (quad, face) pairs, in order.
+std::vector<SkinQuad> skin_of(const std::vector<std::pair<Quad, Index>>& quads) {
+  std::vector<SkinQuad> skin;
+  for (const auto& [q, face] : quads) {
+    SkinQuad s;
+    s.q = q;
+    s.face = face;
+    skin.push_back(s);
+  }
+  return skin;
+}
+
+// A sharp curve that leaves its vertex node only across a quad's diagonal (screw --align, the
+// slot's corner vertices): box corner V (vertex 0), curve 0 along x (faces 2, y = 0, and 4, z = 0).
+// Its node w at x 0.5 is diagonal to V across quad V b w d, and joined to no node of curve 0, while
+// b (face 2, 0.1 above the curve) shares a quad with the curve's next node n at x 2. The curve is
 // given to b, so that V b n is a path of skin edges, and w goes onto b's face.
 TEST(Grid, CurveLeavingItsVertexAcrossADiagonalGivenToTheNodeBetween) {
   const test::AnalyticCad cad = test::make_box(4.0, 4.0, 4.0);
@@ -454,14 +466,8 @@ TEST(Grid, CurveLeavingItsVertexAcrossADiagonalGivenToTheNodeBetween) {
   const Index g = add_owned(m, Vec3(1, 0, 1), {OwnerDim::kSurface, 2, 0, 0});
   const Index e = add_owned(m, Vec3(1.2, 0.4, 0), {OwnerDim::kSurface, 4, 0, 0});
   const Index f = add_owned(m, Vec3(0.8, 0.9, 0), {OwnerDim::kSurface, 4, 0, 0});
-  std::vector<SkinQuad> skin;
-  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{
-           {{V, b, w, d}, 2}, {{b, n, k, g}, 2}, {{w, e, f, d}, 4}}) {
-    SkinQuad s;
-    s.q = q;
-    s.face = face;
-    skin.push_back(s);
-  }
+  const std::vector<SkinQuad> skin =
+      skin_of({{{V, b, w, d}, 2}, {{b, n, k, g}, 2}, {{w, e, f, d}, 4}});
   std::vector<Index> held;
   EXPECT_EQ(reroute_at_vertices(m, skin, cad, 30.0, held), 1);
   EXPECT_EQ(m.nodes.owner_dim[b], OwnerDim::kCurve);
@@ -544,18 +550,12 @@ TEST(Grid, QuadsRoundAVertexNodeGoOntoTheFaceBetweenItsCurves) {
   const Index a4 = add_owned(m, Vec3(0.8, 0, 0.3), {OwnerDim::kSurface, 2, 0, 0});
   const Index n = add_owned(m, Vec3(2, 0, 0), {OwnerDim::kCurve, 0, 2, 0});
   const Index k = add_owned(m, Vec3(2, 0, 0.8), {OwnerDim::kSurface, 2, 0, 0});
-  std::vector<SkinQuad> skin;
-  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{{{V, py, a0, px}, 4},
-                                                                  {{V, pz, a1, py}, 0},
-                                                                  {{V, s, a2, pz}, 2},
-                                                                  {{V, t, a3, s}, 2},
-                                                                  {{V, px, a4, t}, 2},
-                                                                  {{px, n, k, a4}, 2}}) {
-    SkinQuad sq;
-    sq.q = q;
-    sq.face = face;
-    skin.push_back(sq);
-  }
+  const std::vector<SkinQuad> skin = skin_of({{{V, py, a0, px}, 4},
+                                              {{V, pz, a1, py}, 0},
+                                              {{V, s, a2, pz}, 2},
+                                              {{V, t, a3, s}, 2},
+                                              {{V, px, a4, t}, 2},
+                                              {{px, n, k, a4}, 2}});
   std::vector<Index> held;
   EXPECT_EQ(reroute_at_vertices(m, skin, cad, 30.0, held), 2);
   for (const Index v : {s, t}) {
@@ -588,14 +588,8 @@ TEST(Grid, ShortCurveBetweenTwoVertexNodesIsTheirSpoke) {
   const Index a1 = add_owned(m, Vec3(0, 1, 0.3), {OwnerDim::kSurface, 0, 0, 0});
   const Index a2 = add_owned(m, Vec3(1, 0, 0.2), {OwnerDim::kSurface, 2, 0, 0});
   const Index a3 = add_owned(m, Vec3(0.5, 0, 0.3), {OwnerDim::kSurface, 2, 0, 0});
-  std::vector<SkinQuad> skin;
-  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{
-           {{V, py, a0, px}, 4}, {{V, W, a1, py}, 0}, {{V, s, a3, W}, 2}, {{V, px, a2, s}, 2}}) {
-    SkinQuad sq;
-    sq.q = q;
-    sq.face = face;
-    skin.push_back(sq);
-  }
+  const std::vector<SkinQuad> skin =
+      skin_of({{{V, py, a0, px}, 4}, {{V, W, a1, py}, 0}, {{V, s, a3, W}, 2}, {{V, px, a2, s}, 2}});
   std::vector<Index> held;
   EXPECT_EQ(reroute_at_vertices(m, skin, cad, 30.0, held), 1);
   EXPECT_EQ(m.nodes.owner_dim[s], OwnerDim::kSurface);
@@ -623,17 +617,11 @@ TEST(Grid, ShortCurveOtherEndVertexNodeAtALeftPlaceStaysOnItsVertex) {
   const Index a3 = add_owned(m, Vec3(0.5, 0, 0.3), {OwnerDim::kSurface, 2, 0, 0});
   const Index z = add_owned(m, Vec3(0, 0, 0.2), {OwnerDim::kCurve, 2, 0.2, 0});
   const Index b = add_owned(m, Vec3(1.5, 0, 0.25), {OwnerDim::kSurface, 2, 0, 0});
-  std::vector<SkinQuad> skin;
-  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{{{V, py, a0, px}, 4},
-                                                                  {{V, W, a1, py}, 0},
-                                                                  {{V, s, a3, W}, 2},
-                                                                  {{V, px, a2, s}, 2},
-                                                                  {{s, a2, b, z}, 2}}) {
-    SkinQuad sq;
-    sq.q = q;
-    sq.face = face;
-    skin.push_back(sq);
-  }
+  const std::vector<SkinQuad> skin = skin_of({{{V, py, a0, px}, 4},
+                                              {{V, W, a1, py}, 0},
+                                              {{V, s, a3, W}, 2},
+                                              {{V, px, a2, s}, 2},
+                                              {{s, a2, b, z}, 2}});
   const Vec3 w0 = m.nodes.point(W);
   std::vector<Index> held;
   EXPECT_EQ(reroute_at_vertices(m, skin, cad, 30.0, held), 0);
@@ -677,18 +665,12 @@ TEST(Grid, VertexAtAReflexFaceCornerGoesToANodeWithQuadsForIt) {
   const Index wall_b = m.nodes.add(Vec3(1, 1.9, -0.6)), on_b = m.nodes.add(Vec3(1, 1.9, 0));
   const Index t0 = m.nodes.add(Vec3(0.6, 0.6, 0)), t1 = m.nodes.add(Vec3(0.3, 1.6, 0));
   const Index t2 = m.nodes.add(Vec3(0.4, 0.9, 0)), t3 = m.nodes.add(Vec3(0.5, 1.9, 0));
-  std::vector<SkinQuad> skin;
-  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{{{Q, t0, on_a, P}, 0},
-                                                                  {{below_q, Q, P, below_p}, 2},
-                                                                  {{wall_a, below_p, P, on_a}, 1},
-                                                                  {{below_q, wall_b, on_b, Q}, 2},
-                                                                  {{t3, t1, Q, on_b}, 0},
-                                                                  {{t1, t2, t0, Q}, 0}}) {
-    SkinQuad sq;
-    sq.q = q;
-    sq.face = face;
-    skin.push_back(sq);
-  }
+  const std::vector<SkinQuad> skin = skin_of({{{Q, t0, on_a, P}, 0},
+                                              {{below_q, Q, P, below_p}, 2},
+                                              {{wall_a, below_p, P, on_a}, 1},
+                                              {{below_q, wall_b, on_b, Q}, 2},
+                                              {{t3, t1, Q, on_b}, 0},
+                                              {{t1, t2, t0, Q}, 0}});
   SkinOwnerReport rep;
   own_skin_nodes(m, skin, cad, 1.0, rep);
   EXPECT_EQ(m.nodes.owner(Q).dim, OwnerDim::kVertex);
@@ -725,14 +707,8 @@ TEST(Grid, FlatAtANodePastAJoinDemotedOntoItsCurvesFarFace) {
   const Index c = m.nodes.add(Vec3(1.5, 0.02, 1)), d = m.nodes.add(Vec3(1.2, 0.5, 1));
   const Index fa = m.nodes.add(Vec3(0.5, 0, 0.6)), fb = m.nodes.add(Vec3(0.9, 0, 0.6));
   const Index fc = m.nodes.add(Vec3(1.5, 0, 0.6));
-  std::vector<SkinQuad> skin;
-  for (const auto& [q, face] : std::vector<std::pair<Quad, Index>>{
-           {{a, b, c, d}, 1}, {{b, a, fa, fb}, 2}, {{c, b, fb, fc}, 2}}) {
-    SkinQuad sq;
-    sq.q = q;
-    sq.face = face;
-    skin.push_back(sq);
-  }
+  const std::vector<SkinQuad> skin =
+      skin_of({{{a, b, c, d}, 1}, {{b, a, fa, fb}, 2}, {{c, b, fb, fc}, 2}});
   SkinOwnerReport rep;
   own_skin_nodes(m, skin, cad, 0.3, rep);  // a and c more than 1.5 h from the corners 0 and 2
   EXPECT_EQ(m.nodes.owner(a).dim, OwnerDim::kCurve);
