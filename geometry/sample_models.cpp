@@ -246,6 +246,12 @@ std::vector<std::pair<std::string, std::vector<Part>>> all_models() {
                 {"upper", BRepPrimAPI_MakeCylinder(20, 20).Shape(), translation(0, 0, 40)}}});
   m.push_back({"ceiling_block", {{"ceiling_block", ceiling_block(), {}}}});
   m.push_back({"boss_block", {{"boss_block", boss_block(), {}}}});
+  // boss_block standing on a plate 50 x 50 x 5 that shares its bottom disk: the boss's foot circle
+  // projects onto that shared source, whose mesh stays, so it is not imprinted (target_imprint.h)
+  // and the multisweep falls back to proximity pinning, as as1_assembly's plate does.
+  m.push_back({"boss_plate",
+               {{"plate", BRepPrimAPI_MakeBox(50, 50, 5).Shape(), translation(-25, -25, -5)},
+                {"boss_block", boss_block(), {}}}});
   return m;
 }
 

@@ -14,7 +14,7 @@ namespace geode {
 // cylinder_stack.step (three stacked touching cylinders), ceiling_block.step (a cylinder with a
 // cone-shaped cavity from below, its ceiling just under the top: a multisweep), boss_block.step (a
 // cylinder with a boss off its axis on the top: swept from the bottom, imprinted with the boss's
-// foot).
+// foot), boss_plate.step (boss_block on a plate that shares its bottom: not imprinted).
 Status write_sample_models(const std::string& dir, std::vector<std::string>* written = nullptr);
 
 }  // namespace geode

@@ -5,7 +5,7 @@ target_link_libraries(geode_make_models PRIVATE geode_geometry)
 set(GEODE_SAMPLE_DIR ${CMAKE_BINARY_DIR}/models CACHE INTERNAL "")
 set(GEODE_SAMPLE_FILES box_hole.step cylinder.step l_bracket.step cube_circles.step square_duct.step
     cone.step ring_shaft.step assembly3.step cylinder_stack.step ceiling_block.step
-    boss_block.step)
+    boss_block.step boss_plate.step)
 list(TRANSFORM GEODE_SAMPLE_FILES PREPEND ${GEODE_SAMPLE_DIR}/ OUTPUT_VARIABLE GEODE_SAMPLE_PATHS)
 add_custom_command(OUTPUT ${GEODE_SAMPLE_PATHS}
   COMMAND ${GEODE_RUN_ENV} $<TARGET_FILE:geode_make_models> ${GEODE_SAMPLE_DIR}

@@ -25,9 +25,9 @@ TEST(SampleModels, DeterministicAndReadable) {
   ASSERT_TRUE(write_sample_models((base / "a").string(), &first).ok());
   ASSERT_TRUE(write_sample_models((base / "b").string(), &second).ok());
   // ring_shaft.step (issue 6), cylinder_stack.step (750c7ec), ceiling_block.step and
-  // boss_block.step (issue 6) added
-  ASSERT_EQ(first.size(), 11u);
-  ASSERT_EQ(second.size(), 11u);
+  // boss_block.step (issue 6), boss_plate.step (review B9 of session 13) added
+  ASSERT_EQ(first.size(), 12u);
+  ASSERT_EQ(second.size(), 12u);
   for (std::size_t i = 0; i < first.size(); ++i) {
     const std::string a = slurp(first[i]), b = slurp(second[i]);
     EXPECT_GT(a.size(), 1000u) << first[i];

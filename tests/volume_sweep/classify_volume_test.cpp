@@ -12,6 +12,7 @@
 #include "geometry/cad_model.h"
 #include "mesher/core/quality.h"
 #include "mesher/curve/interval_problem.h"
+#include "mesher/volume/route/face_shared.h"
 #include "mesher/volume/route/sweep_constraints.h"
 #include "mesher/volume/sweep/multisweep.h"
 #include "tests/volume_map/toolbox_fixture.h"
@@ -363,6 +364,20 @@ TEST(SweepConstraints, CeilingUnderTheTopIsOrderedAndSweeps) {
   EXPECT_FALSE(sweep(false, seen, rep, without).ok());
 }
 
+// The cap with the lowest node of `surface`.
+Index lowest_cap(const Mesh& surface, const std::vector<Index>& caps) {
+  Index bottom = kNone;
+  double zmin = 0.0;
+  for (std::size_t q = 0; q < surface.quads.size(); ++q)
+    for (Index n : surface.quads[q])
+      if (std::find(caps.begin(), caps.end(), surface.quad_face[q]) != caps.end() &&
+          (bottom == kNone || surface.nodes.point(n).z() < zmin - 1e-9)) {
+        bottom = surface.quad_face[q];
+        zmin = surface.nodes.point(n).z();
+      }
+  return bottom;
+}
+
 // Target-boundary imprinting (target_imprint.h): the boss's foot circle lies inside the section
 // swept from the bottom, so the bottom is re-meshed with the circle projected onto it, whose nodes
 // are the tracks pinned to the circle. Without the imprint the sweep fails.
@@ -382,16 +397,7 @@ TEST(Multisweep, BossFootIsImprintedOnTheBottom) {
   Context ctx;
   ctx.threads = 2;
   ASSERT_TRUE(mesh_surfaces(cad, opt, surface, rep, ctx).ok());
-  // The bottom: the cap with the lowest node.
-  Index bottom = kNone;
-  double zmin = 0.0;
-  for (std::size_t q = 0; q < surface.quads.size(); ++q)
-    for (Index n : surface.quads[q])
-      if (std::find(r.caps.begin(), r.caps.end(), surface.quad_face[q]) != r.caps.end() &&
-          (bottom == kNone || surface.nodes.point(n).z() < zmin - 1e-9)) {
-        bottom = surface.quad_face[q];
-        zmin = surface.nodes.point(n).z();
-      }
+  const Index bottom = lowest_cap(surface, r.caps);
   SweepOptions so;
   Mesh out;
   SweepReport sr;
@@ -402,22 +408,65 @@ TEST(Multisweep, BossFootIsImprintedOnTheBottom) {
   EXPECT_EQ(sr.sources, std::vector<Index>{bottom});
   EXPECT_EQ(hex_quality(out).invalid, 0u);
   EXPECT_GT(sr.min_sj, 0.3);
-  // The bottom's new quads: every node on the bottom face, the face's own ones owned by it.
-  Index own = 0;
+  // The bottom's new quads: every node on the bottom face; the new ones (the projected loop and
+  // the re-meshed interior) owned by it, and every node it owns lying on it at its (u, v) (the
+  // house rule: a face-owned node is eval_face(face, u, v)).
   for (std::size_t q = 0; q < out.quads.size(); ++q) {
     if (out.quad_face[q] != bottom) continue;
     for (Index n : out.quads[q]) {
       EXPECT_NEAR(out.nodes.point(n).z(), 0.0, 1e-9);
-      if (n < surface.nodes.size()) continue;
-      ++own;
-      EXPECT_EQ(out.nodes.owner_dim[n], OwnerDim::kSurface);
-      EXPECT_EQ(out.nodes.owner_id[n], bottom);
+      if (n >= surface.nodes.size()) {
+        EXPECT_EQ(out.nodes.owner_dim[n], OwnerDim::kSurface) << "node " << n;
+        EXPECT_EQ(out.nodes.owner_id[n], bottom) << "node " << n;
+      }
+      if (out.nodes.owner_dim[n] != OwnerDim::kSurface) continue;
+      const FaceEval fe = cad.eval_face(bottom, out.nodes.u[n], out.nodes.v[n]);
+      EXPECT_LT((fe.p - out.nodes.point(n)).norm(), 1e-7) << "node " << n;
     }
   }
-  EXPECT_GT(own, 0);
   so.imprint_targets = false;
   Mesh without;
   EXPECT_FALSE(mesh_volume_multisweep(cad, 0, r.caps, surface, so, without, &sr, ctx, {bottom}).ok());
+}
+
+// A rim loop that cannot be imprinted falls back to proximity pinning with its reason, without
+// throwing (review B9 of session 13): in boss_plate.step the boss's foot circle projects onto
+// boss_block's bottom, which the plate shares (its mesh stays), so the multisweep refuses the
+// imprint, the proximity pinning does not meet the circle, and the failure names both.
+TEST(Multisweep, FootOverASharedSourceFallsBackWithItsReason) {
+  const std::string path = std::string(GEODE_SAMPLE_DIR) + "/boss_plate.step";
+  ASSERT_TRUE(std::filesystem::exists(path)) << "the sample models are built with the project";
+  CadModel cad;
+  ASSERT_TRUE(CadModel::load(path, cad).ok());
+  ImprintReport ir;
+  ASSERT_TRUE(cad.imprint_merge({}, ir).ok());  // as geode mesh does: the disk is shared
+  ASSERT_EQ(cad.num_volumes(), 2);
+  const Index v = 1;  // boss_block (the plate is volume 0)
+  const VolumeRoute r = classify_volume(cad, v);
+  ASSERT_EQ(r.scheme, VolumeScheme::kSweep) << r.reason;
+  ASSERT_EQ(r.caps.size(), 3u) << r.reason;
+  SurfaceMeshOptions opt;
+  opt.size.size = 2.5;
+  opt.extra_constraints = [&](IntervalProblem& p) { add_sweep_constraints(cad, {r}, p); };
+  Mesh surface;
+  SurfaceMeshReport rep;
+  Context ctx;
+  ctx.threads = 2;
+  ASSERT_TRUE(mesh_surfaces(cad, opt, surface, rep, ctx).ok());
+  // The bottom, shared with the plate, stays a source (as mesh_assembly keeps it).
+  const Index bottom = lowest_cap(surface, r.caps);
+  ASSERT_TRUE(route::face_shared(cad, v, bottom));
+  Mesh out;
+  SweepReport sr;
+  Status s;
+  EXPECT_NO_THROW(s = mesh_volume_multisweep(cad, v, r.caps, surface, {}, out, &sr, ctx, {bottom}));
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(sr.imprinted_loops, 0);
+  EXPECT_NE(s.message.find("not imprinted: the rim through node"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("lands on source face " + std::to_string(bottom) +
+                           ", which another volume shares"),
+            std::string::npos)
+      << s.message;
 }
 
 TEST(ClassifyVolume, LBracketGoesToGeode) {
