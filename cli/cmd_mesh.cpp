@@ -252,7 +252,8 @@ nlohmann::json routes_json(const Run& r) {
                            {"targets", v.toolbox.sweep.targets},
                            {"segments", v.toolbox.sweep.segments}, {"pinned", v.toolbox.sweep.pinned},
                            {"imprinted_loops", v.toolbox.sweep.imprinted_loops},
-                           {"imprinted_sources", v.toolbox.sweep.imprinted_sources}};
+                           {"imprinted_sources", v.toolbox.sweep.imprinted_sources},
+                           {"not_imprinted", v.toolbox.sweep.not_imprinted}};
     }
     if (v.route.scheme == VolumeScheme::kMap) e["lattice"] = v.toolbox.map.dims;
     if (v.route.scheme != VolumeScheme::kGeode) {

@@ -405,6 +405,7 @@ TEST(Multisweep, BossFootIsImprintedOnTheBottom) {
   ASSERT_TRUE(s.ok()) << s.message;
   EXPECT_EQ(sr.imprinted_loops, 1);
   EXPECT_EQ(sr.imprinted_sources, std::vector<Index>{bottom});
+  EXPECT_EQ(sr.not_imprinted, "");
   EXPECT_EQ(sr.sources, std::vector<Index>{bottom});
   EXPECT_EQ(hex_quality(out).invalid, 0u);
   EXPECT_GT(sr.min_sj, 0.3);
@@ -462,6 +463,8 @@ TEST(Multisweep, FootOverASharedSourceFallsBackWithItsReason) {
   EXPECT_NO_THROW(s = mesh_volume_multisweep(cad, v, r.caps, surface, {}, out, &sr, ctx, {bottom}));
   EXPECT_FALSE(s.ok());
   EXPECT_EQ(sr.imprinted_loops, 0);
+  EXPECT_NE(sr.not_imprinted.find("which another volume shares"), std::string::npos)
+      << sr.not_imprinted;
   EXPECT_NE(s.message.find("not imprinted: the rim through node"), std::string::npos) << s.message;
   EXPECT_NE(s.message.find("lands on source face " + std::to_string(bottom) +
                            ", which another volume shares"),

@@ -387,13 +387,20 @@ Status mesh_volume_multisweep(const CadQuery& cad, Index volume, const std::vect
   // Target rims inside the section imprinted on the sources (Cooper): the sources' new quads and
   // nodes then come with the part (its own nodes after the surface's); the side columns stay.
   // A loop that cannot be imprinted leaves every loop to the pinning by proximity (which meets a
-  // rim whose nodes the source's mesh happens to match); its reason goes with a later failure.
+  // rim whose nodes the source's mesh happens to match); its reason is reported (review B7 of
+  // session 13: SweepReport::not_imprinted, also when the sweep then succeeds) and goes with every
+  // later failure, the report then filled as far as the sweep got.
   volume::TargetImprint imp;
   std::string not_imprinted;
+  auto fail = [&](const Status& f) {
+    if (report) *report = rep;
+    return Status{f.code, f.message + not_imprinted};
+  };
   if (opt.imprint_targets) {
     Mesh imprinted;
     s = volume::imprint_target_rims(cad, volume, vb, lv, surface, imprinted, imp, ctx);
     if (!s.ok()) {
+      rep.not_imprinted = s.message;
       not_imprinted = " (not imprinted: " + s.message + ")";
       imp = {};
     } else if (imp.loops > 0) {
@@ -427,17 +434,18 @@ Status mesh_volume_multisweep(const CadQuery& cad, Index volume, const std::vect
     s = split_tracks(sec, lv, out.nodes, st);
     if (s.ok()) s = pin_tracks(vb, lv, out.nodes, sec, opt, imp.pins, st);
     if (s.ok()) s = cover_targets(vb, lv, sec, st);
-    if (!s.ok()) return Status::Failed(where + s.message + not_imprinted);
+    if (!s.ok()) return fail(Status::Failed(where + s.message));
     place_stretch(cad, volume, lv, sec, opt, st, out, rep);
     finish_stretch(lv, st, sec, out, rep);
   }
   if (!sec.quads.empty())
-    return Status::Failed(where + std::to_string(sec.quads.size()) +
-                          " section quads reach no target at the top layer");
+    return fail(Status::Failed(where + std::to_string(sec.quads.size()) +
+                               " section quads reach no target at the top layer"));
   rep.new_nodes = out.nodes.size() - first_new;
   out.blocks.push_back({1, "volume" + std::to_string(volume), volume, "sweep"});
   s = volume::check_volume_hexes(out, surface_quads, opt.improve, opt.improve_below_sj,
                                  opt.improve_options, where, rep, ctx);
+  if (!s.ok()) return fail(s);
   if (report) *report = rep;
   return s;
 }

@@ -7,6 +7,7 @@
 // face's interior nodes are the projected source nodes snapped onto the target face (owner = the
 // target face with its (u, v)); the surface mesh's own quads of the target face are not used.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "mesher/core/cad_query.h"
@@ -52,6 +53,7 @@ struct SweepReport {
   std::vector<Index> sources, targets;
   Index imprinted_loops = 0;         // target rim loops imprinted on sources (target_imprint.h)
   std::vector<Index> imprinted_sources;  // the source faces re-meshed for them
+  std::string not_imprinted;         // why imprinting was refused (proximity pinning ran), or ""
 };
 
 // `surface`: the model's conformal quad mesh (mesh_surfaces.h) with quad_face set; the side faces
