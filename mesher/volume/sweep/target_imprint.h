@@ -3,12 +3,15 @@
 // rim that lies inside the swept section, where no side column arrives (a nut's footprint circle on
 // a plate's underside, a bore's rim over a cavity ceiling one layer down, the foot of a boss on a
 // block's top), must be met by tracks of the section: one track per rim node, one section edge per
-// rim edge. Each such closed rim loop is projected back along the sweep (the least-squares affine
-// map of the side columns from the target's layer to a lower cap's layer, lsq_projection.h) onto
-// the source face the section there comes from, and that source is re-meshed (mesh_face.h) in two
-// kinds of region, the face outside the projected loops and the inside of each, so the projected
-// loop is a hard curve of the source's mesh. Its nodes are the tracks that the multisweep pins to
-// the rim nodes they came from (multisweep.h).
+// rim edge. Each such closed rim loop is projected back along the sweep onto the source face the
+// section there comes from: each rim node casts one straight ray along the side columns' mean
+// displacement from the target's layer to the lower cap's layer, weighted by inverse squared
+// distance from the node, its foot found by Newton on the cap (not lsq_projection.h's affine map,
+// so on a sweep that curves over several layers the ray can miss the tracks' feet; review B6 of
+// session 13). That source is re-meshed (mesh_face.h) in two kinds of region, the face outside
+// the projected loops and the inside of each, so the projected loop is a hard curve of the
+// source's mesh. Its nodes are the tracks that the multisweep pins to the rim nodes they came from
+// (multisweep.h).
 #pragma once
 #include <utility>
 #include <vector>
