@@ -2,6 +2,7 @@
 #include "mesher/volume/sweep/target_imprint.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -408,6 +409,14 @@ Status imprint_target_rims(const CadQuery& cad, Index volume, const VolumeBounda
                               std::to_string(b) + " lands on source face " +
                               std::to_string(p.face) +
                               ", which another volume shares (its mesh stays)");
+      // remesh_source rebuilds the face's loops from its quads with no seam sides, so on a
+      // periodic (u, v) the polygons jump at the seam and its inside tests mean nothing (review B3
+      // of session 13; face_boundary() handles seams, this code does not).
+      const std::array<ParamRange, 2> range = cad.face_range(p.face);
+      if (range[0].periodic || range[1].periodic)
+        return Status::Failed("the rim through node " + std::to_string(rim[0]) + " at layer " +
+                              std::to_string(b) + " lands on source face " +
+                              std::to_string(p.face) + ", which is periodic in (u, v)");
       proj.push_back(std::move(p));
     }
   if (proj.empty()) return Status::Ok();

@@ -38,7 +38,8 @@ struct TargetImprint {
 // re-meshed source's quads replaced (its new nodes appended, owned by the face with their (u, v));
 // without, `out` is left empty and `imp` has no pins. kFailed naming the loop when it does not
 // land inside one source face of this volume alone (a face another volume shares keeps its mesh),
-// crosses that face's boundary, nests in another loop, or a region does not mesh all-quad.
+// lands on a face periodic in (u, v) (its seam is not handled), crosses that face's boundary,
+// nests in another loop, or a region does not mesh all-quad.
 Status imprint_target_rims(const CadQuery& cad, Index volume, const VolumeBoundary& vb,
                            const SweepLevels& lv, const Mesh& surface, Mesh& out,
                            TargetImprint& imp, const Context& ctx = {});
