@@ -53,12 +53,6 @@ Index climb(const SweepLevels& lv, Index n, Index steps) {
   return n;
 }
 
-std::vector<Quad> quads_of(const volume::VolumeBoundary& vb, Index face) {
-  std::vector<Quad> out;
-  for (std::size_t q = 0; q < vb.quads.size(); ++q)
-    if (vb.face[q] == face) out.push_back(vb.quads[q]);
-  return out;
-}
 
 // The quads of the sources at `level` join the section; their nodes that are some live track's
 // current node are that track.
@@ -70,7 +64,7 @@ void add_sources(const volume::VolumeBoundary& vb, const SweepLevels& lv, Index 
   for (std::size_t c = 0; c < lv.caps.size(); ++c) {
     if (lv.level[c] != level || !lv.source[c]) continue;
     rep.sources.push_back(lv.caps[c]);
-    for (const Quad& q : quads_of(vb, lv.caps[c])) {
+    for (const Quad& q : volume::quads_of_face(vb.quads, vb.face, lv.caps[c])) {
       QuadT t;
       for (int i = 0; i < 4; ++i) {
         auto [it, added] = track.emplace(q[i], static_cast<Index>(s.cur.size()));
@@ -174,7 +168,7 @@ Status pin_tracks(const volume::VolumeBoundary& vb, const SweepLevels& lv, const
     // A source's rim nodes are tops of columns arriving or starts of new ones, never inner.
     if (lv.level[c] != st.b || lv.source[c]) continue;
     std::vector<Index> rim_nodes;
-    for (const auto& e : volume::rim_edges(quads_of(vb, lv.caps[c]))) rim_nodes.push_back(e[0]);
+    for (const auto& e : volume::rim_edges(volume::quads_of_face(vb.quads, vb.face, lv.caps[c]))) rim_nodes.push_back(e[0]);
     std::sort(rim_nodes.begin(), rim_nodes.end());
     rim_nodes.erase(std::unique(rim_nodes.begin(), rim_nodes.end()), rim_nodes.end());
     for (Index m : rim_nodes) {
@@ -240,7 +234,7 @@ Status cover_targets(const volume::VolumeBoundary& vb, const SweepLevels& lv, co
     if (lv.level[c] != st.b || lv.source[c]) continue;
     std::vector<Index> stack;
     std::map<std::pair<Index, Index>, char> wall;
-    for (const auto& [p, q] : volume::rim_edges(quads_of(vb, lv.caps[c]))) {
+    for (const auto& [p, q] : volume::rim_edges(volume::quads_of_face(vb.quads, vb.face, lv.caps[c]))) {
       wall[{std::min(p, q), std::max(p, q)}] = 1;
       const auto it = directed.find({q, p});  // the section runs against the target's outward normal
       if (it == directed.end())

@@ -17,6 +17,14 @@ Vec3 quad_normal(const Nodes& n, const Quad& q) {
   return l > 0 ? Vec3(c / l) : Vec3(Vec3::Zero());
 }
 
+std::vector<Quad> quads_of_face(const std::vector<Quad>& quads, const std::vector<Index>& face,
+                                Index f) {
+  std::vector<Quad> out;
+  for (std::size_t q = 0; q < quads.size(); ++q)
+    if (face[q] == f) out.push_back(quads[q]);
+  return out;
+}
+
 std::vector<std::array<Index, 2>> rim_edges(const std::vector<Quad>& quads) {
   QuadEdgeMap em;
   em.build(quads);

@@ -37,6 +37,10 @@ Status sweep_levels(const std::vector<Quad>& quads, const std::vector<Index>& fa
                     const Nodes& nodes, const std::vector<Index>& caps, SweepLevels& out,
                     const std::vector<Index>& keep = {});
 
+// The quads of `quads` whose `face` entry is f, in order.
+std::vector<Quad> quads_of_face(const std::vector<Quad>& quads, const std::vector<Index>& face,
+                                Index f);
+
 // The boundary edges p->q of one face's quads, as the quads run through them (edges used once).
 std::vector<std::array<Index, 2>> rim_edges(const std::vector<Quad>& quads);
 

@@ -19,14 +19,6 @@ namespace {
 using UV = std::array<double, 2>;
 using Loop = std::vector<Index>;
 
-std::vector<Quad> quads_of_face(const std::vector<Quad>& quads, const std::vector<Index>& face,
-                                Index f) {
-  std::vector<Quad> out;
-  for (std::size_t q = 0; q < quads.size(); ++q)
-    if (face[q] == f) out.push_back(quads[q]);
-  return out;
-}
-
 // Closed loops of undirected edges in which every node has two edges; open or branching chains are
 // dropped. Each loop starts at its lowest node and goes on to its lower neighbour (deterministic).
 std::vector<Loop> closed_loops(const std::set<std::pair<Index, Index>>& edges) {
