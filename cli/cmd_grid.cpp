@@ -49,33 +49,56 @@ struct GridArgs {
 
 nlohmann::json grid_json(const GridReport& r) {
   const SkinOwnerReport& s = r.skin;
-  return {{"h", r.h}, {"cells", r.cells}, {"min_width", r.min_width}, {"worst_ratio", r.worst_ratio},
-          {"align_ratio_met", r.align_ratio_met}, {"part_cells", r.part_cells},
+  return {{"h", r.h},
+          {"cells", r.cells},
+          {"min_width", r.min_width},
+          {"worst_ratio", r.worst_ratio},
+          {"align_ratio_met", r.align_ratio_met},
+          {"part_cells", r.part_cells},
           {"inset_dropped", r.inset_dropped},
           {"junction_notches", {{"faces", r.notches.faces}, {"cells", r.notches.cells}}},
           {"manifold_repair", {{"changed", r.repair.changed}, {"passes", r.repair.passes}}},
-          {"pillow_hexes", r.pillow_hexes}, {"interface_quads", r.interface_quads},
+          {"pillow_hexes", r.pillow_hexes},
+          {"interface_quads", r.interface_quads},
           {"vertex_neighbours_held", r.vertex_neighbours_held},
           {"empty_parts", r.empty_parts},
-          {"skin", {{"nodes", s.nodes}, {"on_face", s.on_face}, {"on_curve", s.on_curve},
-                    {"on_vertex", s.on_vertex}, {"unowned", s.unowned},
-                    {"projection_failures", s.projection_failures},
-                    {"cad_vertices", s.vertices}, {"vertices_captured", s.vertices_captured},
-                    {"cad_curves", s.curves}, {"curves_captured", s.curves_captured},
-                    {"smooth_curves", s.smooth_curves}, {"demoted", s.demoted},
-                    {"rerouted", s.rerouted}, {"rerouted_at_vertices", s.rerouted_at_vertices}, {"widened", s.widened}}},
-          {"improve", {{"invalid_before", r.improve.invalid_before},
-                       {"invalid_after", r.improve.invalid_after},
-                       {"min_sj_before", r.improve.min_sj_before},
-                       {"min_sj_after", r.improve.min_sj_after},
-                       {"bad_before", r.improve.bad_before}, {"bad_after", r.improve.bad_after},
-                       {"nodes_moved", r.improve.nodes_moved}, {"rounds", r.improve.rounds}}},
-          {"features", {{"sharp_curves", r.features.sharp_curves}, {"short_curves", r.features.short_curves},
-                        {"close_samples", r.features.close_samples}, {"cells", r.features.cells}}},
-          {"refine", {{"marked_cells", r.refine.marked_cells}, {"refined_cells", r.refine.refined_cells},
-                      {"children", r.refine.children}, {"children_in_parts", r.refine.children_in_parts},
-                      {"manifold_changed", r.refine.repair.changed},
-                      {"manifold_passes", r.refine.repair.passes}}}};
+          {"skin",
+           {{"nodes", s.nodes},
+            {"on_face", s.on_face},
+            {"on_curve", s.on_curve},
+            {"on_vertex", s.on_vertex},
+            {"unowned", s.unowned},
+            {"projection_failures", s.projection_failures},
+            {"cad_vertices", s.vertices},
+            {"vertices_captured", s.vertices_captured},
+            {"cad_curves", s.curves},
+            {"curves_captured", s.curves_captured},
+            {"smooth_curves", s.smooth_curves},
+            {"demoted", s.demoted},
+            {"rerouted", s.rerouted},
+            {"rerouted_at_vertices", s.rerouted_at_vertices},
+            {"widened", s.widened}}},
+          {"improve",
+           {{"invalid_before", r.improve.invalid_before},
+            {"invalid_after", r.improve.invalid_after},
+            {"min_sj_before", r.improve.min_sj_before},
+            {"min_sj_after", r.improve.min_sj_after},
+            {"bad_before", r.improve.bad_before},
+            {"bad_after", r.improve.bad_after},
+            {"nodes_moved", r.improve.nodes_moved},
+            {"rounds", r.improve.rounds}}},
+          {"features",
+           {{"sharp_curves", r.features.sharp_curves},
+            {"short_curves", r.features.short_curves},
+            {"close_samples", r.features.close_samples},
+            {"cells", r.features.cells}}},
+          {"refine",
+           {{"marked_cells", r.refine.marked_cells},
+            {"refined_cells", r.refine.refined_cells},
+            {"children", r.refine.children},
+            {"children_in_parts", r.refine.children_in_parts},
+            {"manifold_changed", r.refine.repair.changed},
+            {"manifold_passes", r.refine.repair.passes}}}};
 }
 
 // Conformity, watertightness, distance of the boundary nodes to the CAD and the volume error.
@@ -219,8 +242,7 @@ int run_grid(const GridArgs& a) {
   if (!gr.align_ratio_met)
     error_line(a.input + ": warning: --align-ratio " + std::to_string(go.align.ratio) +
                " not met (aligned_planes stopped after " + std::to_string(kAlignPasses) +
-               " passes): neighbouring cells differ by up to " +
-               std::to_string(gr.worst_ratio));
+               " passes): neighbouring cells differ by up to " + std::to_string(gr.worst_ratio));
   clock.start("quality");
   const HexQuality hq = hex_quality(mesh, ctx);
   nlohmann::json j = mesh_summary(a.input, mesh, &hq, nullptr);

@@ -248,9 +248,11 @@ nlohmann::json routes_json(const Run& r) {
                         {"section_quads", v.toolbox.sweep.source_quads}};
       }
       if (!v.route.caps.empty())
-        e["multisweep"] = {{"caps", v.route.caps}, {"sources", v.toolbox.sweep.sources},
+        e["multisweep"] = {{"caps", v.route.caps},
+                           {"sources", v.toolbox.sweep.sources},
                            {"targets", v.toolbox.sweep.targets},
-                           {"segments", v.toolbox.sweep.segments}, {"pinned", v.toolbox.sweep.pinned},
+                           {"segments", v.toolbox.sweep.segments},
+                           {"pinned", v.toolbox.sweep.pinned},
                            {"imprinted_loops", v.toolbox.sweep.imprinted_loops},
                            {"imprinted_sources", v.toolbox.sweep.imprinted_sources},
                            {"not_imprinted", v.toolbox.sweep.not_imprinted}};

@@ -265,10 +265,10 @@ bool cone_facing(const FaceSamples& g, const Vec3& n) {
 // A sample on a curve that f shares with g (the face samples include the boundary of the
 // parameter box) lies on g: its distance to g is zero up to round-off (7.6e-12 on
 // sg1_revolved.stp's cone at the r = 40 cylinder, 6.4e-13 at the r = 20 one), and the direction
-// to that foot is noise, so it is no wall. Where f and g meet nearly tangentially (that cone and cylinder, 16 degrees; a
-// fillet) the noise passed the facing tests and the size fell to the floor along the shared
-// circle: ~10 rings of quads 11.4 around by 0.34 along. Distances at or below `contact` (model
-// units) are such contacts and are skipped.
+// to that foot is noise, so it is no wall. Where f and g meet nearly tangentially (that cone and
+// cylinder, 16 degrees; a fillet) the noise passed the facing tests and the size fell to the floor
+// along the shared circle: ~10 rings of quads 11.4 around by 0.34 along. Distances at or below
+// `contact` (model units) are such contacts and are skipped.
 //
 // Nor is a face g within r_max (= min_across x H) of a curve it shares with f: there f and g form
 // a wedge whose thinness is its opening angle, not a thickness (narrow_size skips adjacent curves
@@ -284,7 +284,8 @@ bool near_shared_curve(const CadQuery& cad, const std::vector<Index>& a,
     if (a[i] == b[j]) {
       const Projection pr = cad.project_to_curve(a[i], p);
       if (pr.ok && pr.distance < r) return true;
-      ++i; ++j;
+      ++i;
+      ++j;
     } else if (a[i] < b[j]) {
       ++i;
     } else {

@@ -666,10 +666,10 @@ std::size_t vertex_winner(const CadQuery& cad, Index vx, const std::vector<std::
 }
 
 // A sharp curve shorter than a cell (its length) whose end vertices went to two nodes with no skin
-// edge between them but a common neighbour has no edge of its own: the curve runs across the diagonal
-// of a skin quad, which is folded whatever the improvement does (pump_housing's 2-long curves at
-// vertices 72 and 88: a curve node between the two vertex nodes ended 0.05 from one). The common
-// neighbour nearest one of the two vertices takes that vertex (with none, a neighbour of one
+// edge between them but a common neighbour has no edge of its own: the curve runs across the
+// diagonal of a skin quad, which is folded whatever the improvement does (pump_housing's 2-long
+// curves at vertices 72 and 88: a curve node between the two vertex nodes ended 0.05 from one). The
+// common neighbour nearest one of the two vertices takes that vertex (with none, a neighbour of one
 // vertex node across a quad from the other takes the other's), so the curve is one skin edge; only
 // a neighbour whose quads carry all the curve's faces, or that lies on a curve of that vertex, is
 // taken: a node of another face, snapped up to a cell onto the vertex, folds its other quads. The
@@ -681,10 +681,12 @@ int corner_of(const Quad& q, Index v);
 std::map<Index, std::vector<std::size_t>> quads_at_nodes(const std::vector<SkinQuad>& skin);
 
 template <class CellSize>
-void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh, const std::vector<SkinQuad>& skin,
-                           const std::map<Index, std::vector<Index>>& nbrs, const std::vector<Vec3>& xs,
-                           const std::map<Index, std::size_t>& pick_of, std::vector<Pick>& picks,
-                           const CellSize& H, std::map<Index, Index>& vertex_node) {
+void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh,
+                           const std::vector<SkinQuad>& skin,
+                           const std::map<Index, std::vector<Index>>& nbrs,
+                           const std::vector<Vec3>& xs, const std::map<Index, std::size_t>& pick_of,
+                           std::vector<Pick>& picks, const CellSize& H,
+                           std::map<Index, Index>& vertex_node) {
   const std::map<Index, std::vector<std::size_t>> quads_of = quads_at_nodes(skin);
   for (Index c = 0; c < static_cast<Index>(sh.curve.size()); ++c) {
     if (!sh.curve[c]) continue;
@@ -734,7 +736,11 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh, con
         if (xe[0] != ends[e] && xe[1] != ends[e]) continue;
       }
       const double d = (mesh.nodes.point(x) - cad.vertex_point(ends[e])).norm();
-      if (d < best_d) { best_d = d; best = x; move = e; }
+      if (d < best_d) {
+        best_d = d;
+        best = x;
+        move = e;
+      }
     }
     if (best == kNone) continue;
     const Index vx = ends[move], loser = n[move];
@@ -757,21 +763,22 @@ void pair_short_curve_ends(Mesh& mesh, const CadQuery& cad, const Sharp& sh, con
   }
 }
 
-
 // A node on a sharp curve C whose two neighbours along C are both only diagonal to it, each across
 // a skin quad x b c d bent over C (c on C, b and d on C's two faces), is a staircase corner of the
 // grid: C runs along the quads' diagonals instead of their edges, and where the nodes of one
-// row lie on the face beside C within a fraction of their edges of it, the quad between that row and x
-// is a sliver standing on edge (as1_assembly --align: the six bolt heads' top rims, curve 120,
-// the quad F57 C120 F57 F57 all within 0.23 of the rim under h 3.4, its pillow hex inverted). C
-// is given to that row instead: in each of the two quads the corner nearer C (within kRowNear of
+// row lie on the face beside C within a fraction of their edges of it, the quad between that row
+// and x is a sliver standing on edge (as1_assembly --align: the six bolt heads' top rims, curve
+// 120, the quad F57 C120 F57 F57 all within 0.23 of the rim under h 3.4, its pillow hex inverted).
+// C is given to that row instead: in each of the two quads the corner nearer C (within kRowNear of
 // its edge to x) takes C, so that C becomes a path of skin edges (when those two corners are not
 // neighbours, crossing the quad between them and x along its diagonal, if the node that joins them
 // lies as near on their face); x goes onto the face of the two far corners, half way towards them.
 // Returns the nodes x moved.
 constexpr double kRowNear = 0.25;
 // The corner of q at node v (4 when v is not a corner).
-int corner_of(const Quad& q, Index v) { return static_cast<int>(std::find(q.begin(), q.end(), v) - q.begin()); }
+int corner_of(const Quad& q, Index v) {
+  return static_cast<int>(std::find(q.begin(), q.end(), v) - q.begin());
+}
 
 // The labelled skin quads at each node (indices into skin).
 std::map<Index, std::vector<std::size_t>> quads_at_nodes(const std::vector<SkinQuad>& skin) {
@@ -844,8 +851,9 @@ Index chain_along_row(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQu
       std::vector<Index> common;
       std::set_intersection(a0->second.begin(), a0->second.end(), a1->second.begin(), a1->second.end(),
                             std::back_inserter(common));
-      if (std::none_of(common.begin(), common.end(),
-                       [&](Index w) { return w != x && oi[w] == oi[y0] && near_row(w, y0, c, pz); }))
+      if (std::none_of(common.begin(), common.end(), [&](Index w) {
+            return w != x && oi[w] == oi[y0] && near_row(w, y0, c, pz);
+          }))
         continue;
     }
     // x onto the far face, half way towards the far corners.
@@ -925,12 +933,15 @@ struct VertexFan {
     held.push_back(v);
     return true;
   }
-  Index across_diagonal(Index V, const std::vector<std::size_t>& qs, const std::vector<Index>& vcurves);
-  Index between_curves(Index V, const std::vector<std::size_t>& qs, const std::vector<Index>& vcurves);
+  Index across_diagonal(Index V, const std::vector<std::size_t>& qs,
+                        const std::vector<Index>& vcurves);
+  Index between_curves(Index V, const std::vector<std::size_t>& qs,
+                       const std::vector<Index>& vcurves);
 };
 
 // Repair (a) of chain_from_vertex.
-Index VertexFan::across_diagonal(Index V, const std::vector<std::size_t>& qs, const std::vector<Index>& vcurves) {
+Index VertexFan::across_diagonal(Index V, const std::vector<std::size_t>& qs,
+                                 const std::vector<Index>& vcurves) {
   const auto& od = mesh.nodes.owner_dim;
   const auto& oi = mesh.nodes.owner_id;
   const Vec3 pv = mesh.nodes.point(V);
@@ -945,21 +956,28 @@ Index VertexFan::across_diagonal(Index V, const std::vector<std::size_t>& qs, co
     double best_d = 1e300;
     for (std::size_t i : qs) {
       const Index w = skin[i].q[(corner_of(skin[i].q, V) + 2) % 4];
-      if (owns(w, c) && dist(w) < best_d) { best_d = dist(w); best = i; }
+      if (owns(w, c) && dist(w) < best_d) {
+        best_d = dist(w);
+        best = i;
+      }
     }
     if (best == skin.size()) continue;
     const Quad& q = skin[best].q;
     const int k = corner_of(q, V);
     const Index w = q[(k + 2) % 4];
     const auto nw = nbrs.find(w);
-    if (nw == nbrs.end() || std::any_of(nw->second.begin(), nw->second.end(), on_c) || joins_vertex(w, V)) continue;
+    if (nw == nbrs.end() || std::any_of(nw->second.begin(), nw->second.end(), on_c) ||
+        joins_vertex(w, V))
+      continue;
     const std::vector<Index> fs = cad.faces_of_curve(c);
     Index b = kNone;
     Projection pb;
     for (const Index y : {q[(k + 1) % 4], q[(k + 3) % 4]}) {
-      if (od[y] != OwnerDim::kSurface || std::find(fs.begin(), fs.end(), oi[y]) == fs.end()) continue;
+      if (od[y] != OwnerDim::kSurface || std::find(fs.begin(), fs.end(), oi[y]) == fs.end())
+        continue;
       const Projection pr = cad.project_to_curve(c, mesh.nodes.point(y));
-      if (!pr.ok || pr.distance > kRowNear * dist(y) || (b != kNone && pr.distance >= pb.distance)) continue;
+      if (!pr.ok || pr.distance > kRowNear * dist(y) || (b != kNone && pr.distance >= pb.distance))
+        continue;
       bool joins = false;
       for (std::size_t i : quads_of[y])
         for (Index u : skin[i].q)
@@ -979,7 +997,8 @@ Index VertexFan::across_diagonal(Index V, const std::vector<std::size_t>& qs, co
 }
 
 // Repair (b) of chain_from_vertex.
-Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, const std::vector<Index>& vcurves) {
+Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs,
+                                const std::vector<Index>& vcurves) {
   const auto& od = mesh.nodes.owner_dim;
   const auto& oi = mesh.nodes.owner_id;
   Index moved = 0;
@@ -1004,9 +1023,15 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
     const Index out = skin[cur].q[(corner_of(skin[cur].q, V) + 1) % 4];
     std::size_t next = skin.size(), found = 0;
     for (std::size_t i : qs)
-      if (i != cur && skin[i].q[(corner_of(skin[i].q, V) + 3) % 4] == out) { next = i; ++found; }
+      if (i != cur && skin[i].q[(corner_of(skin[i].q, V) + 3) % 4] == out) {
+        next = i;
+        ++found;
+      }
     if (found != 1) break;
-    if (next == fan[0]) { closed = true; break; }
+    if (next == fan[0]) {
+      closed = true;
+      break;
+    }
     cur = next;
   }
   if (!closed || fan.size() != qs.size()) return 0;
@@ -1032,7 +1057,8 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
     for (Index c : sharp_at)
       if (owns(node_at(p), c) || (p % 2 == 0 && holds_other_end(node_at(p), V, c))) curve_at[p] = c;
   for (int p = 1; p < n; p += 2)  // across a quad one of whose sides is on the curve: no place
-    if (curve_at[p] != kNone && (curve_at[p - 1] == curve_at[p] || curve_at[(p + 1) % n] == curve_at[p]))
+    if (curve_at[p] != kNone &&
+        (curve_at[p - 1] == curve_at[p] || curve_at[(p + 1) % n] == curve_at[p]))
       curve_at[p] = kNone;
   std::vector<int> keep;
   std::vector<std::pair<int, Index>> left;  // places a curve left, and the curve
@@ -1044,8 +1070,14 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
         at_c.push_back(p);
         if (goes_on(node_at(p), c)) on.push_back(p);
       }
-    if (at_c.size() == 1) { keep.push_back(at_c[0]); continue; }
-    if (on.size() != 1) { sound = false; break; }
+    if (at_c.size() == 1) {
+      keep.push_back(at_c[0]);
+      continue;
+    }
+    if (on.size() != 1) {
+      sound = false;
+      break;
+    }
     keep.push_back(on[0]);
     for (int p : at_c)
       if (p != on[0]) left.push_back({p, c});
@@ -1074,7 +1106,8 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
       const Index y = node_at(p);
       const bool off_face = p % 2 == 0 && od[y] == OwnerDim::kSurface && oi[y] != f &&
                             std::find(vfaces.begin(), vfaces.end(), oi[y]) != vfaces.end();
-      const bool was_c = std::find_if(left.begin(), left.end(), [&](const auto& l) { return l.first == p; }) != left.end();
+      const bool was_c = std::find_if(left.begin(), left.end(),
+                                      [&](const auto& l) { return l.first == p; }) != left.end();
       if ((off_face || was_c) && od[y] != OwnerDim::kVertex && !joins_vertex(y, V) &&
           to_face(y, f, skin[fan[p / 2]].q))
         ++moved;
@@ -1111,8 +1144,9 @@ Index VertexFan::between_curves(Index V, const std::vector<std::size_t>& qs, con
 // A vertex node, or a node joined to a second vertex node, is left alone. Moved nodes go half way
 // towards the centre of the quad at V they lie in. Returns the nodes moved by (a) and (b), off a
 // curve or from one face to another.
-Index chain_from_vertex(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, const Sharp& sh,
-                        const std::map<Index, std::vector<Index>>& nbrs, std::vector<Index>& held) {
+Index chain_from_vertex(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
+                        const Sharp& sh, const std::map<Index, std::vector<Index>>& nbrs,
+                        std::vector<Index>& held) {
   VertexFan vf{mesh, skin, cad, sh, nbrs, held, quads_at_nodes(skin)};
   Index moved = 0;
   for (const auto& [V, qs] : vf.quads_of) {
@@ -1124,14 +1158,15 @@ Index chain_from_vertex(Mesh& mesh, const std::vector<SkinQuad>& skin, const Cad
   return moved;
 }
 
-// A face node this near its curve (of the quad's mean edge) is on it: the direction from the curve to
-// it is round-off (review B of session 12, finding 3).
+// A face node this near its curve (of the quad's mean edge) is on it: the direction from the curve
+// to it is round-off (review B of session 12, finding 3).
 constexpr double kOnCurve = 1e-6;
 // A point of face f `want` from curve c at pc (a projection onto c), stepped across c's tangent
 // within f: of the two steps, the one whose projection onto the (trimmed) face lies farther from c.
 // For a face node that is a grid node's projection onto the face's trimmed rim (as1_assembly
 // --align: the bolt heads' top rims, the corner z of chain_along_row's quad x y0 z y1, 0 from C).
-Projection step_off_curve(const CadQuery& cad, Index c, const Projection& pc, Index f, double want) {
+Projection step_off_curve(const CadQuery& cad, Index c, const Projection& pc, Index f,
+                          double want) {
   Projection best;
   const Projection pn = cad.project_to_face(f, pc.p);
   const Vec3 t = cad.eval_curve(c, pc.u).d1;
@@ -1143,7 +1178,10 @@ Projection step_off_curve(const CadQuery& cad, Index c, const Projection& pc, In
     const Projection pf = cad.project_to_face(f, pc.p + sign * want * across.normalized());
     if (!pf.ok) continue;
     const Projection back = cad.project_to_curve(c, pf.p);
-    if (back.ok && back.distance > best_d) { best_d = back.distance; best = pf; }
+    if (back.ok && back.distance > best_d) {
+      best_d = back.distance;
+      best = pf;
+    }
   }
   return best;
 }
@@ -1155,7 +1193,8 @@ Projection step_off_curve(const CadQuery& cad, Index c, const Projection& pc, In
 // where the improvement left the node. That corner is moved on its face, away from C, to kRowNear
 // of the mean edge (stepped across C's tangent when it lies on C: step_off_curve). Returns the
 // nodes moved.
-Index widen_hinges(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, const Sharp& sh) {
+Index widen_hinges(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
+                   const Sharp& sh) {
   const auto& od = mesh.nodes.owner_dim;
   const auto& oi = mesh.nodes.owner_id;
   Index moved = 0;
@@ -1163,22 +1202,28 @@ Index widen_hinges(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery
     if (s.face == kNone) continue;
     for (int k = 0; k < 2; ++k) {
       const Index c1 = s.q[k], b = s.q[k + 1], c2 = s.q[(k + 2) % 4], d = s.q[(k + 3) % 4];
-      const Index c = od[c1] == OwnerDim::kCurve ? oi[c1] : od[c2] == OwnerDim::kCurve ? oi[c2] : kNone;
-      if (c == kNone || !on_curve(mesh, cad, sh, c1, c) || !on_curve(mesh, cad, sh, c2, c)) continue;
+      const Index c = od[c1] == OwnerDim::kCurve   ? oi[c1]
+                      : od[c2] == OwnerDim::kCurve ? oi[c2]
+                                                   : kNone;
+      if (c == kNone || !on_curve(mesh, cad, sh, c1, c) || !on_curve(mesh, cad, sh, c2, c))
+        continue;
       if (od[b] != OwnerDim::kSurface || od[d] != OwnerDim::kSurface || oi[b] == oi[d]) continue;
       const std::vector<Index> fs = cad.faces_of_curve(c);
-      if (std::find(fs.begin(), fs.end(), oi[b]) == fs.end() || std::find(fs.begin(), fs.end(), oi[d]) == fs.end())
+      if (std::find(fs.begin(), fs.end(), oi[b]) == fs.end() ||
+          std::find(fs.begin(), fs.end(), oi[d]) == fs.end())
         continue;
       double edge = 0;
-      for (int e = 0; e < 4; ++e) edge += 0.25 * (mesh.nodes.point(s.q[e]) - mesh.nodes.point(s.q[(e + 1) % 4])).norm();
+      for (int e = 0; e < 4; ++e)
+        edge += 0.25 * (mesh.nodes.point(s.q[e]) - mesh.nodes.point(s.q[(e + 1) % 4])).norm();
       const double want = kRowNear * edge;
       for (const Index y : {b, d}) {
         const Vec3 p = mesh.nodes.point(y);
         const Projection pc = cad.project_to_curve(c, p);
         if (!pc.ok || pc.distance >= want) continue;
-        const Projection pf = pc.distance > kOnCurve * edge
-                                  ? cad.project_to_face(oi[y], pc.p + (p - pc.p) * (want / pc.distance))
-                                  : step_off_curve(cad, c, pc, oi[y], want);
+        const Projection pf =
+            pc.distance > kOnCurve * edge
+                ? cad.project_to_face(oi[y], pc.p + (p - pc.p) * (want / pc.distance))
+                : step_off_curve(cad, c, pc, oi[y], want);
         if (!pf.ok) continue;
         mesh.nodes.set_point(y, pf.p);
         mesh.nodes.set_owner(y, {OwnerDim::kSurface, oi[y], pf.u, pf.v});
@@ -1193,7 +1238,8 @@ Index widen_hinges(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery
 
 namespace {
 
-Sharp sharp_of_labels(const std::vector<SkinQuad>& skin, const CadQuery& cad, double sharp_angle_deg) {
+Sharp sharp_of_labels(const std::vector<SkinQuad>& skin, const CadQuery& cad,
+                      double sharp_angle_deg) {
   std::vector<Index> labelled;
   for (const SkinQuad& s : skin)
     if (s.face != kNone) labelled.push_back(s.face);
@@ -1206,10 +1252,12 @@ Sharp sharp_of_labels(const std::vector<SkinQuad>& skin, const CadQuery& cad, do
 
 Index reroute_at_vertices(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
                           double sharp_angle_deg, std::vector<Index>& held) {
-  return chain_from_vertex(mesh, skin, cad, sharp_of_labels(skin, cad, sharp_angle_deg), skin_neighbours(skin), held);
+  return chain_from_vertex(mesh, skin, cad, sharp_of_labels(skin, cad, sharp_angle_deg),
+                           skin_neighbours(skin), held);
 }
 
-Index widen_hinge_quads(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double sharp_angle_deg) {
+Index widen_hinge_quads(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
+                        double sharp_angle_deg) {
   return widen_hinges(mesh, skin, cad, sharp_of_labels(skin, cad, sharp_angle_deg));
 }
 

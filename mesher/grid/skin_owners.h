@@ -11,8 +11,9 @@
 // curve neighbours are only diagonal to it gives the curve to the row of nodes beside it (a
 // staircase corner; skin_owners.cpp chain_along_row), and so does a vertex node's curve that
 // leaves it only across a quad's diagonal (chain_from_vertex); a quad bent over a curve along its
-// diagonal keeps its face corners a quarter of its edge from the curve (widen_hinges). Sharp curves and corners are thereby held by nodes
-// (every node on the chain between two labelled regions owns the curve), not rounded off.
+// diagonal keeps its face corners a quarter of its edge from the curve (widen_hinges). Sharp curves
+// and corners are thereby held by nodes (every node on the chain between two labelled regions owns
+// the curve), not rounded off.
 #pragma once
 #include <vector>
 
@@ -86,7 +87,8 @@ Index reroute_at_vertices(Mesh& mesh, const std::vector<SkinQuad>& skin, const C
 // The last step of own_skin_nodes (skin_owners.cpp widen_hinges): a face node of a skin quad bent
 // over a sharp curve along its diagonal, nearer the curve than a quarter of the quad's mean edge,
 // is moved on its face away from the curve to that distance. Returns the nodes moved.
-Index widen_hinge_quads(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad, double sharp_angle_deg);
+Index widen_hinge_quads(Mesh& mesh, const std::vector<SkinQuad>& skin, const CadQuery& cad,
+                        double sharp_angle_deg);
 
 // A repair of skin nodes already owned and placed (overlay_grid.cpp runs it after an improvement
 // that left hexes invalid, which can slide a face node up to a curve chain): a skin quad whose corner at

@@ -52,12 +52,12 @@ TEST(GeodeMapBar, AFaceOfAMapVolumeKeepsTheToolboxBar) {
   for (Index f : f0) EXPECT_EQ(sweep_bar[f], 0.2) << "face " << f;
 }
 
-// square_duct.brep's third-leg faces 8 and 10 (parallelograms with a 31-degree corner) are congruent
-// with the same interval counts, so face 10's map is what face 8's would be. On a surface at size 40
-// both map below 0.5 (0.476; measured on the wedge rule's intervals, size_sources.cpp; at the Geode
-// run's 2 x 24.88 they map at 0.484 and paving does no better, so the map is kept). With bar 0.5 on
-// face 8 and 0.2 on face 10, face 8 is paved (0.514) and face 10 keeps its map: the paved face must
-// beat it, which it cannot if both faces were meshed with one bar.
+// square_duct.brep's third-leg faces 8 and 10 (parallelograms with a 31-degree corner) are
+// congruent with the same interval counts, so face 10's map is what face 8's would be. On a surface
+// at size 40 both map below 0.5 (0.476; measured on the wedge rule's intervals, size_sources.cpp;
+// at the Geode run's 2 x 24.88 they map at 0.484 and paving does no better, so the map is kept).
+// With bar 0.5 on face 8 and 0.2 on face 10, face 8 is paved (0.514) and face 10 keeps its map: the
+// paved face must beat it, which it cannot if both faces were meshed with one bar.
 TEST(GeodeMapBar, EachFaceIsMeshedWithItsOwnBar) {
   const std::string model = std::string(GEODE_MODELS_DIR) + "/square_duct.brep";
   if (!fs::exists(model)) GTEST_SKIP() << model << " absent";

@@ -163,12 +163,13 @@ test::AnalyticCad make_wedge(double l, double alpha, double d) {
     cad.add_vertex(Vec3(0, y, w));
     cad.add_vertex(Vec3(l, y, 0));
   }
-  for (auto [a, b] : {std::pair{0, 1}, {1, 2}, {0, 2}, {3, 4}, {4, 5}, {3, 5}, {0, 3}, {1, 4}, {2, 5}})
+  for (auto [a, b] :
+       {std::pair{0, 1}, {1, 2}, {0, 2}, {3, 4}, {4, 5}, {3, 5}, {0, 3}, {1, 4}, {2, 5}})
     cad.add_line(a, b);
   const Vec3 center(l / 3, d / 2, w / 3);
   std::vector<Index> fs;
-  for (std::vector<Index> c : {std::vector<Index>{0, 1, 2}, {3, 4, 5}, {0, 2, 5, 3}, {1, 2, 5, 4},
-                               {0, 1, 4, 3}}) {
+  for (std::vector<Index> c :
+       {std::vector<Index>{0, 1, 2}, {3, 4, 5}, {0, 2, 5, 3}, {1, 2, 5, 4}, {0, 1, 4, 3}}) {
     Vec3 mid = Vec3::Zero();
     for (Index v : c) mid += cad.verts[v] / static_cast<double>(c.size());
     const Vec3 n = (cad.verts[c[1]] - cad.verts[c[0]]).cross(cad.verts[c.back()] - cad.verts[c[0]]);
@@ -192,8 +193,8 @@ TEST(SizeField, WedgeEdgeIsNoWall) {
   for (int k = 1; k < 8; ++k) {
     const double y = 4.0 * k / 8;
     EXPECT_GE(sf.at(Vec3(5.9, y, 0.0)), 0.5) << "the wedge's edge was sized as a wall at y = " << y;
-    EXPECT_LE(sf.at(Vec3(2.5, y, 0.0)), 0.45) << "the wedge's body was not sized as a wall at y = "
-                                               << y;
+    EXPECT_LE(sf.at(Vec3(2.5, y, 0.0)), 0.45)
+        << "the wedge's body was not sized as a wall at y = " << y;
   }
 }
 

@@ -496,7 +496,8 @@ TEST(Grid, HingeQuadsFaceCornerMovedOffItsCurve) {
   s.q = {c1, b, c2, d};
   s.face = 4;
   double edge = 0;
-  for (int e = 0; e < 4; ++e) edge += 0.25 * (m.nodes.point(s.q[e]) - m.nodes.point(s.q[(e + 1) % 4])).norm();
+  for (int e = 0; e < 4; ++e)
+    edge += 0.25 * (m.nodes.point(s.q[e]) - m.nodes.point(s.q[(e + 1) % 4])).norm();
   EXPECT_EQ(widen_hinge_quads(m, {s}, cad, 30.0), 1);
   EXPECT_NEAR(m.nodes.point(d).z(), 0.25 * edge, 1e-9);
   EXPECT_NEAR(m.nodes.point(d).y(), 0.0, 1e-12);
@@ -520,7 +521,8 @@ TEST(Grid, HingeQuadsFaceCornerOnItsCurveSteppedOntoItsFace) {
   s.q = {c1, b, c2, d};
   s.face = 4;
   double edge = 0;
-  for (int e = 0; e < 4; ++e) edge += 0.25 * (m.nodes.point(s.q[e]) - m.nodes.point(s.q[(e + 1) % 4])).norm();
+  for (int e = 0; e < 4; ++e)
+    edge += 0.25 * (m.nodes.point(s.q[e]) - m.nodes.point(s.q[(e + 1) % 4])).norm();
   EXPECT_EQ(widen_hinge_quads(m, {s}, cad, 30.0), 1);
   EXPECT_NEAR(m.nodes.point(d).z(), 0.25 * edge, 1e-9);  // up face 2, not down out of the box
   EXPECT_NEAR(m.nodes.point(d).y(), 0.0, 1e-12);
@@ -699,9 +701,9 @@ TEST(Grid, FlatAtANodePastAJoinDemotedOntoItsCurvesFarFace) {
   for (const auto& [p, q] : std::vector<std::pair<Index, Index>>{
            {A, A1}, {A1, v1}, {v1, B1}, {B1, B}, {D, E}, {E, B}, {A, D}})
     cad.add_line(p, q);
-  ASSERT_EQ(cad.add_plane_polygon({A, v, v1, A1}), 0);     // top, x < 1, outward +z
-  ASSERT_EQ(cad.add_plane_polygon({v, B, B1, v1}), 1);     // top, x > 1, outward +z
-  ASSERT_EQ(cad.add_plane_polygon({D, E, B, v, A}), 2);    // front y = 0, outward -y
+  ASSERT_EQ(cad.add_plane_polygon({A, v, v1, A1}), 0);   // top, x < 1, outward +z
+  ASSERT_EQ(cad.add_plane_polygon({v, B, B1, v1}), 1);   // top, x > 1, outward +z
+  ASSERT_EQ(cad.add_plane_polygon({D, E, B, v, A}), 2);  // front y = 0, outward -y
   Mesh m;
   const Index a = m.nodes.add(Vec3(0.5, 0.02, 1)), b = m.nodes.add(Vec3(0.9, 0.02, 1));
   const Index c = m.nodes.add(Vec3(1.5, 0.02, 1)), d = m.nodes.add(Vec3(1.2, 0.5, 1));
@@ -797,8 +799,16 @@ TEST(Grid, NodeOfTwoPartsTakesACurveOfBoth) {
   const Index v8 = cad.add_vertex(Vec3(0.3, 0, 1)), v9 = cad.add_vertex(Vec3(0.3, 2, 1));
   ASSERT_EQ(cad.add_line(v0, v1), 0);
   ASSERT_EQ(cad.add_line(v2, v3), 1);
-  for (const auto& [p, q] : std::vector<std::pair<Index, Index>>{{v0, v2}, {v3, v1}, {v1, v5}, {v5, v4}, {v4, v0},
-                                                                 {v2, v6}, {v6, v7}, {v7, v3}, {v2, v8}, {v8, v9},
+  for (const auto& [p, q] : std::vector<std::pair<Index, Index>>{{v0, v2},
+                                                                 {v3, v1},
+                                                                 {v1, v5},
+                                                                 {v5, v4},
+                                                                 {v4, v0},
+                                                                 {v2, v6},
+                                                                 {v6, v7},
+                                                                 {v7, v3},
+                                                                 {v2, v8},
+                                                                 {v8, v9},
                                                                  {v9, v3}})
     cad.add_line(p, q);
   ASSERT_EQ(cad.add_plane_polygon({v0, v1, v5, v4}), 0);  // bracket side, outward -x
@@ -810,7 +820,8 @@ TEST(Grid, NodeOfTwoPartsTakesACurveOfBoth) {
   const Index n = m.nodes.add(Vec3(0, 1, 0));
   std::vector<SkinQuad> skin;
   // Each quad: n and three nodes stepped from it along the quad's face (d1, d2).
-  for (const auto& [part, other, face, d1, d2] : std::vector<std::tuple<int, int, Index, Vec3, Vec3>>{
+  for (const auto& [part, other, face, d1, d2] :
+       std::vector<std::tuple<int, int, Index, Vec3, Vec3>>{
            {1, -1, 0, Vec3(0, 0.2, 0), Vec3(0, 0, -0.2)},
            {1, -1, 1, Vec3(0, 0.2, 0), Vec3(0.1, 0, 0)},
            {0, 1, 2, Vec3(0, -0.2, 0), Vec3(0.45, 0, 0)},

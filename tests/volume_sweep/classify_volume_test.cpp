@@ -5,9 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <set>
-
 #include <filesystem>
+#include <set>
 
 #include "geometry/cad_model.h"
 #include "mesher/core/quality.h"
@@ -427,7 +426,8 @@ TEST(Multisweep, BossFootIsImprintedOnTheBottom) {
   }
   so.imprint_targets = false;
   Mesh without;
-  EXPECT_FALSE(mesh_volume_multisweep(cad, 0, r.caps, surface, so, without, &sr, ctx, {bottom}).ok());
+  EXPECT_FALSE(
+      mesh_volume_multisweep(cad, 0, r.caps, surface, so, without, &sr, ctx, {bottom}).ok());
 }
 
 // A rim loop that cannot be imprinted falls back to proximity pinning with its reason, without

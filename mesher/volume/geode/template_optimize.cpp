@@ -177,10 +177,17 @@ struct Problem {
 class Visitor {
  public:
   Visitor(const Problem& pb, Index k, NodeState& st, SlideState* sl)
-      : pb_(pb), node_(pb.nodes[k]), move_(pb.moves[pb.move_of[k]]), st_(st), sl_(sl),
+      : pb_(pb),
+        node_(pb.nodes[k]),
+        move_(pb.moves[pb.move_of[k]]),
+        st_(st),
+        sl_(sl),
         begin_(pb.star.hexes.data() + pb.star.offsets[node_]),
-        end_(pb.star.hexes.data() + pb.star.offsets[node_ + 1]), sj_(scratch().sj),
-        fixed_(scratch().fixed), order_(scratch().order), hex_(scratch().hex) {
+        end_(pb.star.hexes.data() + pb.star.offsets[node_ + 1]),
+        sj_(scratch().sj),
+        fixed_(scratch().fixed),
+        order_(scratch().order),
+        hex_(scratch().hex) {
     sj_.resize(end_ - begin_);
   }
 
@@ -283,7 +290,10 @@ class Visitor {
         hex_[k][fixed_[k].corner] = x;  // the trial point; the other corners are fixed
         const double v = hex_scaled_jacobian_moved(hex_[k], fixed_[k]);
         sj_[k] = v;
-        if (v < cur_.min) { s.min = v; return s; }
+        if (v < cur_.min) {
+          s.min = v;
+          return s;
+        }
         if (i + 1 == n) break;
         lo = std::min(lo, v);
         partial += std::exp(-pb_.opt.softmin_beta * v);

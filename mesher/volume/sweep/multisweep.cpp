@@ -168,7 +168,8 @@ Status pin_tracks(const volume::VolumeBoundary& vb, const SweepLevels& lv, const
     // A source's rim nodes are tops of columns arriving or starts of new ones, never inner.
     if (lv.level[c] != st.b || lv.source[c]) continue;
     std::vector<Index> rim_nodes;
-    for (const auto& e : volume::rim_edges(volume::quads_of_face(vb.quads, vb.face, lv.caps[c]))) rim_nodes.push_back(e[0]);
+    for (const auto& e : volume::rim_edges(volume::quads_of_face(vb.quads, vb.face, lv.caps[c])))
+      rim_nodes.push_back(e[0]);
     std::sort(rim_nodes.begin(), rim_nodes.end());
     rim_nodes.erase(std::unique(rim_nodes.begin(), rim_nodes.end()), rim_nodes.end());
     for (Index m : rim_nodes) {
@@ -183,7 +184,10 @@ Status pin_tracks(const volume::VolumeBoundary& vb, const SweepLevels& lv, const
         double bd = 0.0;
         for (std::size_t i = 0; i < pred.size(); ++i) {
           const double d = (pred[i] - nodes.point(m)).squaredNorm();
-          if (best == pred.size() || d < bd) { best = i; bd = d; }
+          if (best == pred.size() || d < bd) {
+            best = i;
+            bd = d;
+          }
         }
       }
       if (best == pred.size() || (st.pin[best] != kNone && st.pin[best] != m))
@@ -234,7 +238,8 @@ Status cover_targets(const volume::VolumeBoundary& vb, const SweepLevels& lv, co
     if (lv.level[c] != st.b || lv.source[c]) continue;
     std::vector<Index> stack;
     std::map<std::pair<Index, Index>, char> wall;
-    for (const auto& [p, q] : volume::rim_edges(volume::quads_of_face(vb.quads, vb.face, lv.caps[c]))) {
+    for (const auto& [p, q] :
+         volume::rim_edges(volume::quads_of_face(vb.quads, vb.face, lv.caps[c]))) {
       wall[{std::min(p, q), std::max(p, q)}] = 1;
       const auto it = directed.find({q, p});  // the section runs against the target's outward normal
       if (it == directed.end())

@@ -51,9 +51,9 @@ struct SweepReport {
   Index segments = 1;
   Index pinned = 0;
   std::vector<Index> sources, targets;
-  Index imprinted_loops = 0;         // target rim loops imprinted on sources (target_imprint.h)
+  Index imprinted_loops = 0;             // target rim loops imprinted on sources (target_imprint.h)
   std::vector<Index> imprinted_sources;  // the source faces re-meshed for them
-  std::string not_imprinted;         // why imprinting was refused (proximity pinning ran), or ""
+  std::string not_imprinted;  // why imprinting was refused (proximity pinning ran), or ""
 };
 
 // `surface`: the model's conformal quad mesh (mesh_surfaces.h) with quad_face set; the side faces
